@@ -4,7 +4,8 @@
 //!
 //! - [`model`]: the physics (no FMI).
 //! - [`solver`]: the adaptive Runge-Kutta integrator.
-//! - `fmi2`: the FMI 2.0 co-simulation layer (no aerodynamics).
+//! - [`fmi2`]: the FMI 2.0 co-simulation layer (no aerodynamics).
 
+pub mod fmi2;
 pub mod model;
 pub mod solver;

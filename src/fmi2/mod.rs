@@ -1,0 +1,18 @@
+//! The FMI 2.0 co-simulation layer. It knows the model only through [`crate::model::Params`],
+//! [`crate::model::Vehicle`] and [`crate::model::Snapshot`]; no aerodynamics here.
+//!
+//! - [`types`]: the C types of the standard.
+//! - [`variables`]: THE variable table (value references, names, units, start values).
+//! - [`settings`]: what a host sets before initialisation.
+//! - [`instance`]: the state machine and the step bookkeeping (safe Rust).
+//! - [`serialize`]: FMU state blobs.
+//! - [`xml`]: modelDescription.xml from the table.
+//! - [`exports`]: the `extern "C"` functions (the only `unsafe` code with `types`).
+
+pub mod exports;
+pub mod instance;
+pub mod serialize;
+pub mod settings;
+pub mod types;
+pub mod variables;
+pub mod xml;

@@ -1,0 +1,252 @@
+//! Serialized FMU states: a versioned, GUID-stamped, checksummed byte blob.
+//!
+//! Layout (little endian): magic `FWFMU2ST`, format version (u32), GUID length (u16) and
+//! bytes, payload length (u32), payload, FNV-1a 64 checksum of everything before it. The
+//! payload holds the state-machine state, every parameter and the input in variable-table
+//! order, then the integrator state and the step bookkeeping. Reals are stored as raw bits,
+//! so a round trip is bit-identical.
+
+use super::instance::{Clock, Core, Phase};
+use super::settings::Settings;
+use super::types::Fmi2Status;
+use super::variables::{self, Access};
+
+/// First bytes of every blob.
+pub const MAGIC: &[u8; 8] = b"FWFMU2ST";
+/// Version of the layout; bump it whenever the payload changes.
+pub const FORMAT_VERSION: u32 = 1;
+
+fn fnv1a_64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf29ce484222325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100000001b3)
+    })
+}
+
+/// Serializes a core.
+pub fn encode(core: &Core) -> Vec<u8> {
+    let mut p = Vec::new();
+    p.push(core.phase.to_byte());
+    for v in variables::VARIABLES {
+        match v.access {
+            Access::RealParameter { get, .. } => {
+                p.extend(get(&core.settings).to_bits().to_le_bytes())
+            }
+            Access::IntegerParameter { get, .. } => p.extend(get(&core.settings).to_le_bytes()),
+            Access::BooleanParameter { get, .. } => p.push(u8::from(get(&core.settings))),
+            Access::RealInput => p.extend(core.crank_torque.to_bits().to_le_bytes()),
+            Access::RealOutput { .. } => {}
+        }
+    }
+    let c = &core.clock;
+    for x in [
+        core.crank_torque_derivative,
+        core.y[0],
+        core.y[1],
+        c.start,
+        c.base,
+        c.step,
+        core.h_next,
+        core.last_successful_time,
+    ] {
+        p.extend(x.to_bits().to_le_bytes());
+    }
+    p.extend(c.n.to_le_bytes());
+    p.push(u8::from(core.tolerance.is_some()));
+    p.extend(core.tolerance.unwrap_or(0.0).to_bits().to_le_bytes());
+    p.push(core.last_step_status as u8);
+
+    let guid = variables::guid();
+    let mut out = Vec::with_capacity(p.len() + 64);
+    out.extend(MAGIC);
+    out.extend(FORMAT_VERSION.to_le_bytes());
+    out.extend((guid.len() as u16).to_le_bytes());
+    out.extend(guid.as_bytes());
+    out.extend((p.len() as u32).to_le_bytes());
+    out.extend(&p);
+    let sum = fnv1a_64(&out);
+    out.extend(sum.to_le_bytes());
+    out
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or_else(|| {
+            format!("serialized FMU state is truncated: {what} needs {n} bytes at offset {}, but the blob has {} bytes", self.at, self.bytes.len())
+        })?;
+        let s = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn array<const N: usize>(&mut self, what: &str) -> Result<[u8; N], String> {
+        let mut a = [0; N];
+        a.copy_from_slice(self.take(N, what)?);
+        Ok(a)
+    }
+    fn u8(&mut self, what: &str) -> Result<u8, String> {
+        Ok(self.array::<1>(what)?[0])
+    }
+    fn f64(&mut self, what: &str) -> Result<f64, String> {
+        Ok(f64::from_bits(u64::from_le_bytes(self.array(what)?)))
+    }
+}
+
+/// Reads a blob made by [`encode`]; a foreign, corrupted or truncated one is refused with a
+/// message saying what was expected.
+pub fn decode(bytes: &[u8]) -> Result<Core, String> {
+    let mut r = Reader { bytes, at: 0 };
+    if r.take(8, "the magic number")? != MAGIC {
+        return Err("not a serialized FlappingWing FMU state (wrong magic number)".into());
+    }
+    let version = u32::from_le_bytes(r.array("format version")?);
+    if version != FORMAT_VERSION {
+        return Err(format!("serialized FMU state has format version {version}; this build reads version {FORMAT_VERSION}"));
+    }
+    let n = u16::from_le_bytes(r.array("GUID length")?) as usize;
+    let guid = String::from_utf8_lossy(r.take(n, "GUID")?).into_owned();
+    let ours = variables::guid();
+    if guid != ours {
+        return Err(format!(
+            "serialized FMU state was made by an FMU with GUID {guid}; this FMU's GUID is {ours}"
+        ));
+    }
+    let len = u32::from_le_bytes(r.array("payload length")?) as usize;
+    let payload_at = r.at;
+    r.take(len, "payload")?;
+    let body_end = r.at;
+    let sum = u64::from_le_bytes(r.array("checksum")?);
+    if r.at != bytes.len() {
+        return Err(format!(
+            "serialized FMU state has {} trailing bytes after the checksum",
+            bytes.len() - r.at
+        ));
+    }
+    if sum != fnv1a_64(&bytes[..body_end]) {
+        return Err("serialized FMU state is corrupted (checksum mismatch)".into());
+    }
+
+    let mut p = Reader {
+        bytes: &bytes[payload_at..body_end],
+        at: 0,
+    };
+    let phase_byte = p.u8("state")?;
+    let phase = Phase::from_byte(phase_byte)
+        .ok_or_else(|| format!("serialized FMU state has unknown machine state {phase_byte}"))?;
+    let mut settings = Settings::default();
+    let mut crank_torque = 0.0;
+    for v in variables::VARIABLES {
+        match v.access {
+            Access::RealParameter { set, .. } => set(&mut settings, p.f64(v.name)?),
+            Access::IntegerParameter { set, .. } => {
+                set(&mut settings, i32::from_le_bytes(p.array(v.name)?))?
+            }
+            Access::BooleanParameter { set, .. } => set(&mut settings, p.u8(v.name)? != 0),
+            Access::RealInput => crank_torque = p.f64(v.name)?,
+            Access::RealOutput { .. } => {}
+        }
+    }
+    let crank_torque_derivative = p.f64("crank torque derivative")?;
+    let y = [p.f64("crank angle")?, p.f64("crank speed")?];
+    let (start, base, step) = (
+        p.f64("start time")?,
+        p.f64("clock base")?,
+        p.f64("clock step")?,
+    );
+    let h_next = p.f64("next step size")?;
+    let last_successful_time = p.f64("last successful time")?;
+    let n = u64::from_le_bytes(p.array("step count")?);
+    let has_tol = p.u8("tolerance flag")? != 0;
+    let tol = p.f64("tolerance")?;
+    let status = match p.u8("last step status")? {
+        0 => Fmi2Status::Ok,
+        1 => Fmi2Status::Warning,
+        2 => Fmi2Status::Discard,
+        s => {
+            return Err(format!(
+                "serialized FMU state has an invalid step status {s}"
+            ))
+        }
+    };
+    if p.at != len {
+        return Err(format!(
+            "serialized FMU state payload has {len} bytes; {} were expected",
+            p.at
+        ));
+    }
+    Ok(Core {
+        phase,
+        settings,
+        crank_torque,
+        crank_torque_derivative,
+        y,
+        clock: Clock {
+            start,
+            base,
+            step,
+            n,
+        },
+        h_next,
+        last_successful_time,
+        tolerance: has_tol.then_some(tol),
+        last_step_status: status,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Core {
+        let mut settings = Settings::default();
+        settings.params.aero.strips = 13;
+        settings.prescribed_speed = true;
+        Core {
+            phase: Phase::StepComplete,
+            settings,
+            y: [1.234_567_890_123, -0.1 / 3.0],
+            clock: Clock {
+                start: 0.0,
+                base: 0.5,
+                step: 1e-3,
+                n: 17,
+            },
+            tolerance: Some(1e-7),
+            h_next: 3.3e-4,
+            ..Core::default()
+        }
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let c = sample();
+        assert_eq!(decode(&encode(&c)).unwrap(), c);
+    }
+
+    #[test]
+    fn corrupted_blobs_are_refused() {
+        let b = encode(&sample());
+        let mut bad = b.clone();
+        let k = bad.len() / 2;
+        bad[k] ^= 0x40;
+        assert!(decode(&bad).unwrap_err().contains("corrupted"));
+        assert!(decode(&b[..b.len() - 3]).unwrap_err().contains("truncated"));
+        assert!(decode(b"hello world, not a state")
+            .unwrap_err()
+            .contains("magic"));
+    }
+
+    #[test]
+    fn foreign_builds_are_refused() {
+        let mut b = encode(&sample());
+        b[8] = 9;
+        assert!(decode(&b).unwrap_err().contains("format version 9"));
+        let mut b = encode(&sample());
+        b[15] = b'z';
+        let e = decode(&b).unwrap_err();
+        assert!(e.contains("this FMU's GUID is"), "{e}");
+    }
+}

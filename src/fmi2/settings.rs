@@ -1,0 +1,58 @@
+//! FMU-level settings: the model's [`Params`] plus what only the co-simulation layer knows
+//! (which drive, and the initial crank state).
+
+use crate::model::Params;
+
+/// Everything a host sets before fmi2ExitInitializationMode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// The model's parameters.
+    pub params: Params,
+    /// true: the crank turns at 2 pi f (prescribed speed, spec section 7) and `crankTorque` is
+    /// ignored; false: the crank is driven by `crankTorque` (the default).
+    pub prescribed_speed: bool,
+    /// Crank angle at the start time [rad].
+    pub crank_angle_start: f64,
+    /// Crank speed at the start time in the torque-driven mode [rad/s]. Defaults to 2 pi f of
+    /// the default parameters, so a torque-driven run starts near the periodic regime. It does
+    /// not follow `flappingFrequency` when that is changed.
+    pub crank_speed_start: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        let params = Params::default();
+        let crank_speed_start = std::f64::consts::TAU * params.drive.frequency;
+        Self {
+            params,
+            prescribed_speed: false,
+            crank_angle_start: 0.0,
+            crank_speed_start,
+        }
+    }
+}
+
+impl Settings {
+    /// Checks the FMU-level settings; the model's parameters are checked by
+    /// [`crate::model::Vehicle::new`].
+    pub fn validate(&self) -> Result<(), String> {
+        if !self.crank_angle_start.is_finite() {
+            return Err(format!(
+                "crankAngleStart must be finite, got {}",
+                self.crank_angle_start
+            ));
+        }
+        if !self.crank_speed_start.is_finite() {
+            return Err(format!(
+                "crankSpeedStart must be finite, got {}",
+                self.crank_speed_start
+            ));
+        }
+        Ok(())
+    }
+
+    /// Crank speed of the prescribed-speed drive, 2 pi f [rad/s].
+    pub fn prescribed_crank_speed(&self) -> f64 {
+        std::f64::consts::TAU * self.params.drive.frequency
+    }
+}
