@@ -1,1 +1,226 @@
-//! TODO
+//! DeLaurier's quasi-steady strip aerodynamics of one flapping wing (paper section 3,
+//! spec section 6; DeLaurier, Aeronautical J. 97, 1993).
+//!
+//! Conventions: the plunge velocity hdot = -y phidot is positive DOWN (DeLaurier), the pitch
+//! of the chord to the stream is theta = theta_a + theta_w + theta_d with the feathering twist
+//! theta_d = -beta0 y cos(t1), the same function of the crank angle for both wings. Forces are
+//! per wing; the normal force dN is positive towards the upper surface.
+
+use std::f64::consts::PI;
+
+use super::params::{MomentProjection, Params};
+
+/// The motion of one wing at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WingMotion {
+    /// Flap angle phi (tip up) [rad].
+    pub flap: f64,
+    /// Flap rate phidot [rad/s].
+    pub flap_rate: f64,
+    /// Flap acceleration phiddot [rad/s^2].
+    pub flap_acceleration: f64,
+    /// Crank angle t1 [rad] (drives the feathering twist).
+    pub crank_angle: f64,
+    /// Crank speed t1d [rad/s] (the flapping angular frequency of the reduced frequency).
+    pub crank_speed: f64,
+    /// Crank acceleration t1dd [rad/s^2].
+    pub crank_acceleration: f64,
+}
+
+/// Forces on one strip, per its width dy.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripLoads {
+    /// Pitch of the chord to the stream theta [rad].
+    pub pitch: f64,
+    /// Plunge velocity hdot, positive down [m/s].
+    pub plunge_rate: f64,
+    /// Relative angle of attack at 3/4 chord alpha [rad].
+    pub alpha: f64,
+    /// Flow angle alpha' with the wake (modified Theodorsen) and downwash corrections [rad].
+    pub alpha_prime: f64,
+    /// Whether the strip is stalled (separated flow).
+    pub separated: bool,
+    /// Normal force dN [N].
+    pub normal: f64,
+    /// Chordwise force dFx, positive forward [N].
+    pub chordwise: f64,
+    /// Section lift dL [N].
+    pub lift: f64,
+    /// Section thrust dT [N].
+    pub thrust: f64,
+    /// Force component normal to the flapping plane, tip-up side positive [N]:
+    /// dN cos(theta - theta_a) + dFx sin(theta - theta_a).
+    pub flap_normal: f64,
+}
+
+/// Integrated loads on one wing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WingLoads {
+    /// Lift, sum of cos(phi) dL [N].
+    pub lift: f64,
+    /// Thrust, sum of dT [N].
+    pub thrust: f64,
+    /// Aerodynamic moment about the flap axis, in the direction of increasing phi [N m].
+    pub flap_moment: f64,
+    /// Power the wing delivers to the air, sum of flap_normal * hdot [W].
+    pub power: f64,
+    /// Number of stalled strips.
+    pub stalled_strips: u32,
+}
+
+/// Constants of the strip model derived from the parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StripModel {
+    chord: f64,
+    speed: f64,
+    rho: f64,
+    theta_a: f64,
+    /// theta_a + theta_w.
+    theta_bar: f64,
+    alpha0: f64,
+    twist_rate: f64,
+    eta_s: f64,
+    cdcf: f64,
+    stall_min: f64,
+    stall_max: f64,
+    separated_apparent_mass: f64,
+    /// Aspect ratio 2 l4 / c.
+    pub aspect_ratio: f64,
+    /// Theodorsen fit constant C1 = 0.5 AR / (2.32 + AR).
+    pub c1: f64,
+    /// Theodorsen fit constant C2 = 0.181 + 0.772 / AR.
+    pub c2: f64,
+    /// Downwash w0/U = 2 (alpha0 + theta_a + theta_w) / (2 + AR).
+    pub w0_over_u: f64,
+    /// Skin-friction coefficient Cdf.
+    pub friction: f64,
+    strips: u32,
+    span: f64,
+    projection: MomentProjection,
+}
+
+impl StripModel {
+    /// From validated parameters.
+    pub fn new(p: &Params) -> Self {
+        let a = &p.aero;
+        let f = &p.flight;
+        let ar = 2.0 * p.geometry.wing_length / a.chord;
+        let theta_bar = f.axis_angle + a.mean_pitch;
+        let friction = a.friction_coefficient.unwrap_or_else(|| {
+            let re = f.speed * a.chord / f.kinematic_viscosity;
+            0.89 / re.log10().powf(2.58)
+        });
+        Self {
+            chord: a.chord,
+            speed: f.speed,
+            rho: f.air_density,
+            theta_a: f.axis_angle,
+            theta_bar,
+            alpha0: a.zero_lift_angle,
+            twist_rate: a.twist_rate,
+            eta_s: a.suction_efficiency,
+            cdcf: a.cross_flow_drag,
+            stall_min: a.stall_angle_min,
+            stall_max: a.stall_angle_max,
+            separated_apparent_mass: a.separated_apparent_mass,
+            aspect_ratio: ar,
+            c1: 0.5 * ar / (2.32 + ar),
+            c2: 0.181 + 0.772 / ar,
+            w0_over_u: 2.0 * (a.zero_lift_angle + theta_bar) / (2.0 + ar),
+            friction,
+            strips: a.strips,
+            span: p.geometry.wing_length,
+            projection: a.moment_projection,
+        }
+    }
+
+    /// Modified Theodorsen function (F', G'/k) at reduced frequency k = c |omega| / (2 U).
+    pub fn theodorsen(&self, k: f64) -> (f64, f64) {
+        let den = k * k + self.c2 * self.c2;
+        (1.0 - self.c1 * k * k / den, -self.c1 * self.c2 / den)
+    }
+
+    /// Loads on the strip of width `dy` at span station `y` [m].
+    pub fn strip(&self, y: f64, dy: f64, m: &WingMotion) -> StripLoads {
+        let (c, u) = (self.chord, self.speed);
+        let (s1, c1) = m.crank_angle.sin_cos();
+        let w = m.crank_speed;
+        // Feathering twist theta_d = -beta0 y cos(t1) and its time derivatives.
+        let theta_d = -self.twist_rate * y * c1;
+        let theta_dot = self.twist_rate * y * s1 * w;
+        let theta_ddot = self.twist_rate * y * (c1 * w * w + s1 * m.crank_acceleration);
+        let theta = self.theta_bar + theta_d;
+        let rel = theta - self.theta_a;
+        let (sin_rel, cos_rel) = rel.sin_cos();
+        let hdot = -y * m.flap_rate;
+        let hddot = -y * m.flap_acceleration;
+
+        let alpha = (hdot * cos_rel + 0.75 * c * theta_dot + u * theta_d) / u;
+        let alpha_dot =
+            (hddot * cos_rel - hdot * sin_rel * theta_dot + 0.75 * c * theta_ddot + u * theta_dot)
+                / u;
+        let k = c * w.abs() / (2.0 * u);
+        let (f_prime, g_over_k) = self.theodorsen(k);
+        let ar = self.aspect_ratio;
+        let alpha_prime = ar / (2.0 + ar)
+            * (f_prime * alpha + c / (2.0 * u) * g_over_k * alpha_dot)
+            - self.w0_over_u;
+
+        let (sin_t, cos_t) = theta.sin_cos();
+        let vx = u * cos_t - hdot * sin_rel;
+        let v2_dot = u * alpha_dot - 0.25 * c * theta_ddot;
+        let dn_apparent = self.rho * PI * c * c / 4.0 * v2_dot * dy;
+        let flow = alpha_prime + self.theta_bar;
+        let leading_edge = flow - 0.75 * c * theta_dot / u;
+        let separated = !(self.stall_min..=self.stall_max).contains(&leading_edge);
+
+        let (normal, chordwise) = if separated {
+            let vn = hdot * cos_rel + 0.5 * c * theta_dot + u * sin_t;
+            let v_hat = vx.hypot(vn);
+            let dn = self.cdcf * self.rho * v_hat * vn / 2.0 * c * dy
+                + self.separated_apparent_mass * dn_apparent;
+            (dn, 0.0)
+        } else {
+            let v = vx.hypot(u * flow - 0.5 * c * theta_dot);
+            let q = self.rho * u * v / 2.0 * c * dy;
+            let cn = 2.0 * PI * (alpha_prime + self.alpha0 + self.theta_bar);
+            let camber = -2.0 * PI * self.alpha0 * flow * q;
+            let suction = self.eta_s * 2.0 * PI * (flow - c * theta_dot / (4.0 * u)).powi(2) * q;
+            let friction = self.friction * self.rho * vx * vx / 2.0 * c * dy;
+            (cn * q + dn_apparent, suction - camber - friction)
+        };
+        StripLoads {
+            pitch: theta,
+            plunge_rate: hdot,
+            alpha,
+            alpha_prime,
+            separated,
+            normal,
+            chordwise,
+            lift: normal * cos_t + chordwise * sin_t,
+            thrust: chordwise * cos_t - normal * sin_t,
+            flap_normal: normal * cos_rel + chordwise * sin_rel,
+        }
+    }
+
+    /// Integrated loads on one wing: N strips of width l4/N at their mid-span stations.
+    pub fn wing(&self, m: &WingMotion) -> WingLoads {
+        let dy = self.span / f64::from(self.strips);
+        let cos_phi = m.flap.cos();
+        let (sin_ta, cos_ta) = self.theta_a.sin_cos();
+        let mut out = WingLoads::default();
+        for j in 0..self.strips {
+            let y = (f64::from(j) + 0.5) * dy;
+            let s = self.strip(y, dy, m);
+            out.lift += cos_phi * s.lift;
+            out.thrust += s.thrust;
+            out.flap_moment += y * match self.projection {
+                MomentProjection::Exact => s.flap_normal,
+                MomentProjection::Paper => s.normal * cos_ta + s.chordwise * sin_ta,
+            };
+            out.power += s.flap_normal * s.plunge_rate;
+            out.stalled_strips += u32::from(s.separated);
+        }
+        out
+    }
+}

@@ -258,7 +258,9 @@ impl Params {
     /// Parses and validates a parameter set; missing fields take their defaults.
     pub fn from_str_as(text: &str, format: Format) -> Result<Self, ParamError> {
         let p: Params = match format {
-            Format::Json => serde_json::from_str(text).map_err(|e| ParamError::Parse(e.to_string()))?,
+            Format::Json => {
+                serde_json::from_str(text).map_err(|e| ParamError::Parse(e.to_string()))?
+            }
             Format::Toml => toml::from_str(text).map_err(|e| ParamError::Parse(e.to_string()))?,
         };
         p.validate()?;
@@ -276,7 +278,8 @@ impl Params {
     /// Reads and validates a parameter file (`.json` or `.toml`).
     pub fn load(path: &Path) -> Result<Self, ParamError> {
         let format = Format::from_path(path)?;
-        let text = std::fs::read_to_string(path).map_err(|e| ParamError::file(path, e.to_string()))?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| ParamError::file(path, e.to_string()))?;
         Self::from_str_as(&text, format).map_err(|e| match e {
             ParamError::Parse(m) => ParamError::file(path, m),
             other => other,
@@ -286,6 +289,7 @@ impl Params {
     /// Writes the parameter set to a `.json` or `.toml` file.
     pub fn save(&self, path: &Path) -> Result<(), ParamError> {
         let format = Format::from_path(path)?;
-        std::fs::write(path, self.to_string_as(format)).map_err(|e| ParamError::file(path, e.to_string()))
+        std::fs::write(path, self.to_string_as(format))
+            .map_err(|e| ParamError::file(path, e.to_string()))
     }
 }

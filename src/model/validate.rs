@@ -5,7 +5,10 @@ use super::params::{Params, WingMount};
 
 fn finite_positive(field: &str, v: f64) -> Result<(), ParamError> {
     if !v.is_finite() {
-        return Err(ParamError::invalid(field, format!("must be finite, got {v}")));
+        return Err(ParamError::invalid(
+            field,
+            format!("must be finite, got {v}"),
+        ));
     }
     if v <= 0.0 {
         return Err(ParamError::invalid(field, format!("must be > 0, got {v}")));
@@ -15,7 +18,10 @@ fn finite_positive(field: &str, v: f64) -> Result<(), ParamError> {
 
 fn finite_non_negative(field: &str, v: f64) -> Result<(), ParamError> {
     if !v.is_finite() {
-        return Err(ParamError::invalid(field, format!("must be finite, got {v}")));
+        return Err(ParamError::invalid(
+            field,
+            format!("must be finite, got {v}"),
+        ));
     }
     if v < 0.0 {
         return Err(ParamError::invalid(field, format!("must be >= 0, got {v}")));
@@ -27,7 +33,10 @@ fn finite(field: &str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() {
         Ok(())
     } else {
-        Err(ParamError::invalid(field, format!("must be finite, got {v}")))
+        Err(ParamError::invalid(
+            field,
+            format!("must be finite, got {v}"),
+        ))
     }
 }
 
@@ -69,7 +78,10 @@ impl Params {
         finite_positive("aero.chord", a.chord)?;
         finite("aero.twist_rate", a.twist_rate)?;
         if a.strips < 1 {
-            return Err(ParamError::invalid("aero.strips", format!("must be >= 1, got {}", a.strips)));
+            return Err(ParamError::invalid(
+                "aero.strips",
+                format!("must be >= 1, got {}", a.strips),
+            ));
         }
         finite_non_negative("aero.suction_efficiency", a.suction_efficiency)?;
         finite("aero.zero_lift_angle", a.zero_lift_angle)?;

@@ -1,7 +1,11 @@
 //! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
 
+use super::aero::{StripModel, WingLoads, WingMotion};
+use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
+use super::kinematics::{Linkage, Pose};
 use super::params::Params;
+use super::spring::{spring_state, SpringState};
 
 /// Load torques at the crank [N m]: what the motor must supply (paper eq. 41).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -67,13 +71,31 @@ pub struct Snapshot {
 #[derive(Debug, Clone)]
 pub struct Vehicle {
     params: Params,
+    linkage: Linkage,
+    inertia: LinkInertia,
+    aero: StripModel,
 }
+
+/// Load terms that do not depend on the crank acceleration.
+struct Frozen {
+    pose: Pose,
+    reflected: Reflected,
+    springs: [SpringState; 2],
+}
+
+/// Most secant iterations for the crank acceleration.
+const MAX_ACCEL_ITERATIONS: usize = 50;
 
 impl Vehicle {
     /// Validates the parameters and precomputes the derived constants.
     pub fn new(params: Params) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(Self { params })
+        Ok(Self {
+            linkage: Linkage::new(&params.geometry),
+            inertia: LinkInertia::new(&params),
+            aero: StripModel::new(&params),
+            params,
+        })
     }
 
     /// The parameters.
@@ -81,22 +103,166 @@ impl Vehicle {
         &self.params
     }
 
-    /// Crank acceleration t1dd [rad/s^2] of the torque-driven crank at (t1, t1d) under the
-    /// motor torque `crank_torque` [N m], solved consistently with the aerodynamic loads.
-    pub fn crank_acceleration(&self, t1: f64, t1d: f64, crank_torque: f64) -> Result<f64, ModelError> {
-        let _ = (t1, t1d, crank_torque);
-        todo!()
+    /// Both four-bar loops and the resolved wing mount.
+    pub fn linkage(&self) -> &Linkage {
+        &self.linkage
     }
 
-    /// Everything at (t1, t1d, t1dd).
+    /// The strip model with its derived constants.
+    pub fn strip_model(&self) -> &StripModel {
+        &self.aero
+    }
+
+    fn frozen(&self, t1: f64) -> Frozen {
+        let pose = self.linkage.pose(t1);
+        let reflected = self.inertia.reflected(&self.linkage, t1, &pose);
+        let s = &self.params.spring;
+        let springs = [
+            spring_state(s, self.linkage.right.pivot, pose.psi_right),
+            spring_state(s, self.linkage.left.pivot, pose.psi_left),
+        ];
+        Frozen {
+            pose,
+            reflected,
+            springs,
+        }
+    }
+
+    /// Motion of both wings at (t1, t1d, t1dd).
+    fn wing_motions(pose: &Pose, t1: f64, t1d: f64, t1dd: f64) -> [WingMotion; 2] {
+        [pose.flap_right, pose.flap_left].map(|phi| WingMotion {
+            flap: phi.value,
+            flap_rate: phi.d1 * t1d,
+            flap_acceleration: phi.d1 * t1dd + phi.d2 * t1d * t1d,
+            crank_angle: t1,
+            crank_speed: t1d,
+            crank_acceleration: t1dd,
+        })
+    }
+
+    fn wing_loads(&self, fz: &Frozen, t1: f64, t1d: f64, t1dd: f64) -> [WingLoads; 2] {
+        Self::wing_motions(&fz.pose, t1, t1d, t1dd).map(|m| self.aero.wing(&m))
+    }
+
+    fn load_torque(&self, fz: &Frozen, wings: &[WingLoads; 2], t1d: f64, t1dd: f64) -> LoadTorque {
+        let r = &fz.reflected;
+        let q_aero = wings[0].flap_moment * fz.pose.flap_right.d1
+            + wings[1].flap_moment * fz.pose.flap_left.d1;
+        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        let inertia = (r.d + self.params.drive.inertia) * t1dd + r.c * t1d * t1d;
+        let (gravity, aero, spring) = (r.g, -q_aero, -q_spring);
+        LoadTorque {
+            inertia,
+            gravity,
+            aero,
+            spring,
+            total: inertia + gravity + aero + spring,
+        }
+    }
+
+    /// Crank acceleration t1dd [rad/s^2] of the torque-driven crank at (t1, t1d) under the
+    /// motor torque `crank_torque` [N m], solved consistently with the aerodynamic loads
+    /// (apparent mass and alphadot depend on t1dd): secant iteration on
+    /// r(a) = M_load(a) - M_crank, which is nearly affine in a.
+    pub fn crank_acceleration(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<f64, ModelError> {
+        for (what, value) in [
+            ("crank angle", t1),
+            ("crank speed", t1d),
+            ("crank torque", crank_torque),
+        ] {
+            if !value.is_finite() {
+                return Err(ModelError::NonFinite { what, value });
+            }
+        }
+        let fz = self.frozen(t1);
+        let residual = |a: f64| {
+            let wings = self.wing_loads(&fz, t1, t1d, a);
+            self.load_torque(&fz, &wings, t1d, a).total - crank_torque
+        };
+        // Two evaluations fix the affine part; the secant then removes the small nonlinearity.
+        let scale = 1.0 + t1d * t1d;
+        let (mut a0, mut r0) = (0.0, residual(0.0));
+        let (mut a1, mut r1) = (scale, residual(scale));
+        let mut change = f64::INFINITY;
+        for _ in 0..MAX_ACCEL_ITERATIONS {
+            let slope = (r1 - r0) / (a1 - a0);
+            if !slope.is_finite() || slope == 0.0 {
+                break;
+            }
+            let a2 = a1 - r1 / slope;
+            change = (a2 - a1).abs();
+            if !a2.is_finite() {
+                break;
+            }
+            (a0, r0) = (a1, r1);
+            a1 = a2;
+            r1 = residual(a1);
+            if r1 == 0.0 || change <= 1e-13 * (1.0 + a1.abs()) {
+                return Ok(a1);
+            }
+        }
+        Err(ModelError::AccelerationNotConverged {
+            iterations: MAX_ACCEL_ITERATIONS,
+            last_change: change,
+        })
+    }
+
+    /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
+    /// load torque is then what the motor must supply.
     pub fn snapshot(&self, t1: f64, t1d: f64, t1dd: f64) -> Snapshot {
-        let _ = (t1, t1d, t1dd);
-        todo!()
+        let fz = self.frozen(t1);
+        let wings = self.wing_loads(&fz, t1, t1d, t1dd);
+        let load = self.load_torque(&fz, &wings, t1d, t1dd);
+        let p = &fz.pose;
+        let d_total = fz.reflected.d + self.params.drive.inertia;
+        Snapshot {
+            crank_angle: t1,
+            crank_speed: t1d,
+            crank_acceleration: t1dd,
+            coupler_angle_right: p.right.coupler.value,
+            rocker_angle_right: p.right.rocker.value,
+            coupler_angle_left: p.left.coupler.value,
+            rocker_angle_left: p.left.rocker.value,
+            flap_angle_right: p.flap_right.value,
+            flap_angle_left: p.flap_left.value,
+            lift: wings[0].lift + wings[1].lift,
+            thrust: wings[0].thrust + wings[1].thrust,
+            lift_right: wings[0].lift,
+            lift_left: wings[1].lift,
+            thrust_right: wings[0].thrust,
+            thrust_left: wings[1].thrust,
+            load,
+            crank_power: load.total * t1d,
+            aero_power: wings[0].power + wings[1].power,
+            kinetic_energy: 0.5 * d_total * t1d * t1d,
+            potential_energy: fz.reflected.potential + fz.springs[0].energy + fz.springs[1].energy,
+        }
     }
 
     /// Everything for the torque-driven crank (solves t1dd first).
-    pub fn snapshot_torque_driven(&self, t1: f64, t1d: f64, crank_torque: f64) -> Result<Snapshot, ModelError> {
+    pub fn snapshot_torque_driven(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Snapshot, ModelError> {
         let a = self.crank_acceleration(t1, t1d, crank_torque)?;
         Ok(self.snapshot(t1, t1d, a))
+    }
+
+    /// Kinematics, reflected inertia and springs at t1, for analyses and tests.
+    pub fn pose(&self, t1: f64) -> (Pose, Reflected, [SpringState; 2]) {
+        let fz = self.frozen(t1);
+        (fz.pose, fz.reflected, fz.springs)
+    }
+
+    /// Loads on both wings at (t1, t1d, t1dd).
+    pub fn wings(&self, t1: f64, t1d: f64, t1dd: f64) -> [WingLoads; 2] {
+        self.wing_loads(&self.frozen(t1), t1, t1d, t1dd)
     }
 }

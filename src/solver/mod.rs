@@ -47,7 +47,11 @@ pub enum SolverError {
     TooManySteps { t: f64, steps: usize, y: Vec<f64> },
     /// The right-hand side reported an error.
     #[error("model error at t = {t} s: {message}")]
-    Rhs { t: f64, message: String, y: Vec<f64> },
+    Rhs {
+        t: f64,
+        message: String,
+        y: Vec<f64>,
+    },
     /// The arguments cannot be integrated (end before start, non-finite inputs, bad options).
     #[error("invalid integration request: {0}")]
     InvalidRequest(String),
