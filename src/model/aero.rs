@@ -36,6 +36,8 @@ pub struct StripLoads {
     pub plunge_rate: f64,
     /// Relative angle of attack at 3/4 chord alpha [rad].
     pub alpha: f64,
+    /// Its time derivative alphadot [rad/s].
+    pub alpha_dot: f64,
     /// Flow angle alpha' with the wake (modified Theodorsen) and downwash corrections [rad].
     pub alpha_prime: f64,
     /// Whether the strip is stalled (separated flow).
@@ -193,6 +195,7 @@ impl StripModel {
             pitch: theta,
             plunge_rate: hdot,
             alpha,
+            alpha_dot,
             alpha_prime,
             separated,
             normal,

@@ -56,9 +56,9 @@ pub enum ModelError {
         value: f64,
     },
     /// The crank acceleration could not be solved consistently with the aerodynamic loads.
-    #[error("crank acceleration did not converge after {iterations} iterations (last change {last_change:e} rad/s^2)")]
+    #[error("crank acceleration did not converge after {iterations} evaluations (last change {last_change:e} rad/s^2)")]
     AccelerationNotConverged {
-        /// Iterations made.
+        /// Residual evaluations made.
         iterations: usize,
         /// Size of the last update.
         last_change: f64,

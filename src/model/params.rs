@@ -77,7 +77,7 @@ pub struct Masses {
 pub struct Flight {
     /// Flight speed U [m/s]. Table 2: 5.
     pub speed: f64,
-    /// Air density rho [kg/m^3]. Table 2 prints "1.5": 1.225.
+    /// Air density rho [kg/m^3]; 0 is a vacuum (no aerodynamic loads). Table 2 prints "1.5": 1.225.
     pub air_density: f64,
     /// Pitch of the flapping axis to the stream, theta_a [rad]. Table 2: 4 deg.
     pub axis_angle: f64,

@@ -44,7 +44,7 @@ impl Params {
     /// Checks the parameter set; the first violated condition is returned.
     ///
     /// Beyond signs and finiteness, both loops must close at every crank angle,
-    /// |OC| + l1 < l2 + l3 and |OC| - l1 > |l2 - l3| (strict, so no dead-centre lock), and the
+    /// |OC| + l1 < l2 + l3 and ||OC| - l1| > |l2 - l3| (strict, so no dead-centre lock), and the
     /// crank must be the strictly shortest link: a Grashof crank-rocker.
     pub fn validate(&self) -> Result<(), ParamError> {
         let g = &self.geometry;
@@ -64,7 +64,8 @@ impl Params {
         finite_positive("masses.wing", m.wing)?;
         let f = &self.flight;
         finite_positive("flight.speed", f.speed)?;
-        finite_positive("flight.air_density", f.air_density)?;
+        // rho = 0 is a vacuum: the aerodynamics vanish (used for energy checks).
+        finite_non_negative("flight.air_density", f.air_density)?;
         finite("flight.axis_angle", f.axis_angle)?;
         if f.axis_angle.abs() >= std::f64::consts::FRAC_PI_2 {
             return Err(ParamError::invalid(
@@ -134,12 +135,12 @@ impl Params {
                 ),
             ));
         }
-        if l0 - l1 <= (l2 - l3).abs() {
+        if (l0 - l1).abs() <= (l2 - l3).abs() {
             return Err(ParamError::invalid(
                 "geometry",
                 format!(
-                    "the loop cannot close at t1 = atan2(dy, dx): |OC| - l1 = {} m must be > |l2 - l3| = {} m",
-                    l0 - l1,
+                    "the loop cannot close near t1 = atan2(dy, dx): ||OC| - l1| = {} m must be > |l2 - l3| = {} m",
+                    (l0 - l1).abs(),
                     (l2 - l3).abs()
                 ),
             ));

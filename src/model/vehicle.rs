@@ -83,8 +83,8 @@ struct Frozen {
     springs: [SpringState; 2],
 }
 
-/// Most secant iterations for the crank acceleration.
-const MAX_ACCEL_ITERATIONS: usize = 50;
+/// Most residual evaluations when solving for the crank acceleration.
+const MAX_ACCEL_EVALUATIONS: usize = 200;
 
 impl Vehicle {
     /// Validates the parameters and precomputes the derived constants.
@@ -162,8 +162,12 @@ impl Vehicle {
 
     /// Crank acceleration t1dd [rad/s^2] of the torque-driven crank at (t1, t1d) under the
     /// motor torque `crank_torque` [N m], solved consistently with the aerodynamic loads
-    /// (apparent mass and alphadot depend on t1dd): secant iteration on
-    /// r(a) = M_load(a) - M_crank, which is nearly affine in a.
+    /// (apparent mass and alphadot depend on t1dd).
+    ///
+    /// The residual r(a) = M_load(a) - M_crank is nearly affine and increasing in a (link,
+    /// drive and apparent mass), but jumps where a strip's stall state flips with a. Secant
+    /// steps find the root where r is continuous; otherwise an Illinois bracket closes on the
+    /// jump and returns the acceleration at which r changes sign (to 1e-12 relative).
     pub fn crank_acceleration(
         &self,
         t1: f64,
@@ -184,32 +188,96 @@ impl Vehicle {
             let wings = self.wing_loads(&fz, t1, t1d, a);
             self.load_torque(&fz, &wings, t1d, a).total - crank_torque
         };
-        // Two evaluations fix the affine part; the secant then removes the small nonlinearity.
-        let scale = 1.0 + t1d * t1d;
+        let tol = |a: f64| 1e-12 * (1.0 + a.abs());
         let (mut a0, mut r0) = (0.0, residual(0.0));
+        let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
+        if r0 == 0.0 {
+            return Ok(0.0);
+        }
+        let scale = 1.0 + t1d * t1d;
         let (mut a1, mut r1) = (scale, residual(scale));
         let mut change = f64::INFINITY;
-        for _ in 0..MAX_ACCEL_ITERATIONS {
+        let mut evaluations = 2;
+        // Secant phase.
+        for _ in 0..8 {
             let slope = (r1 - r0) / (a1 - a0);
-            if !slope.is_finite() || slope == 0.0 {
+            if !(slope.is_finite() && slope > 0.0) {
                 break;
             }
             let a2 = a1 - r1 / slope;
-            change = (a2 - a1).abs();
             if !a2.is_finite() {
                 break;
             }
+            change = (a2 - a1).abs();
             (a0, r0) = (a1, r1);
             a1 = a2;
             r1 = residual(a1);
-            if r1 == 0.0 || change <= 1e-13 * (1.0 + a1.abs()) {
+            evaluations += 1;
+            // Converged: the residual vanishes to rounding, or the step is at rounding level
+            // and the last two residuals straddle zero.
+            if r1.abs() <= 1e-13 * r_scale || (change <= tol(a1) && r0 * r1 <= 0.0) {
                 return Ok(a1);
             }
         }
-        Err(ModelError::AccelerationNotConverged {
-            iterations: MAX_ACCEL_ITERATIONS,
-            last_change: change,
-        })
+        // Bracketing phase: expand around the best point until r changes sign.
+        let (mut lo, mut r_lo, mut hi, mut r_hi) = if r0 < r1 {
+            (a0, r0, a1, r1)
+        } else {
+            (a1, r1, a0, r0)
+        };
+        let mut step = (hi - lo).abs().max(scale);
+        while !(r_lo < 0.0 && r_hi > 0.0) {
+            if evaluations > MAX_ACCEL_EVALUATIONS || !step.is_finite() {
+                return Err(ModelError::AccelerationNotConverged {
+                    iterations: evaluations,
+                    last_change: change,
+                });
+            }
+            if r_lo >= 0.0 {
+                (hi, r_hi) = (lo, r_lo);
+                lo -= step;
+                r_lo = residual(lo);
+            } else {
+                (lo, r_lo) = (hi, r_hi);
+                hi += step;
+                r_hi = residual(hi);
+            }
+            step *= 2.0;
+            evaluations += 1;
+        }
+        // Illinois (modified regula falsi) on [lo, hi].
+        let mut side = 0i8;
+        while hi - lo > tol(lo.abs().max(hi.abs())) {
+            if evaluations > MAX_ACCEL_EVALUATIONS {
+                return Err(ModelError::AccelerationNotConverged {
+                    iterations: evaluations,
+                    last_change: hi - lo,
+                });
+            }
+            let mut a = (lo * r_hi - hi * r_lo) / (r_hi - r_lo);
+            if !(a > lo && a < hi) {
+                a = 0.5 * (lo + hi);
+            }
+            let r = residual(a);
+            evaluations += 1;
+            if r == 0.0 {
+                return Ok(a);
+            }
+            if r < 0.0 {
+                (lo, r_lo) = (a, r);
+                if side == -1 {
+                    r_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                (hi, r_hi) = (a, r);
+                if side == 1 {
+                    r_lo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok(if r_lo.abs() < r_hi.abs() { lo } else { hi })
     }
 
     /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
