@@ -5,6 +5,10 @@
 
 use thiserror::Error;
 
+mod dopri5;
+
+use dopri5::{StepFailure, Tol};
+
 /// Tolerances and limits of one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
@@ -47,7 +51,11 @@ pub enum SolverError {
     TooManySteps { t: f64, steps: usize, y: Vec<f64> },
     /// The right-hand side reported an error.
     #[error("model error at t = {t} s: {message}")]
-    Rhs { t: f64, message: String, y: Vec<f64> },
+    Rhs {
+        t: f64,
+        message: String,
+        y: Vec<f64>,
+    },
     /// The arguments cannot be integrated (end before start, non-finite inputs, bad options).
     #[error("invalid integration request: {0}")]
     InvalidRequest(String),
@@ -83,14 +91,292 @@ pub struct Outcome<const N: usize> {
 
 /// Integrates dy/dt = f(t, y) from (t0, y0) to exactly t_end with Dormand-Prince 5(4)
 /// (FSAL, PI step-size control). `h_start` is the first trial step (0 picks one).
+///
+/// Times and step sizes are in seconds.
+///
+/// - **Step control.** A step is accepted when the RMS over components of
+///   `err_i / (atol + rtol * max(|y_i|, |y_new_i|))` is at most 1, where `err` is the
+///   difference of the embedded fifth- and fourth-order solutions; the solution advances with
+///   the fifth-order result (local extrapolation). The next step is chosen by Hairer's PI
+///   controller (`DOPRI5`: exponents 0.17 and 0.04, safety factor 0.9), limited to a factor
+///   in `[0.2, 10]` and to `opts.h_max`, and it does not grow right after a rejection.
+/// - **First step.** A finite positive `h_start` is used as is (limited to `[h_min, h_max]`
+///   and to the interval); otherwise Hairer's automatic initial step heuristic picks one
+///   (one extra evaluation of `f`).
+/// - **End time.** The last step ends on `t_end` bit-exactly, and `f` is evaluated there
+///   (FSAL). A remainder of at most 1.01 trial steps is taken in one (slightly stretched) step;
+///   a remainder below two trial steps is split into two equal halves, so no sliver step is
+///   left. `f` is never called at a time outside `[t0, t_end]`.
+/// - **`h_next`.** The controller's proposal after the last accepted step, not the shortened
+///   final step: when a step was shortened to fit the interval, the proposal may grow back up
+///   to the step the controller had intended. For `t_end == t0` nothing is integrated, `y0`
+///   is returned with zero steps and evaluations, and `h_next` is `h_start` limited to
+///   `[h_min, h_max]` if that is finite and positive, else 0 ("pick one").
+///
+/// # Errors
+///
+/// Every error except [`SolverError::InvalidRequest`] carries the last accepted time and
+/// state.
+///
+/// - [`SolverError::InvalidRequest`]: non-finite `t0`, `t_end` or `y0`, `t_end < t0`, an
+///   interval that overflows, negative or non-finite tolerances, both tolerances zero,
+///   `h_min` not finite and positive, `h_max` NaN, non-positive or below `h_min`,
+///   `max_steps == 0`.
+/// - [`SolverError::Rhs`]: `f(t0, y0)` returned an error; or an evaluation inside a trial
+///   step returned an error and kept doing so after the step was halved
+///   [`RHS_RETRIES`] times in a row (or the halved step fell below `h_min`). Each halving
+///   counts as a rejected step. The message is the error's `Display` text.
+/// - [`SolverError::NonFinite`]: `f(t0, y0)` is not finite; or trial steps kept producing a
+///   non-finite derivative or state while the step was cut by 4 each time, until it fell
+///   below `h_min`.
+/// - [`SolverError::StepSizeTooSmall`]: the error control asked for a step below `h_min`, or
+///   the step no longer advances `t` in floating point.
+/// - [`SolverError::TooManySteps`]: `accepted + rejected` reached `opts.max_steps` before
+///   `t_end`.
 pub fn integrate<const N: usize, E: std::fmt::Display>(
-    f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
     t0: f64,
     y0: [f64; N],
     t_end: f64,
     h_start: f64,
     opts: &Options,
 ) -> Result<Outcome<N>, SolverError> {
-    let _ = (f, t0, y0, t_end, h_start, opts);
-    todo!()
+    validate(t0, &y0, t_end, opts)?;
+    let given_h = h_start.is_finite() && h_start > 0.0;
+    if t_end == t0 {
+        return Ok(Outcome {
+            y: y0,
+            accepted: 0,
+            rejected: 0,
+            evaluations: 0,
+            h_next: if given_h {
+                h_start.max(opts.h_min).min(opts.h_max)
+            } else {
+                0.0
+            },
+        });
+    }
+    let span = t_end - t0;
+    let Options {
+        rtol,
+        atol,
+        h_min,
+        h_max,
+        max_steps,
+    } = *opts;
+
+    let tol = Tol { rtol, atol };
+    let mut evaluations = 0;
+    let mut k1 = match dopri5::eval(&mut f, t0, &y0, &mut evaluations) {
+        Ok(k) => k,
+        Err(StepFailure::Rhs(message)) => {
+            return Err(SolverError::Rhs {
+                t: t0,
+                message,
+                y: y0.to_vec(),
+            })
+        }
+        Err(StepFailure::NonFinite) => {
+            return Err(SolverError::NonFinite {
+                t: t0,
+                y: y0.to_vec(),
+            })
+        }
+    };
+
+    let h_cap = h_max.min(span);
+    let mut h = if given_h {
+        h_start
+    } else {
+        dopri5::initial_step(&mut f, t0, &y0, &k1, tol, h_cap, &mut evaluations)
+    };
+    h = h.min(h_cap).max(h_min);
+
+    let mut t = t0;
+    let mut y = y0;
+    let mut accepted = 0usize;
+    let mut rejected = 0usize;
+    // Previous accepted error norm, for the PI term (Hairer's initial value).
+    let mut err_old = 1e-4_f64;
+    let mut after_rejection = false;
+    let mut rhs_failures = 0usize;
+
+    loop {
+        let steps = accepted + rejected;
+        if steps >= max_steps {
+            return Err(SolverError::TooManySteps {
+                t,
+                steps,
+                y: y.to_vec(),
+            });
+        }
+        let remaining = t_end - t;
+        let (h_step, last) = if remaining <= (STRETCH * h).min(h_max) {
+            (remaining, true)
+        } else if remaining < 2.0 * h {
+            (0.5 * remaining, false)
+        } else {
+            (h, false)
+        };
+        let t_new = if last { t_end } else { t + h_step };
+        if t_new <= t {
+            return Err(SolverError::StepSizeTooSmall {
+                t,
+                h: h_step,
+                y: y.to_vec(),
+            });
+        }
+
+        let trial = match dopri5::step(&mut f, t, &y, &k1, h_step, t_new, &mut evaluations) {
+            Ok(trial) => trial,
+            Err(StepFailure::NonFinite) => {
+                rejected += 1;
+                after_rejection = true;
+                h = NON_FINITE_SHRINK * h_step;
+                if h < h_min {
+                    return Err(SolverError::NonFinite { t, y: y.to_vec() });
+                }
+                continue;
+            }
+            Err(StepFailure::Rhs(message)) => {
+                rejected += 1;
+                rhs_failures += 1;
+                after_rejection = true;
+                h = 0.5 * h_step;
+                if rhs_failures > RHS_RETRIES || h < h_min {
+                    return Err(SolverError::Rhs {
+                        t,
+                        message,
+                        y: y.to_vec(),
+                    });
+                }
+                continue;
+            }
+        };
+        rhs_failures = 0;
+
+        let err = dopri5::error_norm(&trial.err, &y, &trial.y_new, tol);
+        if err <= 1.0 {
+            // Unlimited PI growth factor; err = 0 gives +inf, limited below.
+            let growth = SAFETY * err_old.powf(BETA) / err.powf(ALPHA);
+            let mut factor = growth.clamp(MIN_FACTOR, MAX_FACTOR);
+            if after_rejection {
+                factor = factor.min(1.0);
+            }
+            let mut h_new = h_step * factor;
+            if h_step < h {
+                // The step was cut to fit the interval: its small error says nothing against
+                // the step the controller had intended, so do not cap the growth below it.
+                h_new = h_new.max(h.min(h_step * growth));
+            }
+            h = h_new.min(h_max);
+            err_old = err.max(1e-4);
+            after_rejection = false;
+            accepted += 1;
+            t = t_new;
+            y = trial.y_new;
+            k1 = trial.k7;
+            if last {
+                return Ok(Outcome {
+                    y,
+                    accepted,
+                    rejected,
+                    evaluations,
+                    h_next: h,
+                });
+            }
+        } else {
+            rejected += 1;
+            after_rejection = true;
+            // Hairer: on rejection only the I part, at least the minimum factor.
+            let factor = (SAFETY / err.powf(ALPHA)).max(MIN_FACTOR);
+            h = h_step * factor;
+            if h.is_nan() || h < h_min {
+                return Err(SolverError::StepSizeTooSmall {
+                    t,
+                    h,
+                    y: y.to_vec(),
+                });
+            }
+        }
+    }
+}
+
+/// Consecutive halvings of a trial step whose right-hand side returned an error before
+/// [`integrate`] gives up with [`SolverError::Rhs`].
+pub const RHS_RETRIES: usize = 4;
+
+/// Safety factor of the step-size controller.
+const SAFETY: f64 = 0.9;
+/// Smallest factor a step may shrink by (after a rejection due to the error test).
+const MIN_FACTOR: f64 = 0.2;
+/// Largest factor a step may grow by.
+const MAX_FACTOR: f64 = 10.0;
+/// Exponent of the current error in the PI controller (Hairer: 0.2 - 0.75 * BETA).
+const ALPHA: f64 = 0.2 - 0.75 * BETA;
+/// Exponent of the previous error in the PI controller (Hairer's `BETA`).
+const BETA: f64 = 0.04;
+/// Step cut after a non-finite trial step.
+const NON_FINITE_SHRINK: f64 = 0.25;
+/// A remainder up to this many trial steps is taken in one step.
+const STRETCH: f64 = 1.01;
+
+fn invalid(msg: String) -> Result<(), SolverError> {
+    Err(SolverError::InvalidRequest(msg))
+}
+
+/// Checks the request; see [`integrate`] for the rules.
+fn validate<const N: usize>(
+    t0: f64,
+    y0: &[f64; N],
+    t_end: f64,
+    opts: &Options,
+) -> Result<(), SolverError> {
+    if !t0.is_finite() {
+        return invalid(format!("start time t0 = {t0} s is not finite"));
+    }
+    if !t_end.is_finite() {
+        return invalid(format!("end time t_end = {t_end} s is not finite"));
+    }
+    if t_end < t0 {
+        return invalid(format!(
+            "end time t_end = {t_end} s is before the start time t0 = {t0} s"
+        ));
+    }
+    if !(t_end - t0).is_finite() {
+        return invalid(format!(
+            "interval [{t0}, {t_end}] s is too long to represent"
+        ));
+    }
+    if let Some((i, v)) = y0.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return invalid(format!("initial state component {i} = {v} is not finite"));
+    }
+    let Options {
+        rtol,
+        atol,
+        h_min,
+        h_max,
+        max_steps,
+    } = *opts;
+    if !(rtol.is_finite() && rtol >= 0.0) {
+        return invalid(format!("rtol = {rtol} must be finite and non-negative"));
+    }
+    if !(atol.is_finite() && atol >= 0.0) {
+        return invalid(format!("atol = {atol} must be finite and non-negative"));
+    }
+    if rtol == 0.0 && atol == 0.0 {
+        return invalid("rtol and atol are both zero".to_string());
+    }
+    if !(h_min.is_finite() && h_min > 0.0) {
+        return invalid(format!("h_min = {h_min} s must be finite and positive"));
+    }
+    if h_max.is_nan() || h_max < h_min {
+        return invalid(format!(
+            "h_max = {h_max} s must be at least h_min = {h_min} s"
+        ));
+    }
+    if max_steps == 0 {
+        return invalid("max_steps must be at least 1".to_string());
+    }
+    Ok(())
 }
