@@ -6,6 +6,8 @@
 use thiserror::Error;
 
 mod dopri5;
+#[cfg(test)]
+mod tests;
 
 use dopri5::{StepFailure, Tol};
 
