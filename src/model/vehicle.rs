@@ -1,7 +1,11 @@
 //! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
 
+use super::aero::{StripModel, WingLoads, WingMotion};
+use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
+use super::kinematics::{Linkage, Pose};
 use super::params::Params;
+use super::spring::{spring_state, SpringState};
 
 /// Load torques at the crank [N m]: what the motor must supply (paper eq. 41).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -67,13 +71,31 @@ pub struct Snapshot {
 #[derive(Debug, Clone)]
 pub struct Vehicle {
     params: Params,
+    linkage: Linkage,
+    inertia: LinkInertia,
+    aero: StripModel,
 }
+
+/// Load terms that do not depend on the crank acceleration.
+struct Frozen {
+    pose: Pose,
+    reflected: Reflected,
+    springs: [SpringState; 2],
+}
+
+/// Most residual evaluations when solving for the crank acceleration.
+const MAX_ACCEL_EVALUATIONS: usize = 200;
 
 impl Vehicle {
     /// Validates the parameters and precomputes the derived constants.
     pub fn new(params: Params) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(Self { params })
+        Ok(Self {
+            linkage: Linkage::new(&params.geometry),
+            inertia: LinkInertia::new(&params),
+            aero: StripModel::new(&params),
+            params,
+        })
     }
 
     /// The parameters.
@@ -81,22 +103,234 @@ impl Vehicle {
         &self.params
     }
 
-    /// Crank acceleration t1dd [rad/s^2] of the torque-driven crank at (t1, t1d) under the
-    /// motor torque `crank_torque` [N m], solved consistently with the aerodynamic loads.
-    pub fn crank_acceleration(&self, t1: f64, t1d: f64, crank_torque: f64) -> Result<f64, ModelError> {
-        let _ = (t1, t1d, crank_torque);
-        todo!()
+    /// Both four-bar loops and the resolved wing mount.
+    pub fn linkage(&self) -> &Linkage {
+        &self.linkage
     }
 
-    /// Everything at (t1, t1d, t1dd).
+    /// The strip model with its derived constants.
+    pub fn strip_model(&self) -> &StripModel {
+        &self.aero
+    }
+
+    fn frozen(&self, t1: f64) -> Frozen {
+        let pose = self.linkage.pose(t1);
+        let reflected = self.inertia.reflected(&self.linkage, t1, &pose);
+        let s = &self.params.spring;
+        let springs = [
+            spring_state(s, self.linkage.right.pivot, pose.psi_right),
+            spring_state(s, self.linkage.left.pivot, pose.psi_left),
+        ];
+        Frozen {
+            pose,
+            reflected,
+            springs,
+        }
+    }
+
+    /// Motion of both wings at (t1, t1d, t1dd).
+    fn wing_motions(pose: &Pose, t1: f64, t1d: f64, t1dd: f64) -> [WingMotion; 2] {
+        [pose.flap_right, pose.flap_left].map(|phi| WingMotion {
+            flap: phi.value,
+            flap_rate: phi.d1 * t1d,
+            flap_acceleration: phi.d1 * t1dd + phi.d2 * t1d * t1d,
+            crank_angle: t1,
+            crank_speed: t1d,
+            crank_acceleration: t1dd,
+        })
+    }
+
+    fn wing_loads(&self, fz: &Frozen, t1: f64, t1d: f64, t1dd: f64) -> [WingLoads; 2] {
+        Self::wing_motions(&fz.pose, t1, t1d, t1dd).map(|m| self.aero.wing(&m))
+    }
+
+    fn load_torque(&self, fz: &Frozen, wings: &[WingLoads; 2], t1d: f64, t1dd: f64) -> LoadTorque {
+        let r = &fz.reflected;
+        let q_aero = wings[0].flap_moment * fz.pose.flap_right.d1
+            + wings[1].flap_moment * fz.pose.flap_left.d1;
+        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        let inertia = (r.d + self.params.drive.inertia) * t1dd + r.c * t1d * t1d;
+        let (gravity, aero, spring) = (r.g, -q_aero, -q_spring);
+        LoadTorque {
+            inertia,
+            gravity,
+            aero,
+            spring,
+            total: inertia + gravity + aero + spring,
+        }
+    }
+
+    /// Crank acceleration t1dd [rad/s^2] of the torque-driven crank at (t1, t1d) under the
+    /// motor torque `crank_torque` [N m], solved consistently with the aerodynamic loads
+    /// (apparent mass and alphadot depend on t1dd).
+    ///
+    /// The residual r(a) = M_load(a) - M_crank is nearly affine and increasing in a (link,
+    /// drive and apparent mass), but jumps where a strip's stall state flips with a. Secant
+    /// steps find the root where r is continuous; otherwise an Illinois bracket closes on the
+    /// jump and returns the acceleration at which r changes sign (to 1e-12 relative).
+    pub fn crank_acceleration(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<f64, ModelError> {
+        for (what, value) in [
+            ("crank angle", t1),
+            ("crank speed", t1d),
+            ("crank torque", crank_torque),
+        ] {
+            if !value.is_finite() {
+                return Err(ModelError::NonFinite { what, value });
+            }
+        }
+        let fz = self.frozen(t1);
+        let residual = |a: f64| {
+            let wings = self.wing_loads(&fz, t1, t1d, a);
+            self.load_torque(&fz, &wings, t1d, a).total - crank_torque
+        };
+        let tol = |a: f64| 1e-12 * (1.0 + a.abs());
+        let (mut a0, mut r0) = (0.0, residual(0.0));
+        let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
+        if r0 == 0.0 {
+            return Ok(0.0);
+        }
+        let scale = 1.0 + t1d * t1d;
+        let (mut a1, mut r1) = (scale, residual(scale));
+        let mut change = f64::INFINITY;
+        let mut evaluations = 2;
+        // Secant phase.
+        for _ in 0..8 {
+            let slope = (r1 - r0) / (a1 - a0);
+            if !(slope.is_finite() && slope > 0.0) {
+                break;
+            }
+            let a2 = a1 - r1 / slope;
+            if !a2.is_finite() {
+                break;
+            }
+            change = (a2 - a1).abs();
+            (a0, r0) = (a1, r1);
+            a1 = a2;
+            r1 = residual(a1);
+            evaluations += 1;
+            // Converged: the residual vanishes to rounding, or the step is at rounding level
+            // and the last two residuals straddle zero.
+            if r1.abs() <= 1e-13 * r_scale || (change <= tol(a1) && r0 * r1 <= 0.0) {
+                return Ok(a1);
+            }
+        }
+        // Bracketing phase: expand around the best point until r changes sign.
+        let (mut lo, mut r_lo, mut hi, mut r_hi) = if r0 < r1 {
+            (a0, r0, a1, r1)
+        } else {
+            (a1, r1, a0, r0)
+        };
+        let mut step = (hi - lo).abs().max(scale);
+        while !(r_lo < 0.0 && r_hi > 0.0) {
+            if evaluations > MAX_ACCEL_EVALUATIONS || !step.is_finite() {
+                return Err(ModelError::AccelerationNotConverged {
+                    iterations: evaluations,
+                    last_change: change,
+                });
+            }
+            if r_lo >= 0.0 {
+                (hi, r_hi) = (lo, r_lo);
+                lo -= step;
+                r_lo = residual(lo);
+            } else {
+                (lo, r_lo) = (hi, r_hi);
+                hi += step;
+                r_hi = residual(hi);
+            }
+            step *= 2.0;
+            evaluations += 1;
+        }
+        // Illinois (modified regula falsi) on [lo, hi].
+        let mut side = 0i8;
+        while hi - lo > tol(lo.abs().max(hi.abs())) {
+            if evaluations > MAX_ACCEL_EVALUATIONS {
+                return Err(ModelError::AccelerationNotConverged {
+                    iterations: evaluations,
+                    last_change: hi - lo,
+                });
+            }
+            let mut a = (lo * r_hi - hi * r_lo) / (r_hi - r_lo);
+            if !(a > lo && a < hi) {
+                a = 0.5 * (lo + hi);
+            }
+            let r = residual(a);
+            evaluations += 1;
+            if r == 0.0 {
+                return Ok(a);
+            }
+            if r < 0.0 {
+                (lo, r_lo) = (a, r);
+                if side == -1 {
+                    r_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                (hi, r_hi) = (a, r);
+                if side == 1 {
+                    r_lo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok(if r_lo.abs() < r_hi.abs() { lo } else { hi })
+    }
+
+    /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
+    /// load torque is then what the motor must supply.
     pub fn snapshot(&self, t1: f64, t1d: f64, t1dd: f64) -> Snapshot {
-        let _ = (t1, t1d, t1dd);
-        todo!()
+        let fz = self.frozen(t1);
+        let wings = self.wing_loads(&fz, t1, t1d, t1dd);
+        let load = self.load_torque(&fz, &wings, t1d, t1dd);
+        let p = &fz.pose;
+        let d_total = fz.reflected.d + self.params.drive.inertia;
+        Snapshot {
+            crank_angle: t1,
+            crank_speed: t1d,
+            crank_acceleration: t1dd,
+            coupler_angle_right: p.right.coupler.value,
+            rocker_angle_right: p.right.rocker.value,
+            coupler_angle_left: p.left.coupler.value,
+            rocker_angle_left: p.left.rocker.value,
+            flap_angle_right: p.flap_right.value,
+            flap_angle_left: p.flap_left.value,
+            lift: wings[0].lift + wings[1].lift,
+            thrust: wings[0].thrust + wings[1].thrust,
+            lift_right: wings[0].lift,
+            lift_left: wings[1].lift,
+            thrust_right: wings[0].thrust,
+            thrust_left: wings[1].thrust,
+            load,
+            crank_power: load.total * t1d,
+            aero_power: wings[0].power + wings[1].power,
+            kinetic_energy: 0.5 * d_total * t1d * t1d,
+            potential_energy: fz.reflected.potential + fz.springs[0].energy + fz.springs[1].energy,
+        }
     }
 
     /// Everything for the torque-driven crank (solves t1dd first).
-    pub fn snapshot_torque_driven(&self, t1: f64, t1d: f64, crank_torque: f64) -> Result<Snapshot, ModelError> {
+    pub fn snapshot_torque_driven(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Snapshot, ModelError> {
         let a = self.crank_acceleration(t1, t1d, crank_torque)?;
         Ok(self.snapshot(t1, t1d, a))
+    }
+
+    /// Kinematics, reflected inertia and springs at t1, for analyses and tests.
+    pub fn pose(&self, t1: f64) -> (Pose, Reflected, [SpringState; 2]) {
+        let fz = self.frozen(t1);
+        (fz.pose, fz.reflected, fz.springs)
+    }
+
+    /// Loads on both wings at (t1, t1d, t1dd).
+    pub fn wings(&self, t1: f64, t1d: f64, t1dd: f64) -> [WingLoads; 2] {
+        self.wing_loads(&self.frozen(t1), t1, t1d, t1dd)
     }
 }
