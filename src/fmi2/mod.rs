@@ -7,10 +7,12 @@
 //! - [`instance`]: the state machine and the step bookkeeping (safe Rust).
 //! - [`serialize`]: FMU state blobs.
 //! - [`xml`]: modelDescription.xml from the table.
+//! - [`reference`]: the default experiment simulated in-process (the reference result).
 //! - [`exports`]: the `extern "C"` functions (the only `unsafe` code with `types`).
 
 pub mod exports;
 pub mod instance;
+pub mod reference;
 pub mod serialize;
 pub mod settings;
 pub mod types;
