@@ -21,11 +21,16 @@ use flapping_wing::fmi2::{reference, xml};
 use flapping_wing::model::{cycle, Params, Vehicle};
 
 fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("packaging/ is inside the workspace").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("packaging/ is inside the workspace")
+        .to_path_buf()
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join("target"))
 }
 
 fn build_cdylib() -> Result<PathBuf, String> {
@@ -67,17 +72,26 @@ fn documentation() -> String {
 fn write_fmu(so: &Path, out: &Path) -> Result<(), String> {
     let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
     let entries: [(&str, Vec<u8>); 4] = [
-        ("modelDescription.xml", xml::model_description().into_bytes()),
+        (
+            "modelDescription.xml",
+            xml::model_description().into_bytes(),
+        ),
         ("binaries/linux64/FlappingWing.so", binary),
         ("documentation/index.html", documentation().into_bytes()),
-        ("documentation/FlappingWing_ref.csv", reference::default_experiment_csv()?.into_bytes()),
+        (
+            "documentation/FlappingWing_ref.csv",
+            reference::default_experiment_csv()?.into_bytes(),
+        ),
     ];
     for (name, bytes) in entries {
-        zip.start_file(name, opts).map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&bytes).map_err(|e| format!("zip {name}: {e}"))?;
+        zip.start_file(name, opts)
+            .map_err(|e| format!("zip {name}: {e}"))?;
+        zip.write_all(&bytes)
+            .map_err(|e| format!("zip {name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(())

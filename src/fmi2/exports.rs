@@ -880,3 +880,40 @@ pub const EXPORTED: &[&str] = &[
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    struct Captured(Rc<RefCell<Vec<(Fmi2Status, String)>>>);
+
+    impl Logger for Captured {
+        fn log(&self, status: Fmi2Status, _category: &str, message: &str) {
+            self.0.borrow_mut().push((status, message.to_owned()));
+        }
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_with_its_message_and_only_free_is_left() {
+        let log = Rc::new(RefCell::new(Vec::new()));
+        let inst = Instance::new("p", Box::new(Captured(log.clone())), false);
+        let c = Box::into_raw(Box::new(inst)) as Fmi2Component;
+        let s = with_instance(c, "fmi2Reset", Call::Reset, |_| panic!("boom {}", 42));
+        assert_eq!(s, Fmi2Status::Fatal);
+        assert!(
+            log.borrow()[0]
+                .1
+                .contains("fmi2Reset: internal error (panic): boom 42"),
+            "{:?}",
+            log.borrow()
+        );
+        assert_eq!(
+            with_instance(c, "fmi2Reset", Call::Reset, |_| Ok(())),
+            Fmi2Status::Fatal
+        );
+        // SAFETY: `c` came from Box::into_raw above.
+        unsafe { fmi2FreeInstance(c) };
+    }
+}

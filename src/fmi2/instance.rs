@@ -345,14 +345,15 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// A new instance in state Instantiated. With `logging_on` every category is logged,
-    /// without it only errors and fatal errors.
+    /// A new instance in state Instantiated. With `logging_on` every category is logged;
+    /// without it every category but logEvents (warnings, discards, errors and fatal errors
+    /// are always reported unless fmi2SetDebugLogging turns them off).
     pub fn new(name: &str, logger: Box<dyn Logger>, logging_on: bool) -> Self {
+        let events = category_bit("logEvents").unwrap_or(0);
         let categories = if logging_on {
             ALL_CATEGORIES
         } else {
-            category_bit("logStatusError").unwrap_or(0)
-                | category_bit("logStatusFatal").unwrap_or(0)
+            ALL_CATEGORIES & !events
         };
         Self {
             name: name.to_owned(),

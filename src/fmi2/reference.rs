@@ -27,7 +27,10 @@ pub fn default_experiment_csv() -> Result<String, String> {
     inst.setup_experiment(None, t0, Some(t1)).map_err(fail)?;
     inst.enter_initialization_mode().map_err(fail)?;
     inst.exit_initialization_mode().map_err(fail)?;
-    let outputs: Vec<_> = VARIABLES.iter().filter(|v| matches!(v.access, Access::RealOutput { .. })).collect();
+    let outputs: Vec<_> = VARIABLES
+        .iter()
+        .filter(|v| matches!(v.access, Access::RealOutput { .. }))
+        .collect();
     let vrs: Vec<u32> = outputs.iter().map(|v| v.vr).collect();
     let mut csv = String::from("\"time\"");
     for v in &outputs {
