@@ -1,0 +1,78 @@
+"""Bad calls get fmi2Error and a logged message that says what was expected."""
+
+import math
+
+import pytest
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+ERROR = 3
+
+
+def test_wrong_call_order_is_an_error_with_a_message(slave):
+    s = slave()
+    with pytest.raises(FMICallException) as e:
+        s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert e.value.status == ERROR
+    assert "fmi2DoStep: not allowed in state Instantiated; allowed in: StepComplete" in s.text()
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()
+    assert "fmi2ExitInitializationMode: not allowed in state Instantiated" in s.text()
+
+
+def test_bad_value_reference(slave):
+    s = slave()
+    s.init()
+    with pytest.raises(FMICallException) as e:
+        s.fmu.getReal([99])
+    assert e.value.status == ERROR
+    assert "fmi2GetReal: value reference 99 is not a Real variable; valid references are" in s.text()
+    with pytest.raises(FMICallException):
+        s.fmu.setReal([s.vr["lift"]], [1.0])
+    assert "`lift` (value reference" in s.text() and "is an output" in s.text()
+    with pytest.raises(FMICallException):
+        s.fmu.setReal([s.vr["wingChord"]], [0.2])
+    assert "cannot be set in state StepComplete" in s.text()
+
+
+def test_nan_parameter_is_refused_at_exit_initialization_mode(slave):
+    s = slave()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setReal([s.vr["wingChord"]], [math.nan])
+    s.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException) as e:
+        s.fmu.exitInitializationMode()
+    assert e.value.status == ERROR
+    assert "aero.chord" in s.text() and "finite" in s.text()
+
+
+def test_bad_steps(slave):
+    s = slave()
+    s.init()
+    with pytest.raises(FMICallException):
+        s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.0)
+    assert "communicationStepSize must be > 0" in s.text()
+    with pytest.raises(FMICallException):
+        s.fmu.doStep(currentCommunicationPoint=0.5, communicationStepSize=1e-3)
+    assert "currentCommunicationPoint 0.5 does not match the instance's time 0" in s.text()
+
+
+def test_unknown_log_category(slave):
+    s = slave()
+    with pytest.raises(FMICallException):
+        s.fmu.setDebugLogging(True, ["logNoSuchThing"])
+    assert "unknown log category `logNoSuchThing`" in s.text()
+    s.fmu.setDebugLogging(True, ["logEvents"])
+    s.init()
+    assert any(cat == "logEvents" and "initialised" in m for _, cat, m in s.messages)
+
+
+def test_model_exchange_and_wrong_guid_are_refused(model_description, unzipped):
+    md = model_description
+    me = FMU2Model(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="FlappingWing", instanceName="me")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        me.instantiate()
+    wrong = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=unzipped,
+                      modelIdentifier="FlappingWing", instanceName="wrong")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        wrong.instantiate()

@@ -1,0 +1,54 @@
+"""Simulations through fmpy.simulate_fmu: prescribed speed against the library's cycle
+means, a torque-driven run with an input signal, and the default experiment against the
+checked-in reference result."""
+
+import pathlib
+
+import numpy as np
+from fmpy import simulate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+F = 3.5  # default flappingFrequency [Hz]
+
+
+def test_prescribed_speed_reproduces_the_constant_speed_cycle_means(fmu_path, cycle_means):
+    period = 1.0 / F
+    r = simulate_fmu(fmu_path, start_values={"prescribedSpeed": True}, stop_time=period,
+                     output_interval=period / 360)
+    assert len(r) == 361
+    # Samples k = 0..359 are the library's crank angles 2 pi k / 360 (up to rounding).
+    lift, thrust = r["lift"][:360].mean(), r["thrust"][:360].mean()
+    assert np.isclose(lift, cycle_means["mean_lift"], rtol=1e-9, atol=0)
+    assert np.isclose(thrust, cycle_means["mean_thrust"], rtol=1e-9, atol=0)
+    assert np.isclose(r["loadTorque"][:360].mean(), cycle_means["mean_load"], rtol=1e-9)
+    assert np.allclose(r["crankSpeed"], 2 * np.pi * F)
+
+
+def test_torque_driven_run_follows_the_input_signal(fmu_path):
+    t = np.linspace(0, 2, 201)
+    torque = 0.07 + 0.03 * np.sin(2 * np.pi * t)
+    signal = np.array(list(zip(t, torque)), dtype=[("time", np.float64), ("crankTorque", np.float64)])
+    r = simulate_fmu(fmu_path, input=signal, stop_time=2.0, output_interval=1e-3,
+                     output=["crankTorque", "loadTorque", "crankAngle", "crankSpeed", "lift", "thrust"])
+    # The input reaches the FMU: the interpolated signal, applied at the communication points.
+    u = np.interp(r["time"], t, torque)
+    assert np.max(np.abs(r["crankTorque"] - u)) < 2e-4
+    # Torque-driven, the load torque balances the applied torque, except where a strip's stall
+    # jump leaves no consistent crank acceleration (the model then returns the jump point).
+    d = np.abs(r["loadTorque"] - r["crankTorque"])
+    assert np.mean(d < 1e-9) > 0.9, np.mean(d < 1e-9)
+    assert d.max() < 1e-2
+    assert r["crankAngle"][-1] > 2 * np.pi, "the crank keeps turning under ~0.07 N m"
+    assert np.all(np.isfinite(r["lift"])) and np.all(np.isfinite(r["thrust"]))
+
+
+def test_default_experiment_matches_the_reference_result(fmu_path):
+    ref = np.genfromtxt(ROOT / "tests" / "reference" / "FlappingWing_ref.csv", delimiter=",", names=True)
+    r = simulate_fmu(fmu_path, output_interval=1e-3)  # DefaultExperiment: 0..2 s, step 1 ms
+    assert np.isclose(r["time"][-1], 2.0)
+    every = int(round((ref["time"][1] - ref["time"][0]) / 1e-3))
+    sim = r[::every]
+    assert len(sim) == len(ref)
+    for name in ref.dtype.names:
+        # Same code, same steps: agreement to rounding; tolerances allow another libm.
+        assert np.allclose(sim[name], ref[name], rtol=1e-7, atol=1e-10), name

@@ -1,0 +1,66 @@
+"""The packaged FMU as a host sees it before simulating: fmpy's validation, the archive's
+contents and the exported symbols."""
+
+import pathlib
+import subprocess
+import zipfile
+
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def test_fmpy_validation_reports_no_problems(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_archive_contents(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        names = set(z.namelist())
+        assert names == {
+            "modelDescription.xml",
+            "binaries/linux64/FlappingWing.so",
+            "documentation/index.html",
+            "documentation/FlappingWing_ref.csv",
+        }
+        checked_in = (ROOT / "modelDescription" / "modelDescription.xml").read_bytes()
+        assert z.read("modelDescription.xml") == checked_in
+
+
+def test_capabilities(model_description):
+    cs = model_description.coSimulation
+    assert model_description.modelExchange is None
+    assert cs.modelIdentifier == "FlappingWing"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate
+    assert cs.canSerializeFMUstate
+    assert cs.canInterpolateInputs
+    exp = model_description.defaultExperiment
+    assert (float(exp.startTime), float(exp.stopTime), float(exp.stepSize)) == (0.0, 2.0, 0.001)
+
+
+def test_contract_names_are_present(model_description):
+    names = {v.name for v in model_description.modelVariables}
+    contract = """crankTorque prescribedSpeed flappingFrequency crankLength couplerLength rockerLength
+    wingLength pivotX pivotY crankMass couplerMass rockerMass wingMass driveInertia wingChord
+    flightSpeed airDensity flappingAxisAngle twistRate strips suctionEfficiency springStiffness
+    springFreeLength springAttachment crankAngleStart crankSpeedStart crankAngle crankSpeed
+    couplerAngleRight rockerAngleRight couplerAngleLeft rockerAngleLeft flapAngleRight flapAngleLeft
+    lift thrust liftRight liftLeft thrustRight thrustLeft aeroTorque springTorque inertiaTorque
+    gravityTorque loadTorque crankPower aeroPower kineticEnergy potentialEnergy""".split()
+    assert set(contract) <= names, set(contract) - names
+
+
+def test_only_fmi2_functions_are_exported(unzipped):
+    so = pathlib.Path(unzipped) / "binaries" / "linux64" / "FlappingWing.so"
+    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
+    symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    fmi2 = """GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment
+    EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean
+    GetString SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate
+    SerializedFMUstateSize SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative
+    EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep SetTime
+    SetContinuousStates GetDerivatives GetEventIndicators GetContinuousStates
+    GetNominalsOfContinuousStates SetRealInputDerivatives GetRealOutputDerivatives DoStep
+    CancelStep GetStatus GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
+    assert symbols == {"fmi2" + f for f in fmi2}
