@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlappingWing" guid="{0257369a-0a62-ae70-e71b-38c9971ca614}" description="Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flapping-wing 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlappingWing" guid="{35783115-084a-26cc-d862-83158f9f3d43}" description="Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flapping-wing 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlappingWing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -208,8 +208,8 @@
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="crankTorque" valueReference="40" description="Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+    <ScalarVariable name="crankTorque" valueReference="40" description="Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0627"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="crankAngle" valueReference="50" description="Crank angle t1, continuous (not wrapped to one turn)" causality="output" variability="continuous" initial="calculated">

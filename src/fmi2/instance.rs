@@ -7,9 +7,6 @@ use super::variables::{self, Access, BaseType, Variable, VR_CRANK_TORQUE};
 use crate::model::{Snapshot, Vehicle};
 use crate::solver;
 
-/// Start value of the input `crankTorque` [N m].
-pub const CRANK_TORQUE_START: f64 = 0.0;
-
 /// The states of the FMI 2.0 co-simulation state machine (FMI 2.0.4, section 4.2.4), as bits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Phase {
@@ -323,7 +320,7 @@ impl Default for Core {
             phase: Phase::Instantiated,
             y: [settings.crank_angle_start, settings.crank_speed_start],
             settings,
-            crank_torque: CRANK_TORQUE_START,
+            crank_torque: super::settings::crank_torque_start(),
             crank_torque_derivative: 0.0,
             clock: Clock::new(0.0),
             h_next: 0.0,

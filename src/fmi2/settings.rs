@@ -1,7 +1,7 @@
 //! FMU-level settings: the model's [`Params`] plus what only the co-simulation layer knows
 //! (which drive, and the initial crank state).
 
-use crate::model::Params;
+use crate::model::{cycle, Params, Vehicle};
 
 /// Everything a host sets before fmi2ExitInitializationMode.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,4 +55,19 @@ impl Settings {
     pub fn prescribed_crank_speed(&self) -> f64 {
         std::f64::consts::TAU * self.params.drive.frequency
     }
+}
+
+/// Start value of the input `crankTorque` [N m]: the mean load torque of the constant-speed
+/// cycle at the default parameters (spec section 8), rounded to 0.1 mN m so that the
+/// generated modelDescription.xml does not depend on the last bit of libm. With it the
+/// default torque-driven run keeps flapping near `flappingFrequency` instead of stopping.
+pub fn crank_torque_start() -> f64 {
+    let mean = Vehicle::new(Params::default())
+        .map(|v| {
+            cycle::constant_speed_cycle(&v, cycle::DEFAULT_SAMPLES)
+                .summary
+                .mean_load
+        })
+        .unwrap_or(0.0);
+    (mean * 1e4).round() / 1e4
 }

@@ -159,7 +159,7 @@ impl Variable {
             Access::RealParameter { get, .. } => Some(format_real(get(&s))),
             Access::IntegerParameter { get, .. } => Some(get(&s).to_string()),
             Access::BooleanParameter { get, .. } => Some(get(&s).to_string()),
-            Access::RealInput => Some(format_real(super::instance::CRANK_TORQUE_START)),
+            Access::RealInput => Some(format_real(super::settings::crank_torque_start())),
             Access::RealOutput { .. } => None,
         }
     }
@@ -436,7 +436,7 @@ pub static VARIABLES: &[Variable] = &[
     Variable {
         vr: VR_CRANK_TORQUE,
         name: "crankTorque",
-        description: "Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed)",
+        description: "Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults",
         unit: Some("N.m"),
         display_unit: None,
         access: Access::RealInput,
