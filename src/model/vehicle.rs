@@ -67,6 +67,48 @@ pub struct Snapshot {
     pub potential_energy: f64,
 }
 
+impl LoadTorque {
+    fn blend(&self, o: &Self, w: f64) -> Self {
+        let l = |a: f64, b: f64| a + w * (b - a);
+        Self {
+            inertia: l(self.inertia, o.inertia),
+            gravity: l(self.gravity, o.gravity),
+            aero: l(self.aero, o.aero),
+            spring: l(self.spring, o.spring),
+            total: l(self.total, o.total),
+        }
+    }
+}
+
+impl Snapshot {
+    /// (1 - w) self + w other, field by field.
+    fn blend(&self, o: &Self, w: f64) -> Self {
+        let l = |a: f64, b: f64| a + w * (b - a);
+        Self {
+            crank_angle: l(self.crank_angle, o.crank_angle),
+            crank_speed: l(self.crank_speed, o.crank_speed),
+            crank_acceleration: l(self.crank_acceleration, o.crank_acceleration),
+            coupler_angle_right: l(self.coupler_angle_right, o.coupler_angle_right),
+            rocker_angle_right: l(self.rocker_angle_right, o.rocker_angle_right),
+            coupler_angle_left: l(self.coupler_angle_left, o.coupler_angle_left),
+            rocker_angle_left: l(self.rocker_angle_left, o.rocker_angle_left),
+            flap_angle_right: l(self.flap_angle_right, o.flap_angle_right),
+            flap_angle_left: l(self.flap_angle_left, o.flap_angle_left),
+            lift: l(self.lift, o.lift),
+            thrust: l(self.thrust, o.thrust),
+            lift_right: l(self.lift_right, o.lift_right),
+            lift_left: l(self.lift_left, o.lift_left),
+            thrust_right: l(self.thrust_right, o.thrust_right),
+            thrust_left: l(self.thrust_left, o.thrust_left),
+            load: self.load.blend(&o.load, w),
+            crank_power: l(self.crank_power, o.crank_power),
+            aero_power: l(self.aero_power, o.aero_power),
+            kinetic_energy: l(self.kinetic_energy, o.kinetic_energy),
+            potential_energy: l(self.potential_energy, o.potential_energy),
+        }
+    }
+}
+
 /// The vehicle with its parameters validated and the derived constants precomputed.
 #[derive(Debug, Clone)]
 pub struct Vehicle {
@@ -81,6 +123,31 @@ struct Frozen {
     pose: Pose,
     reflected: Reflected,
     springs: [SpringState; 2],
+}
+
+/// A solved crank acceleration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Acceleration {
+    /// The residual vanishes here.
+    Root(f64),
+    /// The residual jumps across zero between `lo` and `hi` (1e-12 apart).
+    Jump {
+        /// Below the jump (negative residual).
+        lo: f64,
+        /// Above the jump (positive residual).
+        hi: f64,
+        /// Weight of the `hi` side that zeroes the blended residual.
+        weight_hi: f64,
+    },
+}
+
+impl Acceleration {
+    fn value(self) -> f64 {
+        match self {
+            Acceleration::Root(a) => a,
+            Acceleration::Jump { lo, hi, weight_hi } => lo + weight_hi * (hi - lo),
+        }
+    }
 }
 
 /// Most residual evaluations when solving for the crank acceleration.
@@ -174,6 +241,17 @@ impl Vehicle {
         t1d: f64,
         crank_torque: f64,
     ) -> Result<f64, ModelError> {
+        self.solve_acceleration(t1, t1d, crank_torque)
+            .map(|s| s.value())
+    }
+
+    /// The crank acceleration, with the stall jump it sits on if any.
+    fn solve_acceleration(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Acceleration, ModelError> {
         for (what, value) in [
             ("crank angle", t1),
             ("crank speed", t1d),
@@ -192,7 +270,7 @@ impl Vehicle {
         let (mut a0, mut r0) = (0.0, residual(0.0));
         let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
         if r0 == 0.0 {
-            return Ok(0.0);
+            return Ok(Acceleration::Root(0.0));
         }
         let scale = 1.0 + t1d * t1d;
         let (mut a1, mut r1) = (scale, residual(scale));
@@ -216,7 +294,7 @@ impl Vehicle {
             // Converged: the residual vanishes to rounding, or the step is at rounding level
             // and the last two residuals straddle zero.
             if r1.abs() <= 1e-13 * r_scale || (change <= tol(a1) && r0 * r1 <= 0.0) {
-                return Ok(a1);
+                return Ok(Acceleration::Root(a1));
             }
         }
         // Bracketing phase: expand around the best point until r changes sign.
@@ -261,7 +339,7 @@ impl Vehicle {
             let r = residual(a);
             evaluations += 1;
             if r == 0.0 {
-                return Ok(a);
+                return Ok(Acceleration::Root(a));
             }
             if r < 0.0 {
                 (lo, r_lo) = (a, r);
@@ -277,7 +355,15 @@ impl Vehicle {
                 side = 1;
             }
         }
-        Ok(if r_lo.abs() < r_hi.abs() { lo } else { hi })
+        // r jumps across zero between lo and hi (a strip's stall state flips): the Filippov
+        // solution blends the two sides so that the equation of motion holds exactly.
+        // Illinois scales the kept residuals; take the true ones at the final bracket.
+        let (r_lo, r_hi) = (residual(lo), residual(hi));
+        Ok(Acceleration::Jump {
+            lo,
+            hi,
+            weight_hi: (r_lo / (r_lo - r_hi)).clamp(0.0, 1.0),
+        })
     }
 
     /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
@@ -312,15 +398,21 @@ impl Vehicle {
         }
     }
 
-    /// Everything for the torque-driven crank (solves t1dd first).
+    /// Everything for the torque-driven crank (solves t1dd first). Where the acceleration
+    /// sits on a stall jump, the loads are the Filippov blend of both sides, so that the load
+    /// torque equals `crank_torque` and every output is continuous along a sliding motion.
     pub fn snapshot_torque_driven(
         &self,
         t1: f64,
         t1d: f64,
         crank_torque: f64,
     ) -> Result<Snapshot, ModelError> {
-        let a = self.crank_acceleration(t1, t1d, crank_torque)?;
-        Ok(self.snapshot(t1, t1d, a))
+        Ok(match self.solve_acceleration(t1, t1d, crank_torque)? {
+            Acceleration::Root(a) => self.snapshot(t1, t1d, a),
+            Acceleration::Jump { lo, hi, weight_hi } => self
+                .snapshot(t1, t1d, lo)
+                .blend(&self.snapshot(t1, t1d, hi), weight_hi),
+        })
     }
 
     /// Kinematics, reflected inertia and springs at t1, for analyses and tests.
