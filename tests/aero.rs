@@ -78,6 +78,7 @@ fn alphadot_is_the_time_derivative_of_alpha() {
             crank_angle: t1,
             crank_speed: t1d,
             crank_acceleration: acc,
+            flap_gain: phi.d1,
         }
     };
     let h = 1e-6;
@@ -191,4 +192,42 @@ fn non_finite_state_is_an_error_not_a_panic() {
     assert!(v.crank_acceleration(f64::NAN, 1.0, 0.0).is_err());
     assert!(v.crank_acceleration(0.0, f64::INFINITY, 0.0).is_err());
     assert!(v.crank_acceleration(0.0, 1.0, f64::NAN).is_err());
+}
+
+/// A frame built at one crank acceleration and moved to another gives the loads of a frame
+/// built there: the acceleration enters only through the affine rates.
+#[test]
+fn moving_a_frame_in_acceleration_matches_rebuilding_it() {
+    let v = Vehicle::new(Params::default()).unwrap();
+    let m = v.strip_model();
+    for k in 0..36 {
+        let t1 = 2.0 * PI * k as f64 / 36.0;
+        let phi = v.linkage().pose(t1).flap_left;
+        let motion = |a: f64| WingMotion {
+            flap: phi.value,
+            flap_rate: phi.d1 * 22.0,
+            flap_acceleration: phi.d1 * a + phi.d2 * 22.0 * 22.0,
+            crank_angle: t1,
+            crank_speed: 22.0,
+            crank_acceleration: a,
+            flap_gain: phi.d1,
+        };
+        let base = m.wing_frame(&motion(0.0));
+        for a in [-300.0, -5.0, 40.0, 800.0] {
+            let moved = m.wing_loads(&base, a);
+            let rebuilt = m.wing(&motion(a));
+            assert_eq!(moved.stalled_strips, rebuilt.stalled_strips);
+            for (x, y) in [
+                (moved.lift, rebuilt.lift),
+                (moved.thrust, rebuilt.thrust),
+                (moved.flap_moment, rebuilt.flap_moment),
+                (moved.power, rebuilt.power),
+            ] {
+                assert!(
+                    (x - y).abs() < 1e-12 * (1.0 + y.abs()),
+                    "t1 {t1} a {a}: {x} vs {y}"
+                );
+            }
+        }
+    }
 }

@@ -25,6 +25,39 @@ pub struct WingMotion {
     pub crank_speed: f64,
     /// Crank acceleration t1dd [rad/s^2].
     pub crank_acceleration: f64,
+    /// dphi/dt1 [-]: how the flap acceleration changes with the crank acceleration. Only
+    /// used by [`StripModel::wing_loads`] to move the crank acceleration of a frame.
+    pub flap_gain: f64,
+}
+
+/// The part of a strip's state that does not depend on the crank acceleration, with the
+/// acceleration-dependent rates at the frame's reference acceleration and their slopes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripFrame {
+    y: f64,
+    dy: f64,
+    theta: f64,
+    sin_t: f64,
+    cos_t: f64,
+    sin_rel: f64,
+    cos_rel: f64,
+    hdot: f64,
+    theta_dot: f64,
+    alpha: f64,
+    vx: f64,
+    /// alphadot at the reference acceleration and d alphadot / d t1dd.
+    alpha_dot: (f64, f64),
+    /// thetaddot at the reference acceleration and d thetaddot / d t1dd.
+    theta_ddot: (f64, f64),
+}
+
+/// One wing's strips at one instant, ready to be evaluated at any crank acceleration.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WingFrame {
+    strips: Vec<StripFrame>,
+    cos_phi: f64,
+    f_prime: f64,
+    g_over_k: f64,
 }
 
 /// Forces on one strip, per its width dy.
@@ -142,8 +175,8 @@ impl StripModel {
         (1.0 - self.c1 * k * k / den, -self.c1 * self.c2 / den)
     }
 
-    /// Loads on the strip of width `dy` at span station `y` [m].
-    pub fn strip(&self, y: f64, dy: f64, m: &WingMotion) -> StripLoads {
+    /// The acceleration-independent state of the strip of width `dy` at span station `y` [m].
+    fn strip_frame(&self, y: f64, dy: f64, m: &WingMotion) -> StripFrame {
         let (c, u) = (self.chord, self.speed);
         let (s1, c1) = m.crank_angle.sin_cos();
         let w = m.crank_speed;
@@ -151,33 +184,61 @@ impl StripModel {
         let theta_d = -self.twist_rate * y * c1;
         let theta_dot = self.twist_rate * y * s1 * w;
         let theta_ddot = self.twist_rate * y * (c1 * w * w + s1 * m.crank_acceleration);
+        let theta_ddot_slope = self.twist_rate * y * s1;
         let theta = self.theta_bar + theta_d;
-        let rel = theta - self.theta_a;
-        let (sin_rel, cos_rel) = rel.sin_cos();
+        let (sin_rel, cos_rel) = (theta - self.theta_a).sin_cos();
+        let (sin_t, cos_t) = theta.sin_cos();
         let hdot = -y * m.flap_rate;
         let hddot = -y * m.flap_acceleration;
-
+        let hddot_slope = -y * m.flap_gain;
         let alpha = (hdot * cos_rel + 0.75 * c * theta_dot + u * theta_d) / u;
         let alpha_dot =
             (hddot * cos_rel - hdot * sin_rel * theta_dot + 0.75 * c * theta_ddot + u * theta_dot)
                 / u;
-        let k = c * w.abs() / (2.0 * u);
-        let (f_prime, g_over_k) = self.theodorsen(k);
-        let ar = self.aspect_ratio;
-        let alpha_prime = ar / (2.0 + ar)
-            * (f_prime * alpha + c / (2.0 * u) * g_over_k * alpha_dot)
-            - self.w0_over_u;
+        let alpha_dot_slope = (hddot_slope * cos_rel + 0.75 * c * theta_ddot_slope) / u;
+        StripFrame {
+            y,
+            dy,
+            theta,
+            sin_t,
+            cos_t,
+            sin_rel,
+            cos_rel,
+            hdot,
+            theta_dot,
+            alpha,
+            vx: u * cos_t - hdot * sin_rel,
+            alpha_dot: (alpha_dot, alpha_dot_slope),
+            theta_ddot: (theta_ddot, theta_ddot_slope),
+        }
+    }
 
-        let (sin_t, cos_t) = theta.sin_cos();
-        let vx = u * cos_t - hdot * sin_rel;
+    /// alpha' and the leading-edge angle that decides stall, at `da` from the reference
+    /// acceleration.
+    fn flow_angles(&self, f: &StripFrame, f_prime: f64, g_over_k: f64, da: f64) -> (f64, f64, f64) {
+        let (c, u) = (self.chord, self.speed);
+        let ar = self.aspect_ratio;
+        let alpha_dot = f.alpha_dot.0 + f.alpha_dot.1 * da;
+        let alpha_prime = ar / (2.0 + ar)
+            * (f_prime * f.alpha + c / (2.0 * u) * g_over_k * alpha_dot)
+            - self.w0_over_u;
+        let leading_edge = alpha_prime + self.theta_bar - 0.75 * c * f.theta_dot / u;
+        (alpha_dot, alpha_prime, leading_edge)
+    }
+
+    /// Loads on a strip at `da` from its frame's reference crank acceleration.
+    fn strip_loads(&self, f: &StripFrame, f_prime: f64, g_over_k: f64, da: f64) -> StripLoads {
+        let (c, u, dy) = (self.chord, self.speed, f.dy);
+        let (alpha_dot, alpha_prime, leading_edge) = self.flow_angles(f, f_prime, g_over_k, da);
+        let theta_ddot = f.theta_ddot.0 + f.theta_ddot.1 * da;
+        let (vx, theta_dot) = (f.vx, f.theta_dot);
         let v2_dot = u * alpha_dot - 0.25 * c * theta_ddot;
         let dn_apparent = self.rho * PI * c * c / 4.0 * v2_dot * dy;
         let flow = alpha_prime + self.theta_bar;
-        let leading_edge = flow - 0.75 * c * theta_dot / u;
         let separated = !(self.stall_min..=self.stall_max).contains(&leading_edge);
 
         let (normal, chordwise) = if separated {
-            let vn = hdot * cos_rel + 0.5 * c * theta_dot + u * sin_t;
+            let vn = f.hdot * f.cos_rel + 0.5 * c * theta_dot + u * f.sin_t;
             let v_hat = vx.hypot(vn);
             let dn = self.cdcf * self.rho * v_hat * vn / 2.0 * c * dy
                 + self.separated_apparent_mass * dn_apparent;
@@ -192,38 +253,81 @@ impl StripModel {
             (cn * q + dn_apparent, suction - camber - friction)
         };
         StripLoads {
-            pitch: theta,
-            plunge_rate: hdot,
-            alpha,
+            pitch: f.theta,
+            plunge_rate: f.hdot,
+            alpha: f.alpha,
             alpha_dot,
             alpha_prime,
             separated,
             normal,
             chordwise,
-            lift: normal * cos_t + chordwise * sin_t,
-            thrust: chordwise * cos_t - normal * sin_t,
-            flap_normal: normal * cos_rel + chordwise * sin_rel,
+            lift: normal * f.cos_t + chordwise * f.sin_t,
+            thrust: chordwise * f.cos_t - normal * f.sin_t,
+            flap_normal: normal * f.cos_rel + chordwise * f.sin_rel,
         }
     }
 
-    /// Integrated loads on one wing: N strips of width l4/N at their mid-span stations.
-    pub fn wing(&self, m: &WingMotion) -> WingLoads {
+    /// Loads on the strip of width `dy` at span station `y` [m].
+    pub fn strip(&self, y: f64, dy: f64, m: &WingMotion) -> StripLoads {
+        let (f_prime, g_over_k) =
+            self.theodorsen(self.chord * m.crank_speed.abs() / (2.0 * self.speed));
+        self.strip_loads(&self.strip_frame(y, dy, m), f_prime, g_over_k, 0.0)
+    }
+
+    /// One wing's strips at the motion `m`: N strips of width l4/N at their mid-span stations.
+    pub fn wing_frame(&self, m: &WingMotion) -> WingFrame {
         let dy = self.span / f64::from(self.strips);
-        let cos_phi = m.flap.cos();
+        let (f_prime, g_over_k) =
+            self.theodorsen(self.chord * m.crank_speed.abs() / (2.0 * self.speed));
+        WingFrame {
+            strips: (0..self.strips)
+                .map(|j| self.strip_frame((f64::from(j) + 0.5) * dy, dy, m))
+                .collect(),
+            cos_phi: m.flap.cos(),
+            f_prime,
+            g_over_k,
+        }
+    }
+
+    /// Integrated loads on one wing at `da` [rad/s^2] from the frame's crank acceleration.
+    pub fn wing_loads(&self, frame: &WingFrame, da: f64) -> WingLoads {
         let (sin_ta, cos_ta) = self.theta_a.sin_cos();
         let mut out = WingLoads::default();
-        for j in 0..self.strips {
-            let y = (f64::from(j) + 0.5) * dy;
-            let s = self.strip(y, dy, m);
-            out.lift += cos_phi * s.lift;
+        for f in &frame.strips {
+            let s = self.strip_loads(f, frame.f_prime, frame.g_over_k, da);
+            out.lift += frame.cos_phi * s.lift;
             out.thrust += s.thrust;
-            out.flap_moment += y * match self.projection {
-                MomentProjection::Exact => s.flap_normal,
-                MomentProjection::Paper => s.normal * cos_ta + s.chordwise * sin_ta,
-            };
+            out.flap_moment += f.y
+                * match self.projection {
+                    MomentProjection::Exact => s.flap_normal,
+                    MomentProjection::Paper => s.normal * cos_ta + s.chordwise * sin_ta,
+                };
             out.power += s.flap_normal * s.plunge_rate;
             out.stalled_strips += u32::from(s.separated);
         }
         out
+    }
+
+    /// Crank-acceleration offsets from the frame's reference at which a strip's stall flag
+    /// flips (the leading-edge angle is affine in the crank acceleration).
+    pub fn stall_breakpoints(&self, frame: &WingFrame, out: &mut Vec<f64>) {
+        for f in &frame.strips {
+            let (_, _, le0) = self.flow_angles(f, frame.f_prime, frame.g_over_k, 0.0);
+            let (_, _, le1) = self.flow_angles(f, frame.f_prime, frame.g_over_k, 1.0);
+            let slope = le1 - le0;
+            if slope != 0.0 {
+                for limit in [self.stall_min, self.stall_max] {
+                    let da = (limit - le0) / slope;
+                    if da.is_finite() {
+                        out.push(da);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Integrated loads on one wing.
+    pub fn wing(&self, m: &WingMotion) -> WingLoads {
+        self.wing_loads(&self.wing_frame(m), 0.0)
     }
 }

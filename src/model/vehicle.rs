@@ -1,5 +1,7 @@
 //! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
 
+use std::cell::Cell;
+
 use super::aero::{StripModel, WingLoads, WingMotion};
 use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
@@ -204,6 +206,7 @@ impl Vehicle {
             crank_angle: t1,
             crank_speed: t1d,
             crank_acceleration: t1dd,
+            flap_gain: phi.d1,
         })
     }
 
@@ -262,21 +265,31 @@ impl Vehicle {
             }
         }
         let fz = self.frozen(t1);
+        // Everything but the acceleration-dependent rates is computed once.
+        let frames = Self::wing_motions(&fz.pose, t1, t1d, 0.0).map(|m| self.aero.wing_frame(&m));
+        let evaluations = Cell::new(0usize);
         let residual = |a: f64| {
-            let wings = self.wing_loads(&fz, t1, t1d, a);
+            evaluations.set(evaluations.get() + 1);
+            let wings = [
+                self.aero.wing_loads(&frames[0], a),
+                self.aero.wing_loads(&frames[1], a),
+            ];
             self.load_torque(&fz, &wings, t1d, a).total - crank_torque
+        };
+        let not_converged = |last_change: f64| ModelError::AccelerationNotConverged {
+            iterations: evaluations.get(),
+            last_change,
         };
         let tol = |a: f64| 1e-12 * (1.0 + a.abs());
         let (mut a0, mut r0) = (0.0, residual(0.0));
-        let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
         if r0 == 0.0 {
             return Ok(Acceleration::Root(0.0));
         }
+        let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
         let scale = 1.0 + t1d * t1d;
         let (mut a1, mut r1) = (scale, residual(scale));
         let mut change = f64::INFINITY;
-        let mut evaluations = 2;
-        // Secant phase.
+        // Secant phase: where r is smooth and nearly affine this converges in a few steps.
         for _ in 0..8 {
             let slope = (r1 - r0) / (a1 - a0);
             if !(slope.is_finite() && slope > 0.0) {
@@ -290,14 +303,11 @@ impl Vehicle {
             (a0, r0) = (a1, r1);
             a1 = a2;
             r1 = residual(a1);
-            evaluations += 1;
-            // Converged: the residual vanishes to rounding, or the step is at rounding level
-            // and the last two residuals straddle zero.
-            if r1.abs() <= 1e-13 * r_scale || (change <= tol(a1) && r0 * r1 <= 0.0) {
+            if r1.abs() <= 1e-13 * r_scale {
                 return Ok(Acceleration::Root(a1));
             }
         }
-        // Bracketing phase: expand around the best point until r changes sign.
+        // Bracketing phase: expand around the last two points until r changes sign.
         let (mut lo, mut r_lo, mut hi, mut r_hi) = if r0 < r1 {
             (a0, r0, a1, r1)
         } else {
@@ -305,11 +315,8 @@ impl Vehicle {
         };
         let mut step = (hi - lo).abs().max(scale);
         while !(r_lo < 0.0 && r_hi > 0.0) {
-            if evaluations > MAX_ACCEL_EVALUATIONS || !step.is_finite() {
-                return Err(ModelError::AccelerationNotConverged {
-                    iterations: evaluations,
-                    last_change: change,
-                });
+            if evaluations.get() > MAX_ACCEL_EVALUATIONS || !step.is_finite() {
+                return Err(not_converged(change));
             }
             if r_lo >= 0.0 {
                 (hi, r_hi) = (lo, r_lo);
@@ -321,24 +328,55 @@ impl Vehicle {
                 r_hi = residual(hi);
             }
             step *= 2.0;
-            evaluations += 1;
         }
-        // Illinois (modified regula falsi) on [lo, hi].
+        // r is smooth between the accelerations at which a strip's stall flag flips. Halve
+        // the set of those inside the bracket until none is left, or one holds the sign
+        // change as a jump.
+        let mut breaks = Vec::new();
+        for f in &frames {
+            self.aero.stall_breakpoints(f, &mut breaks);
+        }
+        breaks.sort_unstable_by(f64::total_cmp);
+        let jump = |lo: f64, hi: f64| {
+            let (r_lo, r_hi) = (residual(lo), residual(hi));
+            Acceleration::Jump {
+                lo,
+                hi,
+                weight_hi: (r_lo / (r_lo - r_hi)).clamp(0.0, 1.0),
+            }
+        };
+        loop {
+            if evaluations.get() > MAX_ACCEL_EVALUATIONS {
+                return Err(not_converged(hi - lo));
+            }
+            let first = breaks.partition_point(|&b| b <= lo);
+            let end = breaks.partition_point(|&b| b < hi);
+            if first >= end {
+                break;
+            }
+            let b = breaks[(first + end) / 2];
+            let (bl, bh) = ((b - 0.5 * tol(b)).max(lo), (b + 0.5 * tol(b)).min(hi));
+            let (rl, rh) = (residual(bl), residual(bh));
+            if rl < 0.0 && rh > 0.0 {
+                return Ok(jump(bl, bh));
+            } else if rh <= 0.0 {
+                (lo, r_lo) = (bh, rh);
+            } else {
+                (hi, r_hi) = (bl, rl);
+            }
+        }
+        // Illinois (modified regula falsi) on the smooth bracket.
         let mut side = 0i8;
         while hi - lo > tol(lo.abs().max(hi.abs())) {
-            if evaluations > MAX_ACCEL_EVALUATIONS {
-                return Err(ModelError::AccelerationNotConverged {
-                    iterations: evaluations,
-                    last_change: hi - lo,
-                });
+            if evaluations.get() > MAX_ACCEL_EVALUATIONS {
+                return Err(not_converged(hi - lo));
             }
             let mut a = (lo * r_hi - hi * r_lo) / (r_hi - r_lo);
             if !(a > lo && a < hi) {
                 a = 0.5 * (lo + hi);
             }
             let r = residual(a);
-            evaluations += 1;
-            if r == 0.0 {
+            if r.abs() <= 1e-13 * r_scale {
                 return Ok(Acceleration::Root(a));
             }
             if r < 0.0 {
@@ -355,15 +393,8 @@ impl Vehicle {
                 side = 1;
             }
         }
-        // r jumps across zero between lo and hi (a strip's stall state flips): the Filippov
-        // solution blends the two sides so that the equation of motion holds exactly.
-        // Illinois scales the kept residuals; take the true ones at the final bracket.
-        let (r_lo, r_hi) = (residual(lo), residual(hi));
-        Ok(Acceleration::Jump {
-            lo,
-            hi,
-            weight_hi: (r_lo / (r_lo - r_hi)).clamp(0.0, 1.0),
-        })
+        // A jump the breakpoints missed by rounding: still the Filippov solution.
+        Ok(jump(lo, hi))
     }
 
     /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
