@@ -18,6 +18,13 @@ fn main() {
             s.downstroke_crank.to_degrees()
         );
     }
+    let [r, l] = cycle::strokes(&v);
+    let lag = |a: f64, b: f64| (b - a).rem_euclid(2.0 * std::f64::consts::PI).to_degrees();
+    println!(
+        "left wing after right wing: top {:.2} deg, bottom {:.2} deg of crank",
+        lag(r.crank_at_max, l.crank_at_max),
+        lag(r.crank_at_min, l.crank_at_min)
+    );
     println!(
         "mount {:.4} deg, cycle took {:?}",
         v.linkage().mount.to_degrees(),
