@@ -1,5 +1,7 @@
 //! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
 
+use std::cell::Cell;
+
 use super::aero::{StripModel, WingLoads, WingMotion};
 use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
@@ -67,6 +69,48 @@ pub struct Snapshot {
     pub potential_energy: f64,
 }
 
+impl LoadTorque {
+    fn blend(&self, o: &Self, w: f64) -> Self {
+        let l = |a: f64, b: f64| a + w * (b - a);
+        Self {
+            inertia: l(self.inertia, o.inertia),
+            gravity: l(self.gravity, o.gravity),
+            aero: l(self.aero, o.aero),
+            spring: l(self.spring, o.spring),
+            total: l(self.total, o.total),
+        }
+    }
+}
+
+impl Snapshot {
+    /// (1 - w) self + w other, field by field.
+    fn blend(&self, o: &Self, w: f64) -> Self {
+        let l = |a: f64, b: f64| a + w * (b - a);
+        Self {
+            crank_angle: l(self.crank_angle, o.crank_angle),
+            crank_speed: l(self.crank_speed, o.crank_speed),
+            crank_acceleration: l(self.crank_acceleration, o.crank_acceleration),
+            coupler_angle_right: l(self.coupler_angle_right, o.coupler_angle_right),
+            rocker_angle_right: l(self.rocker_angle_right, o.rocker_angle_right),
+            coupler_angle_left: l(self.coupler_angle_left, o.coupler_angle_left),
+            rocker_angle_left: l(self.rocker_angle_left, o.rocker_angle_left),
+            flap_angle_right: l(self.flap_angle_right, o.flap_angle_right),
+            flap_angle_left: l(self.flap_angle_left, o.flap_angle_left),
+            lift: l(self.lift, o.lift),
+            thrust: l(self.thrust, o.thrust),
+            lift_right: l(self.lift_right, o.lift_right),
+            lift_left: l(self.lift_left, o.lift_left),
+            thrust_right: l(self.thrust_right, o.thrust_right),
+            thrust_left: l(self.thrust_left, o.thrust_left),
+            load: self.load.blend(&o.load, w),
+            crank_power: l(self.crank_power, o.crank_power),
+            aero_power: l(self.aero_power, o.aero_power),
+            kinetic_energy: l(self.kinetic_energy, o.kinetic_energy),
+            potential_energy: l(self.potential_energy, o.potential_energy),
+        }
+    }
+}
+
 /// The vehicle with its parameters validated and the derived constants precomputed.
 #[derive(Debug, Clone)]
 pub struct Vehicle {
@@ -81,6 +125,31 @@ struct Frozen {
     pose: Pose,
     reflected: Reflected,
     springs: [SpringState; 2],
+}
+
+/// A solved crank acceleration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Acceleration {
+    /// The residual vanishes here.
+    Root(f64),
+    /// The residual jumps across zero between `lo` and `hi` (1e-12 apart).
+    Jump {
+        /// Below the jump (negative residual).
+        lo: f64,
+        /// Above the jump (positive residual).
+        hi: f64,
+        /// Weight of the `hi` side that zeroes the blended residual.
+        weight_hi: f64,
+    },
+}
+
+impl Acceleration {
+    fn value(self) -> f64 {
+        match self {
+            Acceleration::Root(a) => a,
+            Acceleration::Jump { lo, hi, weight_hi } => lo + weight_hi * (hi - lo),
+        }
+    }
 }
 
 /// Most residual evaluations when solving for the crank acceleration.
@@ -137,6 +206,7 @@ impl Vehicle {
             crank_angle: t1,
             crank_speed: t1d,
             crank_acceleration: t1dd,
+            flap_gain: phi.d1,
         })
     }
 
@@ -174,6 +244,17 @@ impl Vehicle {
         t1d: f64,
         crank_torque: f64,
     ) -> Result<f64, ModelError> {
+        self.solve_acceleration(t1, t1d, crank_torque)
+            .map(|s| s.value())
+    }
+
+    /// The crank acceleration, with the stall jump it sits on if any.
+    fn solve_acceleration(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Acceleration, ModelError> {
         for (what, value) in [
             ("crank angle", t1),
             ("crank speed", t1d),
@@ -184,21 +265,31 @@ impl Vehicle {
             }
         }
         let fz = self.frozen(t1);
+        // Everything but the acceleration-dependent rates is computed once.
+        let frames = Self::wing_motions(&fz.pose, t1, t1d, 0.0).map(|m| self.aero.wing_frame(&m));
+        let evaluations = Cell::new(0usize);
         let residual = |a: f64| {
-            let wings = self.wing_loads(&fz, t1, t1d, a);
+            evaluations.set(evaluations.get() + 1);
+            let wings = [
+                self.aero.wing_loads(&frames[0], a),
+                self.aero.wing_loads(&frames[1], a),
+            ];
             self.load_torque(&fz, &wings, t1d, a).total - crank_torque
+        };
+        let not_converged = |last_change: f64| ModelError::AccelerationNotConverged {
+            iterations: evaluations.get(),
+            last_change,
         };
         let tol = |a: f64| 1e-12 * (1.0 + a.abs());
         let (mut a0, mut r0) = (0.0, residual(0.0));
-        let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
         if r0 == 0.0 {
-            return Ok(0.0);
+            return Ok(Acceleration::Root(0.0));
         }
+        let r_scale = 1.0 + crank_torque.abs() + (r0 + crank_torque).abs();
         let scale = 1.0 + t1d * t1d;
         let (mut a1, mut r1) = (scale, residual(scale));
         let mut change = f64::INFINITY;
-        let mut evaluations = 2;
-        // Secant phase.
+        // Secant phase: where r is smooth and nearly affine this converges in a few steps.
         for _ in 0..8 {
             let slope = (r1 - r0) / (a1 - a0);
             if !(slope.is_finite() && slope > 0.0) {
@@ -212,14 +303,11 @@ impl Vehicle {
             (a0, r0) = (a1, r1);
             a1 = a2;
             r1 = residual(a1);
-            evaluations += 1;
-            // Converged: the residual vanishes to rounding, or the step is at rounding level
-            // and the last two residuals straddle zero.
-            if r1.abs() <= 1e-13 * r_scale || (change <= tol(a1) && r0 * r1 <= 0.0) {
-                return Ok(a1);
+            if r1.abs() <= 1e-13 * r_scale {
+                return Ok(Acceleration::Root(a1));
             }
         }
-        // Bracketing phase: expand around the best point until r changes sign.
+        // Bracketing phase: expand around the last two points until r changes sign.
         let (mut lo, mut r_lo, mut hi, mut r_hi) = if r0 < r1 {
             (a0, r0, a1, r1)
         } else {
@@ -227,11 +315,8 @@ impl Vehicle {
         };
         let mut step = (hi - lo).abs().max(scale);
         while !(r_lo < 0.0 && r_hi > 0.0) {
-            if evaluations > MAX_ACCEL_EVALUATIONS || !step.is_finite() {
-                return Err(ModelError::AccelerationNotConverged {
-                    iterations: evaluations,
-                    last_change: change,
-                });
+            if evaluations.get() > MAX_ACCEL_EVALUATIONS || !step.is_finite() {
+                return Err(not_converged(change));
             }
             if r_lo >= 0.0 {
                 (hi, r_hi) = (lo, r_lo);
@@ -243,25 +328,56 @@ impl Vehicle {
                 r_hi = residual(hi);
             }
             step *= 2.0;
-            evaluations += 1;
         }
-        // Illinois (modified regula falsi) on [lo, hi].
+        // r is smooth between the accelerations at which a strip's stall flag flips. Halve
+        // the set of those inside the bracket until none is left, or one holds the sign
+        // change as a jump.
+        let mut breaks = Vec::new();
+        for f in &frames {
+            self.aero.stall_breakpoints(f, &mut breaks);
+        }
+        breaks.sort_unstable_by(f64::total_cmp);
+        let jump = |lo: f64, hi: f64| {
+            let (r_lo, r_hi) = (residual(lo), residual(hi));
+            Acceleration::Jump {
+                lo,
+                hi,
+                weight_hi: (r_lo / (r_lo - r_hi)).clamp(0.0, 1.0),
+            }
+        };
+        loop {
+            if evaluations.get() > MAX_ACCEL_EVALUATIONS {
+                return Err(not_converged(hi - lo));
+            }
+            let first = breaks.partition_point(|&b| b <= lo);
+            let end = breaks.partition_point(|&b| b < hi);
+            if first >= end {
+                break;
+            }
+            let b = breaks[(first + end) / 2];
+            let (bl, bh) = ((b - 0.5 * tol(b)).max(lo), (b + 0.5 * tol(b)).min(hi));
+            let (rl, rh) = (residual(bl), residual(bh));
+            if rl < 0.0 && rh > 0.0 {
+                return Ok(jump(bl, bh));
+            } else if rh <= 0.0 {
+                (lo, r_lo) = (bh, rh);
+            } else {
+                (hi, r_hi) = (bl, rl);
+            }
+        }
+        // Illinois (modified regula falsi) on the smooth bracket.
         let mut side = 0i8;
         while hi - lo > tol(lo.abs().max(hi.abs())) {
-            if evaluations > MAX_ACCEL_EVALUATIONS {
-                return Err(ModelError::AccelerationNotConverged {
-                    iterations: evaluations,
-                    last_change: hi - lo,
-                });
+            if evaluations.get() > MAX_ACCEL_EVALUATIONS {
+                return Err(not_converged(hi - lo));
             }
             let mut a = (lo * r_hi - hi * r_lo) / (r_hi - r_lo);
             if !(a > lo && a < hi) {
                 a = 0.5 * (lo + hi);
             }
             let r = residual(a);
-            evaluations += 1;
-            if r == 0.0 {
-                return Ok(a);
+            if r.abs() <= 1e-13 * r_scale {
+                return Ok(Acceleration::Root(a));
             }
             if r < 0.0 {
                 (lo, r_lo) = (a, r);
@@ -277,7 +393,8 @@ impl Vehicle {
                 side = 1;
             }
         }
-        Ok(if r_lo.abs() < r_hi.abs() { lo } else { hi })
+        // A jump the breakpoints missed by rounding: still the Filippov solution.
+        Ok(jump(lo, hi))
     }
 
     /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
@@ -312,15 +429,21 @@ impl Vehicle {
         }
     }
 
-    /// Everything for the torque-driven crank (solves t1dd first).
+    /// Everything for the torque-driven crank (solves t1dd first). Where the acceleration
+    /// sits on a stall jump, the loads are the Filippov blend of both sides, so that the load
+    /// torque equals `crank_torque` and every output is continuous along a sliding motion.
     pub fn snapshot_torque_driven(
         &self,
         t1: f64,
         t1d: f64,
         crank_torque: f64,
     ) -> Result<Snapshot, ModelError> {
-        let a = self.crank_acceleration(t1, t1d, crank_torque)?;
-        Ok(self.snapshot(t1, t1d, a))
+        Ok(match self.solve_acceleration(t1, t1d, crank_torque)? {
+            Acceleration::Root(a) => self.snapshot(t1, t1d, a),
+            Acceleration::Jump { lo, hi, weight_hi } => self
+                .snapshot(t1, t1d, lo)
+                .blend(&self.snapshot(t1, t1d, hi), weight_hi),
+        })
     }
 
     /// Kinematics, reflected inertia and springs at t1, for analyses and tests.
