@@ -2,10 +2,10 @@
 //! Needs `target/fmu/FlappingWing.fmu` (`cargo run --release -p packaging`); without it the
 //! test is skipped, unless FMU_REQUIRED=1 (as scripts/test.sh sets) makes it fail.
 
+use flapping_wing::fmi2::variables;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
-use flapping_wing::fmi2::variables;
 
 fn vr(name: &str) -> u32 {
     variables::by_name(name).unwrap().vr
@@ -23,9 +23,12 @@ fn packaged_fmu_loads_and_steps_through_the_fmi_crate() {
         eprintln!("{} not built; skipped", path.display());
         return;
     }
-    let import: Fmi2Import = fmi::import::from_path(&path).expect("the FMU unpacks and its modelDescription parses");
+    let import: Fmi2Import =
+        fmi::import::from_path(&path).expect("the FMU unpacks and its modelDescription parses");
     assert_eq!(import.model_description().guid, variables::guid());
-    let mut inst = import.instantiate_cs("importer", false, true).expect("instantiates");
+    let mut inst = import
+        .instantiate_cs("importer", false, true)
+        .expect("instantiates");
     inst.setup_experiment(None, 0.0, Some(1.0)).unwrap();
     inst.set_boolean(&[vr("prescribedSpeed")], &[1]).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -35,11 +38,15 @@ fn packaged_fmu_loads_and_steps_through_the_fmi_crate() {
         inst.do_step(k as f64 * h, h, true).unwrap();
     }
     let mut v = [0.0; 3];
-    inst.get_real(&[vr("crankAngle"), vr("crankSpeed"), vr("lift")], &mut v).unwrap();
+    inst.get_real(&[vr("crankAngle"), vr("crankSpeed"), vr("lift")], &mut v)
+        .unwrap();
     let w = std::f64::consts::TAU * 3.5;
     assert!((v[0] - w * 0.1).abs() < 1e-12, "{v:?}");
     assert_eq!(v[1], w);
     assert!(v[2].is_finite());
-    assert!(inst.get_real(&[999], &mut v[..1]).is_err(), "a bad value reference is an error");
+    assert!(
+        inst.get_real(&[999], &mut v[..1]).is_err(),
+        "a bad value reference is an error"
+    );
     inst.terminate().unwrap();
 }
