@@ -51,4 +51,6 @@ def test_default_experiment_matches_the_reference_result(fmu_path):
     assert len(sim) == len(ref)
     for name in ref.dtype.names:
         # Same code, same steps: agreement to rounding; tolerances allow another libm.
-        assert np.allclose(sim[name], ref[name], rtol=1e-7, atol=1e-10), name
+        assert np.allclose(sim[name], ref[name], rtol=1e-7, atol=1e-10), (
+            f"{name} differs from the reference; if the model changed on purpose, regenerate it with "
+            "`cargo run --release -p packaging -- --write-reference tests/reference/FlappingWing_ref.csv`")
