@@ -389,25 +389,22 @@ fn last_successful_time_after_a_failed_step() {
     unsafe {
         assert_eq!(fmi2SetReal(f.c, &vr("crankTorque"), 1, &x), Fmi2Status::Ok);
         let s = fmi2DoStep(f.c, 0.0, 10.0, FMI2_TRUE);
-        if s == Fmi2Status::Discard {
-            let mut t = -1.0;
-            assert_eq!(fmi2GetRealStatus(f.c, 2, &mut t), Fmi2Status::Ok);
-            assert!((0.0..10.0).contains(&t));
-            assert!(
-                f.messages()
-                    .contains("fmi2DoStep: integration from t = 0 s to 10 s failed"),
-                "{}",
-                f.messages()
-            );
-            assert_eq!(
-                fmi2DoStep(f.c, t, 1e-3, FMI2_TRUE),
-                Fmi2Status::Error,
-                "no step after a discard"
-            );
-            assert_eq!(fmi2Terminate(f.c), Fmi2Status::Ok);
-        } else {
-            assert_eq!(s, Fmi2Status::Ok, "{}", f.messages());
-        }
+        assert_eq!(s, Fmi2Status::Discard, "{}", f.messages());
+        let mut t = -1.0;
+        assert_eq!(fmi2GetRealStatus(f.c, 2, &mut t), Fmi2Status::Ok);
+        assert!(t > 0.0 && t < 10.0, "{t}");
+        assert!(
+            f.messages()
+                .contains("fmi2DoStep: integration from t = 0 s to 10 s failed"),
+            "{}",
+            f.messages()
+        );
+        assert_eq!(
+            fmi2DoStep(f.c, t, 1e-3, FMI2_TRUE),
+            Fmi2Status::Error,
+            "no step after a discard"
+        );
+        assert_eq!(fmi2Terminate(f.c), Fmi2Status::Ok);
     }
 }
 

@@ -76,3 +76,17 @@ def test_model_exchange_and_wrong_guid_are_refused(model_description, unzipped):
                       modelIdentifier="FlappingWing", instanceName="wrong")
     with pytest.raises(Exception, match="Failed to instantiate"):
         wrong.instantiate()
+
+
+def test_failed_integration_is_discarded_with_the_last_successful_time(slave):
+    from fmpy.fmi2 import fmi2LastSuccessfulTime
+    s = slave()
+    s.init()
+    s.fmu.setReal([s.vr["crankTorque"]], [1e12])  # far beyond what the step limit can follow
+    with pytest.raises(FMICallException) as e:
+        s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=10.0)
+    assert e.value.status == 2  # fmi2Discard
+    t = s.fmu.getRealStatus(fmi2LastSuccessfulTime)
+    assert 0.0 < t < 10.0
+    assert "fmi2DoStep: integration from t = 0 s to 10 s failed" in s.text()
+    s.fmu.terminate()
