@@ -241,6 +241,10 @@ fn wrong_calls_return_error_with_a_message() {
             "terminate is refused, not crashing, in InitializationMode"
         );
         assert_eq!(fmi2EnterEventMode(f.c), Fmi2Status::Error);
+        assert!(f
+            .messages()
+            .contains("fmi2EnterEventMode: model exchange is not implemented"));
+        assert_eq!(fmi2CancelStep(f.c), Fmi2Status::Error);
         let cat = CString::new("logBogus").unwrap();
         assert_eq!(
             fmi2SetDebugLogging(f.c, FMI2_TRUE, 1, &cat.as_ptr()),

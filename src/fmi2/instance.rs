@@ -395,6 +395,16 @@ impl Instance {
         if self.core.phase == Phase::Fatal {
             return Err(Failure { status: Fmi2Status::Fatal, message: "the instance is in state Fatal after an earlier fatal error; only fmi2FreeInstance is allowed".into() });
         }
+        if call == Call::ModelExchange {
+            return Err(Failure::error(
+                "model exchange is not implemented by this FMU (co-simulation only)",
+            ));
+        }
+        if call == Call::CancelStep {
+            return Err(Failure::error(
+                "no step is ever in progress: fmi2DoStep is synchronous and never returns fmi2Pending",
+            ));
+        }
         if call.mask() & (self.core.phase as u32) == 0 {
             return Err(Failure::error(format!(
                 "not allowed in state {}; allowed in: {}",
