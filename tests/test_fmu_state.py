@@ -112,3 +112,19 @@ def test_input_derivative_extrapolates_the_torque_across_a_step(slave):
     with pytest.raises(FMICallException):
         ramp.fmu.setRealInputDerivatives([ramp.vr["crankTorque"]], [2], [0.0])
     assert "derivative order 2 is not supported" in ramp.text()
+
+
+def test_instances_in_parallel_threads_match_sequential_runs(slave):
+    from concurrent.futures import ThreadPoolExecutor
+
+    chords = [0.12, 0.14, 0.16, 0.18]
+    instances = [slave(name=f"t{k}") for k in range(2 * len(chords))]
+
+    def run(s, chord):
+        s.init({"wingChord": chord})
+        return s.run(0.0, 200, 1e-3, torque)
+
+    sequential = [run(s, c) for s, c in zip(instances[: len(chords)], chords)]
+    with ThreadPoolExecutor(max_workers=len(chords)) as pool:
+        parallel = list(pool.map(run, instances[len(chords):], chords))
+    assert parallel == sequential
