@@ -1,0 +1,7 @@
+//! Design tools for the flapping-wing vehicle of Madangopal, Khan and Agrawal (2005): the
+//! paper's analyses (constant-speed cycle, twist and flight-speed sweeps, cruise trim, spring
+//! optimisation) and the torque-driven simulation, writing CSV, JSON and PNG plots.
+
+pub mod paths;
+pub mod output;
+pub mod spring;
