@@ -2,6 +2,10 @@
 //! paper's analyses (constant-speed cycle, twist and flight-speed sweeps, cruise trim, spring
 //! optimisation) and the torque-driven simulation, writing CSV, JSON and PNG plots.
 
+pub mod analysis;
+pub mod cmd;
 pub mod paths;
+pub mod plot;
+pub mod optim;
 pub mod output;
 pub mod spring;

@@ -252,7 +252,7 @@ impl SpringProblem {
         let mut heap = BinaryHeap::new();
         let mut best = (f64::INFINITY, [0.0; 3]);
         let mut cells = 0usize;
-        let mut push = |heap: &mut BinaryHeap<Cell>, c: [f64; 4], best: &mut (f64, [f64; 3])| {
+        let push = |heap: &mut BinaryHeap<Cell>, c: [f64; 4], best: &mut (f64, [f64; 3])| {
             let (lb, centre) = self.cell_bound(c[0], c[1], c[2], c[3]);
             if centre.cost < best.0 {
                 *best = (
