@@ -1,1 +1,172 @@
-//! todo
+//! `optimize`: the spring design problem of spec section 8 (paper section 4, Table 3).
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::Result;
+use flapping_wing::model::cycle::constant_speed_cycle;
+use flapping_wing::model::{Params, Vehicle};
+use serde_json::{json, Value};
+
+use crate::analysis::{self, paper};
+use crate::optim::{halton_starts, minimize_box, Settings};
+use crate::output::write_json;
+use crate::spring::{peak_to_mean, Bounds, SpringProblem, PAPER_START};
+
+use super::cycle;
+
+/// Options of `optimize`.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Samples per revolution of the cost.
+    pub samples: usize,
+    /// Box of (ks, l0, r).
+    pub bounds: Bounds,
+    /// Number of starts (the paper's start first, then Halton points).
+    pub starts: usize,
+    /// Nelder-Mead settings.
+    pub settings: Settings,
+    /// Run the branch and bound for a proven lower bound.
+    pub bound: bool,
+    /// Cells per side of the initial branch-and-bound grid.
+    pub bound_grid: usize,
+    /// Target gap between the best design and the proven bound.
+    pub bound_gap: f64,
+    /// Most branch-and-bound cells.
+    pub bound_cells: usize,
+    /// Write the cycle files and plots at the optimum.
+    pub plots: bool,
+}
+
+fn minmax(m: &[f64]) -> [f64; 3] {
+    let max = m.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let min = m.iter().copied().fold(f64::INFINITY, f64::min);
+    [max, m.iter().sum::<f64>() / m.len() as f64, min]
+}
+
+/// Runs the optimisation and writes `optimize.json` (and the cycle at the optimum in
+/// `out/optimum/`).
+pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
+    super::ensure_dir(out)?;
+    let t0 = Instant::now();
+    let prob = SpringProblem::new(params, opts.samples, opts.bounds)?;
+    let b = opts.bounds;
+    let f0 = peak_to_mean(&prob.base);
+    let mut starts = vec![PAPER_START
+        .iter()
+        .zip(b.lower.iter().zip(&b.upper))
+        .map(|(x, (lo, hi))| x.clamp(*lo, *hi))
+        .collect::<Vec<f64>>()];
+    starts.extend(halton_starts(&b.lower, &b.upper, opts.starts.saturating_sub(1)));
+    let cost = |x: &[f64]| prob.cost([x[0], x[1], x[2]]);
+    let t_nm = Instant::now();
+    let ms = minimize_box(&cost, &b.lower, &b.upper, &starts, opts.settings)?;
+    let nm_time = t_nm.elapsed().as_secs_f64();
+    let x = [ms.best.x[0], ms.best.x[1], ms.best.x[2]];
+
+    // The exact ks for the optimiser's (l0, r) (polish).
+    let polish = prob.best_stiffness(x[1], x[2]);
+
+    let (bb, bb_time) = if opts.bound {
+        let t = Instant::now();
+        let r = prob.branch_and_bound(opts.bound_grid, opts.bound_gap, opts.bound_cells);
+        (Some(r), t.elapsed().as_secs_f64())
+    } else {
+        (None, 0.0)
+    };
+    let mut best = if polish.cost < ms.best.cost {
+        [polish.ks, x[1], x[2]]
+    } else {
+        x
+    };
+    let mut best_source = "Nelder-Mead (multi-start)";
+    if let Some(r) = &bb {
+        if r.best_cost < prob.cost(best) - 1e-12 {
+            best = r.best;
+            best_source = "branch and bound (cell centre, exact ks)";
+        }
+    }
+    // Check against the full model.
+    let mut p1 = params.clone();
+    (
+        p1.spring.stiffness,
+        p1.spring.free_length,
+        p1.spring.attachment,
+    ) = (best[0], best[1], best[2]);
+    let mut p0 = params.clone();
+    p0.spring.stiffness = 0.0;
+    let v0 = Vehicle::new(p0).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let v1 = Vehicle::new(p1.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let c0 = constant_speed_cycle(&v0, opts.samples).summary;
+    let c1 = constant_speed_cycle(&v1, opts.samples).summary;
+    let wall = t0.elapsed().as_secs_f64();
+
+    // The paper's reported optimum, under each reading of its lost digits.
+    let mut readings = Vec::new();
+    for l0 in paper::L0_READINGS {
+        for r in paper::R_READINGS {
+            let xp = [paper::KS, l0, r];
+            let best_ks = prob.best_stiffness(l0, r);
+            readings.push(json!({
+                "ks_N_m": paper::KS, "l0_m": l0, "r_m": r,
+                "F": prob.cost(xp),
+                "reductions": analysis::reductions_from(minmax(&prob.base), minmax(&prob.load(xp))),
+                "best_ks_for_this_l0_r": { "ks_N_m": best_ks.ks, "F": best_ks.cost },
+            }));
+        }
+    }
+    let result = json!({
+        "samples": opts.samples,
+        "bounds": { "lower_ks_l0_r": b.lower, "upper_ks_l0_r": b.upper },
+        "optimum": {
+            "ks_N_m": best[0], "l0_m": best[1], "r_m": best[2],
+            "found_by": best_source,
+            "F_fast_cost": prob.cost(best),
+            "F_full_model": c1.peak_to_mean,
+            "active_bounds": (0..3).filter(|&i| (best[i] - b.lower[i]).abs() < 1e-9 * (1.0 + b.lower[i].abs()) || (best[i] - b.upper[i]).abs() < 1e-9 * (1.0 + b.upper[i].abs())).map(|i| ["ks", "l0", "r"][i]).collect::<Vec<_>>(),
+        },
+        "F_before": f0,
+        "F_after": c1.peak_to_mean,
+        "reductions": analysis::reductions(&c0, &c1),
+        "no_spring": analysis::summary_json(&c0),
+        "with_spring": analysis::summary_json(&c1),
+        "nelder_mead": {
+            "starts": ms.runs,
+            "cost_evaluations": ms.evaluations,
+            "wall_time_s": nm_time,
+        },
+        "exact_ks_polish": { "ks_N_m": polish.ks, "F": polish.cost },
+        "bound": bb.as_ref().map(|r| json!({
+            "proven_lower_bound_F": r.lower_bound,
+            "best_F_found": r.best_cost,
+            "best_ks_l0_r": r.best,
+            "gap": r.best_cost - r.lower_bound,
+            "cells": r.cells,
+            "converged": r.converged,
+            "wall_time_s": bb_time,
+            "best_possible_reduction_percent_F": 100.0 * (f0 - r.lower_bound) / f0,
+            "statement": "No spring (ks, l0, r) in the box gives F below proven_lower_bound_F on these samples (up to floating-point rounding): every cell's bound uses the exact minimum over ks of max over samples of (load at the cell centre minus ks times an analytic bound on the change of the unit-spring load over the cell), over the mean plus its own bound.",
+        })),
+        "trivial_bound": "F >= 1 for any load torque with positive mean; springs are conservative, so the mean load torque (and the mean power) is unchanged by any spring and only the peak can fall.",
+        "paper": {
+            "ks_N_m": paper::KS, "l0_readings_m": paper::L0_READINGS, "r_readings_m": paper::R_READINGS,
+            "reduction_percent": paper::REDUCTION_PERCENT,
+            "start": PAPER_START,
+            "evaluated_in_our_model": readings,
+        },
+        "total_wall_time_s": wall,
+    });
+    write_json(&out.join("optimize.json"), &result)?;
+    if opts.plots {
+        cycle::run(
+            params,
+            &cycle::Options {
+                samples: opts.samples,
+                spring: Some(best),
+                plots: true,
+            },
+            &out.join("optimum"),
+        )?;
+    }
+    Ok(result)
+}
