@@ -167,10 +167,10 @@ enum SweepKind {
         #[arg(long, default_value_t = 0.0)]
         from: f64,
         /// Last value [deg/m].
-        #[arg(long, default_value_t = 150.0)]
+        #[arg(long, default_value_t = 100.0)]
         to: f64,
         /// Number of values.
-        #[arg(long, short, default_value_t = 61)]
+        #[arg(long, short, default_value_t = 51)]
         n: usize,
     },
     /// Flight speed U (paper Fig. 16); range in m/s.

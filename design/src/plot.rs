@@ -119,6 +119,8 @@ pub struct Panel {
     pub x_range: Option<(f64, f64)>,
     /// Legend position.
     pub legend: Option<SeriesLabelPosition>,
+    /// Fixed y range; otherwise from the data (curves are clipped to it).
+    pub y_range: Option<(f64, f64)>,
     /// Extra space above the data, as a fraction of its range (room for the legend).
     pub headroom: f64,
 }
@@ -172,7 +174,7 @@ where
         .flat_map(|s| s.points.iter().map(|q| q.1))
         .chain(p.marks.iter().map(|m| m.at.1))
         .chain(p.lines.iter().filter(|l| !l.vertical).map(|l| l.value));
-    let (y0, mut y1) = range(ys);
+    let (y0, mut y1) = p.y_range.unwrap_or_else(|| range(ys));
     y1 += p.headroom * (y1 - y0);
     let mut chart = ChartBuilder::on(area)
         .caption(&p.title, ("sans-serif", 22))
@@ -273,7 +275,7 @@ where
 
 /// A tick label without trailing zeros ("50", "0.15", "1e-4").
 fn tick(v: f64) -> String {
-    if v == 0.0 {
+    if v.abs() < 1e-12 {
         return "0".to_string();
     }
     let a = v.abs();

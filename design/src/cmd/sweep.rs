@@ -193,7 +193,7 @@ pub fn run(
         "invalid_points": errors,
     });
     if axes.len() == 1 {
-        info["findings"] = findings(&res, figure, weight);
+        info["findings"] = findings(&res, figure, weight, axes[0].show_factor);
     }
     write_json(&out.join("sweep.json"), &info)?;
     if plots {
@@ -207,6 +207,7 @@ fn findings(
     res: &[(Vec<f64>, Option<CycleSummary>, Option<String>)],
     figure: Figure,
     weight: f64,
+    show: f64,
 ) -> Value {
     let ok: Vec<(f64, &CycleSummary)> = res
         .iter()
@@ -216,7 +217,7 @@ fn findings(
         ok.iter()
             .filter(|(_, s)| f(s).is_finite())
             .max_by(|a, b| f(a.1).total_cmp(&f(b.1)))
-            .map(|(x, s)| json!({"at_SI": x, "value": f(s)}))
+            .map(|(x, s)| json!({"at_SI": x, "at_shown": x * show, "value": f(s)}))
     };
     let mut v = json!({
         "max_mean_lift": argmax(&|s| s.mean_lift),
@@ -232,16 +233,17 @@ fn findings(
             crossings.push(x);
         }
     }
+    v["lift_equals_weight_at_shown"] = json!(crossings.iter().map(|x| x * show).collect::<Vec<_>>());
     v["lift_equals_weight_at_SI"] = json!(crossings);
     v["weight_N"] = json!(weight);
     if figure == Figure::Twist {
-        v["cruise_conditions_hold_at_SI"] = json!(ok
+        v["cruise_conditions_hold_at_shown"] = json!(ok
             .iter()
             .filter(|(_, s)| s.mean_lift >= weight
                 && s.mean_thrust > 0.0
                 && s.efficiency > 0.0
                 && s.efficiency < 1.0)
-            .map(|(x, _)| *x)
+            .map(|(x, _)| *x * show)
             .collect::<Vec<_>>());
     }
     v
@@ -299,7 +301,31 @@ fn plot(
     };
     let mut lift = mk("Mean lift", "mean lift [N]", &|s| s.mean_lift);
     let mut thrust = mk("Mean thrust", "mean thrust [N]", &|s| s.mean_thrust);
-    let mut eff = mk("Propulsive efficiency", "efficiency [-]", &|s| s.efficiency);
+    let mut eff = mk(
+        "Propulsive efficiency (points outside [-0.5, 1.5] left out)",
+        "efficiency [-]",
+        &|s| s.efficiency,
+    );
+    eff.y_range = Some((-0.5, 1.5));
+    let clipped: Vec<Series> = eff
+        .series
+        .iter()
+        .map(|s| {
+            let mut s = s.clone();
+            s.points.retain(|q| (-0.5..=1.5).contains(&q.1));
+            s
+        })
+        .collect();
+    eff.title = if res
+        .iter()
+        .any(|r| r.1.is_some_and(|s| !(-0.5..=1.5).contains(&s.efficiency)))
+    {
+        eff.series = clipped;
+        eff.title
+    } else {
+        eff.y_range = None;
+        "Propulsive efficiency".into()
+    };
     let black = plotters::style::BLACK;
     match figure {
         Figure::Twist => {
