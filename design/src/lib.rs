@@ -4,8 +4,8 @@
 
 pub mod analysis;
 pub mod cmd;
-pub mod paths;
-pub mod plot;
 pub mod optim;
 pub mod output;
+pub mod paths;
+pub mod plot;
 pub mod spring;

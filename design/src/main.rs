@@ -68,7 +68,7 @@ enum Command {
         common: Common,
         /// Spring "ks,l0,r" [N/m, m, m] for the with-spring columns; default: the file's
         /// spring, or the paper's reported optimum 375.1,0.05,0.1 if the file has none.
-        #[arg(long, value_delimiter = ',', num_args = 3)]
+        #[arg(long, value_delimiter = ',')]
         spring: Option<Vec<f64>>,
     },
     /// Cycle summaries over a parameter range (paper Figs. 15 and 16, or any parameter).
@@ -105,10 +105,10 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// Lower bounds "ks,l0,r".
-        #[arg(long, value_delimiter = ',', num_args = 3, default_values_t = [0.0, 0.01, 0.025])]
+        #[arg(long, value_delimiter = ',', default_values_t = [0.0, 0.01, 0.025])]
         lower: Vec<f64>,
         /// Upper bounds "ks,l0,r".
-        #[arg(long, value_delimiter = ',', num_args = 3, default_values_t = [500.0, 0.1, 0.2])]
+        #[arg(long, value_delimiter = ',', default_values_t = [500.0, 0.1, 0.2])]
         upper: Vec<f64>,
         /// Number of starts (the paper's (100, 0.04, 0.04) first, then Halton points).
         #[arg(long, default_value_t = 8)]
@@ -242,6 +242,9 @@ fn run() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Cycle { common, spring } => {
+            if spring.as_ref().is_some_and(|s| s.len() != 3) {
+                bail!("--spring needs three values ks,l0,r; got {spring:?}");
+            }
             let p = paths::load(common.params.as_deref())?;
             let s = cycle::run(
                 &p,
@@ -349,12 +352,20 @@ fn run() -> Result<()> {
             bound_gap,
             bound_cells,
         } => {
+            if lower.len() != 3 || upper.len() != 3 {
+                bail!("--lower and --upper need three values ks,l0,r each");
+            }
             let p = paths::load(common.params.as_deref())?;
             let bounds = Bounds {
                 lower: [lower[0], lower[1], lower[2]],
                 upper: [upper[0], upper[1], upper[2]],
             };
-            if (0..3).any(|i| !(bounds.lower[i] <= bounds.upper[i])) || bounds.lower[0] < 0.0 {
+            if (0..3).any(|i| {
+                bounds.lower[i]
+                    .partial_cmp(&bounds.upper[i])
+                    .is_none_or(|o| o == std::cmp::Ordering::Greater)
+            }) || bounds.lower[0] < 0.0
+            {
                 bail!("bounds need 0 <= ks_lo and lower <= upper, got {lower:?} .. {upper:?}");
             }
             let s = optimize::run(

@@ -15,7 +15,8 @@ pub fn write_csv(path: &Path, header: &[&str], rows: &[Vec<f64>]) -> Result<()> 
         out.push_str(&line.join(","));
         out.push('\n');
     }
-    let mut f = std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
+    let mut f =
+        std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
     f.write_all(out.as_bytes())
         .with_context(|| format!("writing {}", path.display()))
 }
@@ -58,7 +59,9 @@ pub fn read_csv(path: &Path) -> Result<Table> {
     let mut rows = Vec::new();
     for (i, l) in lines.enumerate() {
         let row: Result<Vec<f64>, _> = l.split(',').map(|s| s.trim().parse::<f64>()).collect();
-        let row = row.with_context(|| format!("{}: data line {}: not numbers: {l}", path.display(), i + 1))?;
+        let row = row.with_context(|| {
+            format!("{}: data line {}: not numbers: {l}", path.display(), i + 1)
+        })?;
         if row.len() != header.len() {
             anyhow::bail!(
                 "{}: data line {} has {} fields, expected {}",

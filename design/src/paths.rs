@@ -25,7 +25,11 @@ pub fn numeric_paths(params: &Params) -> Vec<String> {
         }
     }
     let mut out = Vec::new();
-    walk("", &serde_json::to_value(params).expect("Params serialise"), &mut out);
+    walk(
+        "",
+        &serde_json::to_value(params).expect("Params serialise"),
+        &mut out,
+    );
     out
 }
 
@@ -75,8 +79,8 @@ pub fn set(params: &Params, path: &str, value: f64) -> Result<Params> {
         _ => return Err(unknown(params, path)),
     };
     *v = new;
-    let p: Params = serde_json::from_value(root)
-        .with_context(|| format!("setting `{path}` = {value}"))?;
+    let p: Params =
+        serde_json::from_value(root).with_context(|| format!("setting `{path}` = {value}"))?;
     p.validate()
         .with_context(|| format!("setting `{path}` = {value}"))?;
     Ok(p)

@@ -148,13 +148,19 @@ fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
         return (0.0, 1.0);
     }
     if hi - lo < 1e-12 * (1.0 + lo.abs()) {
-        return (lo - 0.5 * (1.0 + lo.abs()) * 0.1, hi + 0.5 * (1.0 + hi.abs()) * 0.1);
+        return (
+            lo - 0.5 * (1.0 + lo.abs()) * 0.1,
+            hi + 0.5 * (1.0 + hi.abs()) * 0.1,
+        );
     }
     let m = 0.06 * (hi - lo);
     (lo - m, hi + m)
 }
 
-fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, p: &Panel) -> Result<()>
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    p: &Panel,
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
@@ -225,7 +231,9 @@ where
             .draw_series(DashedLineSeries::new(pts, 6, 4, style))
             .map_err(|e| anyhow!("plot: {e}"))?
             .label(&l.label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(1)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(1))
+            });
     }
     for s in &p.series {
         let style = s.color.stroke_width(s.width);

@@ -237,7 +237,7 @@ impl SpringProblem {
         let (klo, khi) = (self.bounds.lower[0], self.bounds.upper[0]);
         // The true mean must stay positive over the cell for F to be a ratio of positives.
         let mean_floor = m0 - klo.max(khi) * (m1.abs() + dm);
-        if !(mean_floor > 0.0) || d.iter().any(|v| !v.is_finite()) {
+        if mean_floor.is_nan() || mean_floor <= 0.0 || d.iter().any(|v| !v.is_finite()) {
             return (1.0, centre);
         }
         let (_, lb) = min_ratio(&self.base, &u, &d, m0, m1, dm, klo, khi);
@@ -438,7 +438,11 @@ mod tests {
         let prob = SpringProblem::new(&p, 72, Bounds::paper()).unwrap();
         let x = [250.0, 0.03, 0.09];
         let mut q = p.clone();
-        (q.spring.stiffness, q.spring.free_length, q.spring.attachment) = (x[0], x[1], x[2]);
+        (
+            q.spring.stiffness,
+            q.spring.free_length,
+            q.spring.attachment,
+        ) = (x[0], x[1], x[2]);
         let v = Vehicle::new(q).unwrap();
         let c = flapping_wing::model::cycle::constant_speed_cycle(&v, 72);
         let fast = prob.load(x);

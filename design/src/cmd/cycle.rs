@@ -155,7 +155,10 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
 }
 
 fn col(rows: &[Vec<f64>], name: &str) -> Vec<(f64, f64)> {
-    let j = COLUMNS.iter().position(|c| *c == name).expect("known column");
+    let j = COLUMNS
+        .iter()
+        .position(|c| *c == name)
+        .expect("known column");
     let mut pts: Vec<(f64, f64)> = rows.iter().map(|r| (r[0], r[j])).collect();
     // Close the cycle at 360 deg.
     if let Some(first) = rows.first() {
@@ -189,8 +192,12 @@ fn plots(
         Series::line("aerodynamic", col(rows, "load_aero_Nm"), PALETTE[0]),
         Series::line("inertia", col(rows, "load_inertia_Nm"), PALETTE[1]),
         Series::line("gravity", col(rows, "load_gravity_Nm"), PALETTE[2]).thin(),
-        Series::line("total (no spring)", col(rows, "load_total_no_spring_Nm"), PALETTE[5])
-            .dashed(),
+        Series::line(
+            "total (no spring)",
+            col(rows, "load_total_no_spring_Nm"),
+            PALETTE[5],
+        )
+        .dashed(),
     ];
     p13.headroom = 0.3;
     save(&out.join("fig13_moments.png"), &[p13], 1000, 560)?;
@@ -208,9 +215,13 @@ fn plots(
         Series::line("lift, left wing", col(rows, "lift_left_N"), PALETTE[3])
             .thin()
             .dashed(),
-        Series::line("thrust, right wing", col(rows, "thrust_right_N"), PALETTE[1])
-            .thin()
-            .dashed(),
+        Series::line(
+            "thrust, right wing",
+            col(rows, "thrust_right_N"),
+            PALETTE[1],
+        )
+        .thin()
+        .dashed(),
         Series::line("thrust, left wing", col(rows, "thrust_left_N"), PALETTE[4])
             .thin()
             .dashed(),
@@ -251,9 +262,13 @@ fn plots(
     );
     p17.series = vec![
         Series::line("both springs", col(rows, "load_spring_Nm"), PALETTE[2]),
-        Series::line("right spring", col(rows, "load_spring_right_Nm"), PALETTE[0])
-            .thin()
-            .dashed(),
+        Series::line(
+            "right spring",
+            col(rows, "load_spring_right_Nm"),
+            PALETTE[0],
+        )
+        .thin()
+        .dashed(),
         Series::line("left spring", col(rows, "load_spring_left_Nm"), PALETTE[1])
             .thin()
             .dashed(),
@@ -294,14 +309,30 @@ fn plots(
     };
     let mut pa = base("Flap angles", "flap angle φ [deg]");
     pa.series = vec![
-        Series::line("right wing φR", col(rows, "flap_angle_right_deg"), PALETTE[0]),
+        Series::line(
+            "right wing φR",
+            col(rows, "flap_angle_right_deg"),
+            PALETTE[0],
+        ),
         Series::line("left wing φL", col(rows, "flap_angle_left_deg"), PALETTE[1]),
     ];
     let mut pl = base("Link angles", "link angle [deg]");
     pl.series = vec![
-        Series::line("coupler θ2 (right)", deg("coupler_angle_right_rad"), PALETTE[0]),
-        Series::line("rocker θ3 (right)", deg("rocker_angle_right_rad"), PALETTE[2]),
-        Series::line("coupler θ4 (left)", deg("coupler_angle_left_rad"), PALETTE[1]),
+        Series::line(
+            "coupler θ2 (right)",
+            deg("coupler_angle_right_rad"),
+            PALETTE[0],
+        ),
+        Series::line(
+            "rocker θ3 (right)",
+            deg("rocker_angle_right_rad"),
+            PALETTE[2],
+        ),
+        Series::line(
+            "coupler θ4 (left)",
+            deg("coupler_angle_left_rad"),
+            PALETTE[1],
+        ),
         Series::line("rocker θ5 (left)", deg("rocker_angle_left_rad"), PALETTE[4]),
     ];
     pa.headroom = 0.3;

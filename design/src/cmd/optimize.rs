@@ -57,7 +57,11 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
         .zip(b.lower.iter().zip(&b.upper))
         .map(|(x, (lo, hi))| x.clamp(*lo, *hi))
         .collect::<Vec<f64>>()];
-    starts.extend(halton_starts(&b.lower, &b.upper, opts.starts.saturating_sub(1)));
+    starts.extend(halton_starts(
+        &b.lower,
+        &b.upper,
+        opts.starts.saturating_sub(1),
+    ));
     let cost = |x: &[f64]| prob.cost([x[0], x[1], x[2]]);
     let t_nm = Instant::now();
     let ms = minimize_box(&cost, &b.lower, &b.upper, &starts, opts.settings)?;

@@ -33,7 +33,10 @@ impl Torque {
         if pts.is_empty() {
             bail!("{}: no data rows", path.display());
         }
-        if pts.windows(2).any(|w| !(w[1].0 > w[0].0)) {
+        if pts
+            .windows(2)
+            .any(|w| w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater))
+        {
             bail!("{}: times must increase strictly", path.display());
         }
         Ok(Torque::Table(pts))
@@ -102,12 +105,14 @@ pub const COLUMNS: [&str; 17] = [
 pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
     super::ensure_dir(out)?;
     if !(opts.dt > 0.0 && opts.t_end > 0.0 && opts.t_end.is_finite()) {
-        bail!("need dt > 0 and t_end > 0, got dt = {}, t_end = {}", opts.dt, opts.t_end);
+        bail!(
+            "need dt > 0 and t_end > 0, got dt = {}, t_end = {}",
+            opts.dt,
+            opts.t_end
+        );
     }
     let v = Vehicle::new(params.clone()).map_err(|e| anyhow!("{e}"))?;
-    let w0 = opts
-        .speed0
-        .unwrap_or(2.0 * PI * params.drive.frequency);
+    let w0 = opts.speed0.unwrap_or(2.0 * PI * params.drive.frequency);
     let steps = (opts.t_end / opts.dt).round().max(1.0) as usize;
     let sopts = SolverOptions {
         rtol: opts.rtol,
@@ -145,7 +150,10 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
     };
     rows.push(row(0.0, y)?);
     for k in 0..steps {
-        let (ta, tb) = (k as f64 * opts.dt, ((k + 1) as f64 * opts.dt).min(opts.t_end));
+        let (ta, tb) = (
+            k as f64 * opts.dt,
+            ((k + 1) as f64 * opts.dt).min(opts.t_end),
+        );
         let o = integrate(
             |t, y: &[f64; 2]| {
                 v.crank_acceleration(y[0], y[1], opts.torque.at(t))
@@ -210,7 +218,12 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
             headroom: 0.2,
             ..Default::default()
         };
-        save(&out.join("simulate.png"), &[speed, forces, torque], 900, 360)?;
+        save(
+            &out.join("simulate.png"),
+            &[speed, forces, torque],
+            900,
+            360,
+        )?;
     }
     Ok(result)
 }

@@ -68,6 +68,9 @@ fn summary_row(s: &Option<CycleSummary>) -> Vec<f64> {
     }
 }
 
+/// One evaluated point: its coordinates, the summary (if valid) and the error (if not).
+pub type Point = (Vec<f64>, Option<CycleSummary>, Option<String>);
+
 /// Evaluates the cycle at every point of the grid (in parallel, with a progress bar when
 /// `progress`); a point whose parameters are invalid gives `None` and its message.
 pub fn evaluate(
@@ -75,7 +78,7 @@ pub fn evaluate(
     axes: &[Axis],
     samples: usize,
     progress: bool,
-) -> Result<Vec<(Vec<f64>, Option<CycleSummary>, Option<String>)>> {
+) -> Result<Vec<Point>> {
     for a in axes {
         paths::get(params, &a.path)?;
     }
@@ -203,12 +206,7 @@ pub fn run(
 }
 
 /// Where the curves peak, and (speed sweeps) where the mean lift crosses the weight.
-fn findings(
-    res: &[(Vec<f64>, Option<CycleSummary>, Option<String>)],
-    figure: Figure,
-    weight: f64,
-    show: f64,
-) -> Value {
+fn findings(res: &[Point], figure: Figure, weight: f64, show: f64) -> Value {
     let ok: Vec<(f64, &CycleSummary)> = res
         .iter()
         .filter_map(|(p, s, _)| s.as_ref().map(|s| (p[0], s)))
@@ -233,7 +231,8 @@ fn findings(
             crossings.push(x);
         }
     }
-    v["lift_equals_weight_at_shown"] = json!(crossings.iter().map(|x| x * show).collect::<Vec<_>>());
+    v["lift_equals_weight_at_shown"] =
+        json!(crossings.iter().map(|x| x * show).collect::<Vec<_>>());
     v["lift_equals_weight_at_SI"] = json!(crossings);
     v["weight_N"] = json!(weight);
     if figure == Figure::Twist {
@@ -249,13 +248,7 @@ fn findings(
     v
 }
 
-fn plot(
-    res: &[(Vec<f64>, Option<CycleSummary>, Option<String>)],
-    axes: &[Axis],
-    figure: Figure,
-    weight: f64,
-    out: &Path,
-) -> Result<()> {
+fn plot(res: &[Point], axes: &[Axis], figure: Figure, weight: f64, out: &Path) -> Result<()> {
     let a = &axes[0];
     let xl = format!("{} [{}]", a.path, a.show_label);
     let x_label = match figure {
@@ -263,16 +256,15 @@ fn plot(
         Figure::Speed => format!("flight speed U [{}]", a.show_label),
         Figure::General => xl,
     };
-    let groups: Vec<(Option<f64>, Vec<&(Vec<f64>, Option<CycleSummary>, Option<String>)>)> =
-        if axes.len() == 2 {
-            axes[1]
-                .values
-                .iter()
-                .map(|v2| (Some(*v2), res.iter().filter(|r| r.0[1] == *v2).collect()))
-                .collect()
-        } else {
-            vec![(None, res.iter().collect())]
-        };
+    let groups: Vec<(Option<f64>, Vec<&Point>)> = if axes.len() == 2 {
+        axes[1]
+            .values
+            .iter()
+            .map(|v2| (Some(*v2), res.iter().filter(|r| r.0[1] == *v2).collect()))
+            .collect()
+    } else {
+        vec![(None, res.iter().collect())]
+    };
     let mk = |title: &str, y: &str, f: &dyn Fn(&CycleSummary) -> f64| {
         let series = groups
             .iter()
@@ -280,7 +272,12 @@ fn plot(
             .enumerate()
             .map(|(i, (v2, pts))| {
                 let label = match v2 {
-                    Some(v) => format!("{} = {:.4} {}", axes[1].path, v * axes[1].show_factor, axes[1].show_label),
+                    Some(v) => format!(
+                        "{} = {:.4} {}",
+                        axes[1].path,
+                        v * axes[1].show_factor,
+                        axes[1].show_label
+                    ),
                     None => String::new(),
                 };
                 let p: Vec<(f64, f64)> = pts

@@ -177,7 +177,9 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
             title: "Cruise trim: mean lift against the weight".into(),
             x_label: xl.clone(),
             y_label: "mean lift [N]".into(),
-            series: vec![Series::line("mean lift", pts(&|s| s.mean_lift), PALETTE[0]).with_markers()],
+            series: vec![
+                Series::line("mean lift", pts(&|s| s.mean_lift), PALETTE[0]).with_markers()
+            ],
             lines: vec![RefLine {
                 label: format!("weight {:.4} N", opts.weight),
                 value: opts.weight,
