@@ -94,7 +94,11 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
             continue;
         }
         let mut side = 0;
-        let mut best = (a, w[0].1);
+        let mut best = if fa.abs() < fb.abs() {
+            (a, w[0].1)
+        } else {
+            (b, w[1].1)
+        };
         for _ in 0..200 {
             if (b - a).abs() <= tol {
                 break;
@@ -105,7 +109,9 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
             }
             let (fx, s) = f(x)?;
             evaluations += 1;
-            best = (x, s);
+            if fx.abs() <= (best.1.mean_lift - opts.weight).abs() {
+                best = (x, s);
+            }
             if fx == 0.0 {
                 break;
             }
@@ -123,7 +129,12 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
                 side = 1;
             }
         }
-        roots.push(margins(best.0, &best.1, opts.weight));
+        let mut m = margins(best.0, &best.1, opts.weight);
+        // Strips switching stall make the mean lift jump with the parameter: a root can be
+        // a jump across the weight, reported with the final bracket.
+        m["bracket_SI"] = json!([a.min(b), a.max(b)]);
+        m["jump"] = json!((b - a).abs() <= tol && (best.1.mean_lift - opts.weight).abs() > 1e-9);
+        roots.push(m);
     }
     let trim = roots
         .iter()
