@@ -329,13 +329,20 @@ fn run() -> Result<()> {
             let s = trim::run(
                 &p,
                 &trim::Options {
-                    path: param,
+                    path: param.clone(),
                     from: from * f,
                     to: to * f,
                     scan,
                     weight: weight.newtons(p.flight.gravity),
                     samples: common.samples,
-                    show: (1.0 / f, if deg { "deg".into() } else { "SI".into() }),
+                    show: (
+                        1.0 / f,
+                        match (deg, param.as_str()) {
+                            (true, _) => "deg".into(),
+                            (false, "flight.speed") => "m/s".into(),
+                            _ => "SI".into(),
+                        },
+                    ),
                     plots: !common.no_plots,
                 },
                 &common.out,

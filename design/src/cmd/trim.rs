@@ -201,12 +201,31 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
             ..Default::default()
         };
         let mut margin = Panel {
-            title: "Margins: thrust and propulsive efficiency".into(),
+            title:
+                "Margins: thrust and propulsive efficiency (points outside [-0.5, 1.5] left out)"
+                    .into(),
+            y_range: Some((-0.5, 1.5)),
             x_label: xl,
             y_label: "thrust [N], efficiency [-]".into(),
             series: vec![
-                Series::line("mean thrust [N]", pts(&|s| s.mean_thrust), PALETTE[1]).with_markers(),
-                Series::line("efficiency [-]", pts(&|s| s.efficiency), PALETTE[2]).with_markers(),
+                Series::line(
+                    "mean thrust [N]",
+                    pts(&|s| s.mean_thrust)
+                        .into_iter()
+                        .filter(|q| (-0.5..=1.5).contains(&q.1))
+                        .collect(),
+                    PALETTE[1],
+                )
+                .with_markers(),
+                Series::line(
+                    "efficiency [-]",
+                    pts(&|s| s.efficiency)
+                        .into_iter()
+                        .filter(|q| (-0.5..=1.5).contains(&q.1))
+                        .collect(),
+                    PALETTE[2],
+                )
+                .with_markers(),
             ],
             lines: vec![RefLine {
                 label: "zero".into(),
