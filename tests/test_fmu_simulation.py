@@ -33,11 +33,11 @@ def test_torque_driven_run_follows_the_input_signal(fmu_path):
     # The input reaches the FMU: the interpolated signal, applied at the communication points.
     u = np.interp(r["time"], t, torque)
     assert np.max(np.abs(r["crankTorque"] - u)) < 2e-4
-    # Torque-driven, the load torque balances the applied torque, except where a strip's stall
-    # jump leaves no consistent crank acceleration (the model then returns the jump point).
+    # Torque-driven, the load torque balances the applied torque at every sample, also where
+    # the acceleration sits on a strip's stall jump (the model's Filippov blend; measured
+    # max 1.3e-13 N m on ~0.07 N m).
     d = np.abs(r["loadTorque"] - r["crankTorque"])
-    assert np.mean(d < 1e-9) > 0.9, np.mean(d < 1e-9)
-    assert d.max() < 1e-2
+    assert d.max() < 1e-9, d.max()
     assert r["crankAngle"][-1] > 2 * np.pi, "the crank keeps turning under ~0.07 N m"
     assert np.all(np.isfinite(r["lift"])) and np.all(np.isfinite(r["thrust"]))
 
