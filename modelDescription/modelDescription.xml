@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlappingWing" guid="{35783115-084a-26cc-d862-83158f9f3d43}" description="Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flapping-wing 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlappingWing" guid="{a3d824cc-120b-2dd5-62fd-f8c09daca21a}" description="Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flapping-wing 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FlappingWing" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FlappingWing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -307,34 +308,66 @@
     <ScalarVariable name="potentialEnergy" valueReference="73" description="Gravity potential energy (zero at O) plus spring energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="crankWork" valueReference="74" description="Work done at the crank since the start, integral of crankTorque*crankSpeed (prescribed speed: loadTorque*crankSpeed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="aeroWork" valueReference="75" description="Work done on the air since the start, integral of aeroPower" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(crankAngle)" valueReference="80" description="Derivative of crankAngle: crankSpeed (prescribed speed: 2*pi*flappingFrequency)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="36"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="der(crankSpeed)" valueReference="81" description="Derivative of crankSpeed: crankAcceleration (prescribed speed: 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="37"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="der(crankWork)" valueReference="82" description="Derivative of crankWork: crankTorque*crankSpeed (prescribed speed: crankPower)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="60"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="der(aeroWork)" valueReference="83" description="Derivative of aeroWork: aeroPower" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="61"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies="35"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="35"/>
-      <Unknown index="46" dependencies="35"/>
-      <Unknown index="47" dependencies="35"/>
-      <Unknown index="48" dependencies="35"/>
-      <Unknown index="49" dependencies="35"/>
-      <Unknown index="50" dependencies="35"/>
-      <Unknown index="51" dependencies="35"/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies="35"/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies="35"/>
-      <Unknown index="56" dependencies="35"/>
-      <Unknown index="57" dependencies="35"/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
+      <Unknown index="36" dependencies="36"/>
+      <Unknown index="37" dependencies="37"/>
+      <Unknown index="38" dependencies="35 36 37"/>
+      <Unknown index="39" dependencies="36"/>
+      <Unknown index="40" dependencies="36"/>
+      <Unknown index="41" dependencies="36"/>
+      <Unknown index="42" dependencies="36"/>
+      <Unknown index="43" dependencies="36"/>
+      <Unknown index="44" dependencies="36"/>
+      <Unknown index="45" dependencies="35 36 37"/>
+      <Unknown index="46" dependencies="35 36 37"/>
+      <Unknown index="47" dependencies="35 36 37"/>
+      <Unknown index="48" dependencies="35 36 37"/>
+      <Unknown index="49" dependencies="35 36 37"/>
+      <Unknown index="50" dependencies="35 36 37"/>
+      <Unknown index="51" dependencies="35 36 37"/>
+      <Unknown index="52" dependencies="36"/>
+      <Unknown index="53" dependencies="35 36 37"/>
+      <Unknown index="54" dependencies="36"/>
+      <Unknown index="55" dependencies="35 36 37"/>
+      <Unknown index="56" dependencies="35 36 37"/>
+      <Unknown index="57" dependencies="35 36 37"/>
+      <Unknown index="58" dependencies="36 37"/>
+      <Unknown index="59" dependencies="36"/>
+      <Unknown index="60" dependencies="60"/>
+      <Unknown index="61" dependencies="61"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="62" dependencies="37"/>
+      <Unknown index="63" dependencies="35 36 37"/>
+      <Unknown index="64" dependencies="35 36 37"/>
+      <Unknown index="65" dependencies="35 36 37"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="36" dependencies="24"/>
       <Unknown index="37" dependencies="1 2 25"/>
@@ -360,6 +393,12 @@
       <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
       <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
       <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,9 +3,10 @@
 //! DeLaurier's quasi-steady strip aerodynamics and thorax-like tension springs.
 //!
 //! - [`model`]: the physics (no FMI).
-//! - [`solver`]: the adaptive Runge-Kutta integrator.
-//! - [`fmi2`]: the FMI 2.0 co-simulation layer (no aerodynamics).
+//! - [`solver`]: the adaptive Runge-Kutta integrator (the `ode-solver` crate, re-exported).
+//! - [`fmi2`]: the FlappingWing FMU: the vehicle's variable table and its binding to the
+//!   generic FMI 2.0 layer of `fmi2-slave` (no aerodynamics).
 
 pub mod fmi2;
 pub mod model;
-pub mod solver;
+pub use ode_solver as solver;

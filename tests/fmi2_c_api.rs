@@ -190,7 +190,7 @@ fn torque(t: f64) -> f64 {
 }
 
 #[test]
-fn instantiate_refuses_null_logger_wrong_guid_and_model_exchange() {
+fn instantiate_refuses_null_logger_wrong_guid_and_unknown_types() {
     let name = CString::new("x").unwrap();
     let g = CString::new(guid()).unwrap();
     // SAFETY: NULL callbacks / NULL logger are what is being tested.
@@ -210,11 +210,11 @@ fn instantiate_refuses_null_logger_wrong_guid_and_model_exchange() {
     assert!(log.lock().unwrap()[0]
         .2
         .contains("does not match this FMU's GUID"));
-    let (c, log, _cb) = Fmu::try_new(0, &guid());
+    let (c, log, _cb) = Fmu::try_new(2, &guid());
     assert!(c.is_null());
     assert!(log.lock().unwrap()[0]
         .2
-        .contains("model exchange is not supported"));
+        .contains("fmuType 2 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"));
 }
 
 #[test]
@@ -232,7 +232,7 @@ fn wrong_calls_return_error_with_a_message() {
         let mut x = 0.0;
         assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
         assert_eq!(fmi2GetReal(f.c, &99, 1, &mut x), Fmi2Status::Error);
-        assert!(f.messages().contains("fmi2GetReal: value reference 99 is not a Real variable; valid references are 0..=31, 40, 50..=73"), "{}", f.messages());
+        assert!(f.messages().contains("fmi2GetReal: value reference 99 is not a Real variable; valid references are 0..=31, 40, 50..=75, 80..=83"), "{}", f.messages());
         assert_eq!(fmi2GetReal(f.c, null(), 1, &mut x), Fmi2Status::Error);
         assert!(f.messages().contains("vr[] is NULL"));
         assert_eq!(
@@ -243,7 +243,7 @@ fn wrong_calls_return_error_with_a_message() {
         assert_eq!(fmi2EnterEventMode(f.c), Fmi2Status::Error);
         assert!(f
             .messages()
-            .contains("fmi2EnterEventMode: model exchange is not implemented"));
+            .contains("fmi2EnterEventMode: a model-exchange function; this instance was instantiated for co-simulation"));
         assert_eq!(fmi2CancelStep(f.c), Fmi2Status::Error);
         let cat = CString::new("logBogus").unwrap();
         assert_eq!(

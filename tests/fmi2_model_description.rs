@@ -3,7 +3,8 @@
 //! `cargo run --release -p packaging -- --write-model-description modelDescription/modelDescription.xml`
 //! and `--print-variables`.
 
-use flapping_wing::fmi2::{variables, xml};
+use flapping_wing::fmi2::{variables, VehicleFmu};
+use fmi2_slave::xml;
 
 #[test]
 fn checked_in_model_description_is_up_to_date() {
@@ -13,7 +14,7 @@ fn checked_in_model_description_is_up_to_date() {
     );
     let checked_in =
         std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml exists");
-    let generated = xml::model_description();
+    let generated = xml::model_description::<VehicleFmu>();
     assert!(
         checked_in == generated,
         "modelDescription/modelDescription.xml differs from what the variable table generates; run \
@@ -25,7 +26,7 @@ fn checked_in_model_description_is_up_to_date() {
 fn readme_variable_table_is_up_to_date() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
         .expect("README.md exists");
-    let table = xml::variables_markdown();
+    let table = xml::variables_markdown::<VehicleFmu>();
     assert!(
         readme.contains(&table),
         "README.md's variable table differs from the table; paste `cargo run -q --release -p packaging -- --print-variables`"
@@ -34,7 +35,7 @@ fn readme_variable_table_is_up_to_date() {
 
 #[test]
 fn xml_carries_the_guid_and_every_variable_in_order() {
-    let x = xml::model_description();
+    let x = xml::model_description::<VehicleFmu>();
     assert!(x.contains(&format!("guid=\"{}\"", variables::guid())));
     let mut at = 0;
     for v in variables::VARIABLES {
@@ -44,16 +45,20 @@ fn xml_carries_the_guid_and_every_variable_in_order() {
             .unwrap_or_else(|| panic!("{} missing or out of order", v.name));
         at += found;
     }
-    assert!(
-        !x.contains("<Derivatives"),
-        "co-simulation only: no empty Derivatives element"
-    );
+    for d in ["crankAngle", "crankSpeed", "crankWork", "aeroWork"] {
+        let state = variables::table().index_of(d).unwrap();
+        assert!(
+            x.contains(&format!("derivative=\"{state}\"")),
+            "der({d}) declares its state"
+        );
+    }
 }
 
 #[test]
 fn xml_elements_are_in_schema_order() {
-    let x = xml::model_description();
+    let x = xml::model_description::<VehicleFmu>();
     let order = [
+        "<ModelExchange",
         "<CoSimulation",
         "<UnitDefinitions>",
         "<LogCategories>",
@@ -61,6 +66,7 @@ fn xml_elements_are_in_schema_order() {
         "<ModelVariables>",
         "<ModelStructure>",
         "<Outputs>",
+        "<Derivatives>",
         "<InitialUnknowns>",
     ];
     let pos: Vec<usize> = order

@@ -67,11 +67,21 @@ def test_unknown_log_category(slave):
     assert any(cat == "logEvents" and "initialised" in m for _, cat, m in s.messages)
 
 
-def test_model_exchange_and_wrong_guid_are_refused(model_description, unzipped):
+def test_model_exchange_instantiates_and_wrong_guid_is_refused(model_description, unzipped):
     md = model_description
     me = FMU2Model(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="FlappingWing", instanceName="me")
-    with pytest.raises(Exception, match="Failed to instantiate"):
-        me.instantiate()
+    me.instantiate()
+    me.setupExperiment(startTime=0.0)
+    me.enterInitializationMode()
+    with pytest.raises(FMICallException) as e:
+        me.enterContinuousTimeMode()  # only from EventMode
+    assert e.value.status == ERROR
+    me.exitInitializationMode()
+    assert me.newDiscreteStates() == (False, False, False, False, False, 0.0)
+    me.enterContinuousTimeMode()
+    assert me.completedIntegratorStep() == (False, False)
+    me.terminate()
+    me.freeInstance()
     wrong = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=unzipped,
                       modelIdentifier="FlappingWing", instanceName="wrong")
     with pytest.raises(Exception, match="Failed to instantiate"):

@@ -29,8 +29,12 @@ def test_archive_contents(fmu_path):
 
 def test_capabilities(model_description):
     cs = model_description.coSimulation
-    assert model_description.modelExchange is None
-    assert cs.modelIdentifier == "FlappingWing"
+    me = model_description.modelExchange
+    assert cs.modelIdentifier == me.modelIdentifier == "FlappingWing"
+    assert me.canGetAndSetFMUstate and me.canSerializeFMUstate
+    assert model_description.numberOfEventIndicators == 0
+    states = [d.variable.derivative.name for d in model_description.derivatives]
+    assert states == ["crankAngle", "crankSpeed", "crankWork", "aeroWork"]
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate
     assert cs.canSerializeFMUstate

@@ -17,8 +17,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use flapping_wing::fmi2::{reference, xml};
+use flapping_wing::fmi2::VehicleFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
+use fmi2_slave::{reference, xml, Model};
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -52,7 +53,7 @@ fn build_cdylib() -> Result<PathBuf, String> {
 }
 
 fn documentation() -> String {
-    let (t0, t1, h) = xml::DEFAULT_EXPERIMENT;
+    let (t0, t1, h) = VehicleFmu::DEFAULT_EXPERIMENT;
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>FlappingWing</title></head><body>\n\
          <h1>FlappingWing FMU</h1>\n\
@@ -65,7 +66,7 @@ fn documentation() -> String {
          <p>Default experiment: {t0} s to {t1} s, step {h} s; its result is <code>FlappingWing_ref.csv</code>.</p>\n\
          <h2>Variables</h2>\n<pre>\n{}</pre>\n</body></html>\n",
         env!("CARGO_PKG_VERSION"),
-        xml::variables_markdown().replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+        xml::variables_markdown::<VehicleFmu>().replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
     )
 }
 
@@ -78,13 +79,13 @@ fn write_fmu(so: &Path, out: &Path) -> Result<(), String> {
     let entries: [(&str, Vec<u8>); 4] = [
         (
             "modelDescription.xml",
-            xml::model_description().into_bytes(),
+            xml::model_description::<VehicleFmu>().into_bytes(),
         ),
         ("binaries/linux64/FlappingWing.so", binary),
         ("documentation/index.html", documentation().into_bytes()),
         (
             "documentation/FlappingWing_ref.csv",
-            reference::default_experiment_csv()?.into_bytes(),
+            reference::default_experiment_csv::<VehicleFmu>()?.into_bytes(),
         ),
     ];
     for (name, bytes) in entries {
@@ -121,19 +122,19 @@ fn run() -> Result<(), String> {
             let so = build_cdylib()?;
             let dir = target_dir().join("fmu");
             std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            let out = dir.join(format!("{}.fmu", xml::MODEL_IDENTIFIER));
+            let out = dir.join(format!("{}.fmu", VehicleFmu::MODEL_IDENTIFIER));
             write_fmu(&so, &out)?;
             println!("wrote {}", out.display());
             Ok(())
         }
-        ["--write-model-description", path] => std::fs::write(path, xml::model_description()).map_err(|e| format!("{path}: {e}")),
-        ["--write-reference", path] => std::fs::write(path, reference::default_experiment_csv()?).map_err(|e| format!("{path}: {e}")),
+        ["--write-model-description", path] => std::fs::write(path, xml::model_description::<VehicleFmu>()).map_err(|e| format!("{path}: {e}")),
+        ["--write-reference", path] => std::fs::write(path, reference::default_experiment_csv::<VehicleFmu>()?).map_err(|e| format!("{path}: {e}")),
         ["--print-cycle-means"] => {
             println!("{}", cycle_means()?);
             Ok(())
         }
         ["--print-variables"] => {
-            print!("{}", xml::variables_markdown());
+            print!("{}", xml::variables_markdown::<VehicleFmu>());
             Ok(())
         }
         other => Err(format!(

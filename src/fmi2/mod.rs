@@ -1,20 +1,149 @@
-//! The FMI 2.0 co-simulation layer. It knows the model only through [`crate::model::Params`],
-//! [`crate::model::Vehicle`] and [`crate::model::Snapshot`]; no aerodynamics here.
+//! The FlappingWing FMU: the vehicle's binding to the generic FMI 2.0 layer of `fmi2-slave`.
+//! It knows the model only through [`crate::model::Params`], [`crate::model::Vehicle`] and
+//! [`crate::model::Snapshot`]; no aerodynamics and no FMI machinery here.
 //!
-//! - [`types`]: the C types of the standard.
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`settings`]: what a host sets before initialisation.
-//! - [`instance`]: the state machine and the step bookkeeping (safe Rust).
-//! - [`serialize`]: FMU state blobs.
-//! - [`xml`]: modelDescription.xml from the table.
-//! - [`reference`]: the default experiment simulated in-process (the reference result).
-//! - [`exports`]: the `extern "C"` functions (the only `unsafe` code with `types`).
+//! - [`VehicleFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
+//! - [`exports`]: the `extern "C"` functions, emitted by [`fmi2_slave::export_fmi2!`].
+//!
+//! Continuous states: `crankAngle` [rad], `crankSpeed` [rad/s], `crankWork` [J] and
+//! `aeroWork` [J]. Torque-driven, their derivatives are crankSpeed, the crank acceleration
+//! (solved consistently with the aerodynamic loads), crankTorque*crankSpeed and aeroPower.
+//! With prescribed speed w = 2 pi f they are w, 0, loadTorque*w and aeroPower, and the model
+//! evaluates everything at the speed w (a crankSpeed set by a model-exchange host is kept
+//! as a state but not used).
 
 pub mod exports;
-pub mod instance;
-pub mod reference;
-pub mod serialize;
 pub mod settings;
-pub mod types;
 pub mod variables;
-pub mod xml;
+
+pub use fmi2_slave::types;
+
+use crate::model::{Snapshot, Vehicle};
+use fmi2_slave::variables::{Unit, Variable};
+use fmi2_slave::Model;
+use settings::Settings;
+
+/// The continuous states: crank angle [rad], crank speed [rad/s], crank work [J], air work [J].
+pub type VehicleStates = [f64; 4];
+
+/// What the outputs are read from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleOutputs {
+    /// The vehicle's state of motion and loads.
+    pub snap: Snapshot,
+    /// Work done at the crank since the start [J].
+    pub crank_work: f64,
+    /// Work done on the air since the start [J].
+    pub aero_work: f64,
+    /// Derivatives of the continuous states.
+    pub derivatives: VehicleStates,
+}
+
+/// The FlappingWing model as the FMI layer sees it: the vehicle built from the parameters
+/// and the drive mode.
+pub struct VehicleFmu {
+    vehicle: Vehicle,
+    /// `Some(2 pi f)` with prescribed speed, `None` when torque-driven.
+    prescribed_speed: Option<f64>,
+}
+
+impl VehicleFmu {
+    /// The snapshot and the state derivatives at `x` under the motor torque `u`.
+    fn evaluate(&self, x: &VehicleStates, u: f64) -> Result<(Snapshot, VehicleStates), String> {
+        let [angle, speed, _, _] = *x;
+        Ok(match self.prescribed_speed {
+            Some(w) => {
+                let s = self.vehicle.snapshot(angle, w, 0.0);
+                (s, [w, 0.0, s.crank_power, s.aero_power])
+            }
+            None => {
+                let s = self
+                    .vehicle
+                    .snapshot_torque_driven(angle, speed, u)
+                    .map_err(|e| e.to_string())?;
+                (s, [speed, s.crank_acceleration, u * speed, s.aero_power])
+            }
+        })
+    }
+}
+
+impl Model for VehicleFmu {
+    type Settings = Settings;
+    type States = VehicleStates;
+    type Outputs = VehicleOutputs;
+
+    const MODEL_IDENTIFIER: &'static str = "FlappingWing";
+    const DESCRIPTION: &'static str = "Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs";
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
+    const GENERATION_TOOL: &'static str = concat!("flapping-wing ", env!("CARGO_PKG_VERSION"));
+    const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 2.0, 1e-3);
+
+    fn variables() -> &'static [Variable<Settings, VehicleOutputs>] {
+        variables::VARIABLES
+    }
+
+    fn units() -> &'static [Unit] {
+        variables::UNITS
+    }
+
+    fn guid_text() -> String {
+        variables::table().canonical_text("FlappingWing FMI 2.0 model exchange and co-simulation")
+    }
+
+    fn build(settings: &Settings) -> Result<Self, String> {
+        settings.validate()?;
+        let vehicle = Vehicle::new(settings.params.clone()).map_err(|e| e.to_string())?;
+        Ok(Self {
+            vehicle,
+            prescribed_speed: settings
+                .prescribed_speed
+                .then(|| settings.prescribed_crank_speed()),
+        })
+    }
+
+    fn initial_states(s: &Settings) -> VehicleStates {
+        let speed = if s.prescribed_speed {
+            s.prescribed_crank_speed()
+        } else {
+            s.crank_speed_start
+        };
+        [s.crank_angle_start, speed, 0.0, 0.0]
+    }
+
+    fn nominals(_settings: &Settings) -> VehicleStates {
+        // One turn, the default crank speed's order, and the works of a few revolutions.
+        [1.0, 10.0, 1.0, 1.0]
+    }
+
+    fn derivatives(&self, _t: f64, x: &VehicleStates, u: &[f64]) -> Result<VehicleStates, String> {
+        self.evaluate(x, u[0]).map(|(_, d)| d)
+    }
+
+    fn outputs(&self, _t: f64, x: &VehicleStates, u: &[f64]) -> Result<VehicleOutputs, String> {
+        let (snap, derivatives) = self.evaluate(x, u[0])?;
+        Ok(VehicleOutputs {
+            snap,
+            crank_work: x[2],
+            aero_work: x[3],
+            derivatives,
+        })
+    }
+
+    fn describe(&self, x: &VehicleStates) -> String {
+        format!(
+            "crank angle {} rad, speed {} rad/s, {}",
+            x[0],
+            x[1],
+            if self.prescribed_speed.is_some() {
+                "prescribed speed"
+            } else {
+                "torque-driven"
+            }
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,192 +1,14 @@
-//! THE variable table: the one source of truth for value references, names, units, start
-//! values and get/set dispatch. modelDescription.xml, the GUID, the serialized FMU state and
-//! the README's variable table are all generated from it.
+//! THE variable table of the FlappingWing FMU: the one source of truth for value
+//! references, names, units, start values, dependencies and get/set dispatch.
+//! modelDescription.xml, the GUID, the serialized FMU state and the README's variable table
+//! are all generated from it (by the generic layer in `fmi2-slave`).
 
-use super::settings::Settings;
-use crate::model::Snapshot;
+use super::settings::{crank_torque_start, Settings};
+use super::VehicleOutputs;
+use fmi2_slave::variables::{Access, InitialDeps, Table, Unit};
 
-/// `causality` of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the host before initialisation.
-    Parameter,
-    /// Set by the host at any communication point.
-    Input,
-    /// Computed by the FMU.
-    Output,
-}
-
-/// How a variable is read and written, which also fixes its type and causality.
-#[derive(Clone, Copy)]
-pub enum Access {
-    /// A Real parameter, stored in [`Settings`].
-    RealParameter {
-        /// Reads it.
-        get: fn(&Settings) -> f64,
-        /// Writes it (any value; checked at fmi2ExitInitializationMode).
-        set: fn(&mut Settings, f64),
-    },
-    /// An Integer parameter, stored in [`Settings`].
-    IntegerParameter {
-        /// Reads it.
-        get: fn(&Settings) -> i32,
-        /// Writes it; a value the type cannot hold is refused with a message.
-        set: fn(&mut Settings, i32) -> Result<(), String>,
-    },
-    /// A Boolean parameter, stored in [`Settings`].
-    BooleanParameter {
-        /// Reads it.
-        get: fn(&Settings) -> bool,
-        /// Writes it.
-        set: fn(&mut Settings, bool),
-    },
-    /// The Real input `crankTorque`.
-    RealInput,
-    /// A Real output read from the model's [`Snapshot`].
-    RealOutput {
-        /// Reads it.
-        get: fn(&Snapshot) -> f64,
-        /// Whether it depends directly on the input `crankTorque` (through the crank
-        /// acceleration) in the torque-driven mode.
-        feedthrough: bool,
-        /// What its initial value depends on.
-        initial: InitialDeps,
-    },
-}
-
-/// The knowns an output's initial value depends on (ModelStructure/InitialUnknowns).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum InitialDeps {
-    /// Only the named variables.
-    Only(&'static [&'static str]),
-    /// Every parameter and the input.
-    AllKnowns,
-}
-
-/// The FMI base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BaseType {
-    /// fmi2Real.
-    Real,
-    /// fmi2Integer.
-    Integer,
-    /// fmi2Boolean.
-    Boolean,
-}
-
-impl BaseType {
-    /// The XML element name, as in "Real".
-    pub fn name(self) -> &'static str {
-        match self {
-            BaseType::Real => "Real",
-            BaseType::Integer => "Integer",
-            BaseType::Boolean => "Boolean",
-        }
-    }
-}
-
-/// One scalar variable of the FMU.
-#[derive(Clone, Copy)]
-pub struct Variable {
-    /// Value reference, numbered explicitly so that reordering never renumbers.
-    pub vr: u32,
-    /// Name (the contract of model-spec.md section 10).
-    pub name: &'static str,
-    /// One-line description.
-    pub description: &'static str,
-    /// Unit, one of [`UNITS`]; `None` for dimensionless.
-    pub unit: Option<&'static str>,
-    /// Display unit, one of the unit's display units.
-    pub display_unit: Option<&'static str>,
-    /// Read/write dispatch.
-    pub access: Access,
-}
-
-impl Variable {
-    /// The FMI base type.
-    pub fn base_type(&self) -> BaseType {
-        match self.access {
-            Access::RealParameter { .. } | Access::RealInput | Access::RealOutput { .. } => {
-                BaseType::Real
-            }
-            Access::IntegerParameter { .. } => BaseType::Integer,
-            Access::BooleanParameter { .. } => BaseType::Boolean,
-        }
-    }
-
-    /// The causality.
-    pub fn causality(&self) -> Causality {
-        match self.access {
-            Access::RealParameter { .. }
-            | Access::IntegerParameter { .. }
-            | Access::BooleanParameter { .. } => Causality::Parameter,
-            Access::RealInput => Causality::Input,
-            Access::RealOutput { .. } => Causality::Output,
-        }
-    }
-
-    /// `causality` attribute value.
-    pub fn causality_name(&self) -> &'static str {
-        match self.causality() {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        }
-    }
-
-    /// `variability` attribute value: parameters are fixed (the vehicle is built at
-    /// fmi2ExitInitializationMode), inputs and outputs continuous.
-    pub fn variability(&self) -> &'static str {
-        match self.causality() {
-            Causality::Parameter => "fixed",
-            Causality::Input | Causality::Output => "continuous",
-        }
-    }
-
-    /// `initial` attribute value (`None`: not allowed for inputs).
-    pub fn initial(&self) -> Option<&'static str> {
-        match self.causality() {
-            Causality::Parameter => Some("exact"),
-            Causality::Input => None,
-            Causality::Output => Some("calculated"),
-        }
-    }
-
-    /// The start value as XML text, taken from the defaults (`None` for outputs).
-    pub fn start_text(&self) -> Option<String> {
-        let s = Settings::default();
-        match self.access {
-            Access::RealParameter { get, .. } => Some(format_real(get(&s))),
-            Access::IntegerParameter { get, .. } => Some(get(&s).to_string()),
-            Access::BooleanParameter { get, .. } => Some(get(&s).to_string()),
-            Access::RealInput => Some(format_real(super::settings::crank_torque_start())),
-            Access::RealOutput { .. } => None,
-        }
-    }
-}
-
-/// Formats a Real so that it reads back bit-identically (Rust's shortest round-trip form).
-pub fn format_real(v: f64) -> String {
-    let s = format!("{v:?}");
-    s.strip_suffix(".0").map(str::to_owned).unwrap_or(s)
-}
-
-/// A unit definition: SI base-unit exponents and display units.
-#[derive(Debug, Clone, Copy)]
-pub struct Unit {
-    /// Name as used in `unit` attributes.
-    pub name: &'static str,
-    /// Exponents of kg, m, s, rad (the base units this model uses).
-    pub kg: i32,
-    /// Exponent of m.
-    pub m: i32,
-    /// Exponent of s.
-    pub s: i32,
-    /// Exponent of rad.
-    pub rad: i32,
-    /// Display units: (name, factor) with display = factor * value.
-    pub display: &'static [(&'static str, f64)],
-}
+/// A variable of this FMU.
+pub type Variable = fmi2_slave::variables::Variable<Settings, VehicleOutputs>;
 
 const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
@@ -198,6 +20,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 0,
         s: 0,
+        a: 0,
         rad: 1,
         display: &[("deg", DEG_PER_RAD)],
     },
@@ -206,6 +29,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 0,
         s: -1,
+        a: 0,
         rad: 1,
         display: &[("rpm", RPM_PER_RAD_S), ("deg/s", DEG_PER_RAD)],
     },
@@ -214,6 +38,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 0,
         s: -2,
+        a: 0,
         rad: 1,
         display: &[("deg/s2", DEG_PER_RAD)],
     },
@@ -222,6 +47,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: -1,
         s: 0,
+        a: 0,
         rad: 1,
         display: &[("deg/m", DEG_PER_RAD)],
     },
@@ -230,6 +56,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 0,
         s: -1,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -238,6 +65,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 1,
         s: 0,
+        a: 0,
         rad: 0,
         display: &[("mm", 1000.0)],
     },
@@ -246,6 +74,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 1,
         s: -1,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -254,6 +83,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 1,
         s: -2,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -262,6 +92,7 @@ pub static UNITS: &[Unit] = &[
         kg: 0,
         m: 2,
         s: -1,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -270,6 +101,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 0,
         s: 0,
+        a: 0,
         rad: 0,
         display: &[("g", 1000.0)],
     },
@@ -278,6 +110,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: -3,
         s: 0,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -286,6 +119,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 2,
         s: 0,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -294,6 +128,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 1,
         s: -2,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -302,6 +137,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 0,
         s: -2,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -310,6 +146,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 2,
         s: -2,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -318,6 +155,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 2,
         s: -3,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -326,6 +164,7 @@ pub static UNITS: &[Unit] = &[
         kg: 1,
         m: 2,
         s: -2,
+        a: 0,
         rad: 0,
         display: &[],
     },
@@ -345,14 +184,31 @@ macro_rules! real_param {
 }
 
 macro_rules! output {
-    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $feed:expr, $init:expr, $($field:ident).+) => {
+    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $deps:expr, $init:expr, $($field:ident).+) => {
         Variable {
             vr: $vr,
             name: $name,
             description: $desc,
             unit: $unit,
             display_unit: $disp,
-            access: Access::RealOutput { get: |s| s.$($field).+, feedthrough: $feed, initial: $init },
+            access: Access::RealOutput { get: |o| o.$($field).+, depends: $deps, initial: $init },
+        }
+    };
+}
+
+macro_rules! derivative {
+    ($vr:expr, $state:expr, $unit:expr, $desc:expr, $deps:expr, $i:expr) => {
+        Variable {
+            vr: $vr,
+            name: concat!("der(", $state, ")"),
+            description: $desc,
+            unit: $unit,
+            display_unit: None,
+            access: Access::RealDerivative {
+                state: $state,
+                get: |o| o.derivatives[$i],
+                depends: $deps,
+            },
         }
     };
 }
@@ -363,11 +219,18 @@ const RAD: Option<&str> = Some("rad");
 const DEG: Option<&str> = Some("deg");
 const NONE: Option<&str> = None;
 const ANGLE_DEPS: InitialDeps = InitialDeps::AllKnowns;
+/// Depends on the crank angle only (kinematics, gravity, springs).
+const ANGLE: &[&str] = &["crankAngle"];
+/// Depends on the crank angle and speed (kinetic energy).
+const MOTION: &[&str] = &["crankAngle", "crankSpeed"];
+/// Depends on the crank state and, through the crank acceleration, on the input.
+const DRIVEN: &[&str] = &["crankAngle", "crankSpeed", "crankTorque"];
 
 /// The value reference of the input `crankTorque`.
 pub const VR_CRANK_TORQUE: u32 = 40;
 
-/// Every variable, in modelDescription.xml order.
+/// Every variable, in modelDescription.xml order. The continuous states are crankAngle,
+/// crankSpeed, crankWork and aeroWork, in the order of their `der(...)` entries.
 pub static VARIABLES: &[Variable] = &[
     Variable {
         vr: 200,
@@ -439,176 +302,66 @@ pub static VARIABLES: &[Variable] = &[
         description: "Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults",
         unit: Some("N.m"),
         display_unit: None,
-        access: Access::RealInput,
+        access: Access::RealInput { start: crank_torque_start },
     },
-    output!(50, "crankAngle", RAD, DEG, "Crank angle t1, continuous (not wrapped to one turn)", false, InitialDeps::Only(&["crankAngleStart"]), crank_angle),
-    output!(51, "crankSpeed", Some("rad/s"), Some("rpm"), "Crank speed", false, InitialDeps::Only(&["prescribedSpeed", "flappingFrequency", "crankSpeedStart"]), crank_speed),
-    output!(52, "crankAcceleration", Some("rad/s2"), NONE, "Crank acceleration", true, InitialDeps::AllKnowns, crank_acceleration),
-    output!(53, "couplerAngleRight", RAD, DEG, "Right coupler angle t2", false, ANGLE_DEPS, coupler_angle_right),
-    output!(54, "rockerAngleRight", RAD, DEG, "Right rocker angle t3", false, ANGLE_DEPS, rocker_angle_right),
-    output!(55, "couplerAngleLeft", RAD, DEG, "Left coupler angle t4", false, ANGLE_DEPS, coupler_angle_left),
-    output!(56, "rockerAngleLeft", RAD, DEG, "Left rocker angle t5", false, ANGLE_DEPS, rocker_angle_left),
-    output!(57, "flapAngleRight", RAD, DEG, "Right flap angle phi_R (tip up positive)", false, ANGLE_DEPS, flap_angle_right),
-    output!(58, "flapAngleLeft", RAD, DEG, "Left flap angle phi_L (tip up positive)", false, ANGLE_DEPS, flap_angle_left),
-    output!(59, "lift", Some("N"), NONE, "Total lift of both wings", true, InitialDeps::AllKnowns, lift),
-    output!(60, "thrust", Some("N"), NONE, "Total thrust of both wings", true, InitialDeps::AllKnowns, thrust),
-    output!(61, "liftRight", Some("N"), NONE, "Lift of the right wing", true, InitialDeps::AllKnowns, lift_right),
-    output!(62, "liftLeft", Some("N"), NONE, "Lift of the left wing", true, InitialDeps::AllKnowns, lift_left),
-    output!(63, "thrustRight", Some("N"), NONE, "Thrust of the right wing", true, InitialDeps::AllKnowns, thrust_right),
-    output!(64, "thrustLeft", Some("N"), NONE, "Thrust of the left wing", true, InitialDeps::AllKnowns, thrust_left),
-    output!(65, "aeroTorque", Some("N.m"), NONE, "Aerodynamic load torque at the crank", true, InitialDeps::AllKnowns, load.aero),
-    output!(66, "springTorque", Some("N.m"), NONE, "Spring load torque at the crank", false, InitialDeps::AllKnowns, load.spring),
-    output!(67, "inertiaTorque", Some("N.m"), NONE, "Inertia load torque at the crank (D + J_drive)*t1dd + C*t1d^2", true, InitialDeps::AllKnowns, load.inertia),
-    output!(68, "gravityTorque", Some("N.m"), NONE, "Gravity load torque at the crank", false, InitialDeps::AllKnowns, load.gravity),
-    output!(69, "loadTorque", Some("N.m"), NONE, "Total load torque the motor must supply at the crank (equals crankTorque when torque-driven)", true, InitialDeps::AllKnowns, load.total),
-    output!(70, "crankPower", Some("W"), NONE, "Power delivered at the crank, loadTorque*crankSpeed", true, InitialDeps::AllKnowns, crank_power),
-    output!(71, "aeroPower", Some("W"), NONE, "Power the flapping wings deliver to the air", true, InitialDeps::AllKnowns, aero_power),
-    output!(72, "kineticEnergy", Some("J"), NONE, "Kinetic energy of links and drive", false, InitialDeps::AllKnowns, kinetic_energy),
-    output!(73, "potentialEnergy", Some("J"), NONE, "Gravity potential energy (zero at O) plus spring energy", false, InitialDeps::AllKnowns, potential_energy),
+    output!(50, "crankAngle", RAD, DEG, "Crank angle t1, continuous (not wrapped to one turn)", ANGLE, InitialDeps::Only(&["crankAngleStart"]), snap.crank_angle),
+    output!(51, "crankSpeed", Some("rad/s"), Some("rpm"), "Crank speed", &["crankSpeed"], InitialDeps::Only(&["prescribedSpeed", "flappingFrequency", "crankSpeedStart"]), snap.crank_speed),
+    output!(52, "crankAcceleration", Some("rad/s2"), NONE, "Crank acceleration", DRIVEN, InitialDeps::AllKnowns, snap.crank_acceleration),
+    output!(53, "couplerAngleRight", RAD, DEG, "Right coupler angle t2", ANGLE, ANGLE_DEPS, snap.coupler_angle_right),
+    output!(54, "rockerAngleRight", RAD, DEG, "Right rocker angle t3", ANGLE, ANGLE_DEPS, snap.rocker_angle_right),
+    output!(55, "couplerAngleLeft", RAD, DEG, "Left coupler angle t4", ANGLE, ANGLE_DEPS, snap.coupler_angle_left),
+    output!(56, "rockerAngleLeft", RAD, DEG, "Left rocker angle t5", ANGLE, ANGLE_DEPS, snap.rocker_angle_left),
+    output!(57, "flapAngleRight", RAD, DEG, "Right flap angle phi_R (tip up positive)", ANGLE, ANGLE_DEPS, snap.flap_angle_right),
+    output!(58, "flapAngleLeft", RAD, DEG, "Left flap angle phi_L (tip up positive)", ANGLE, ANGLE_DEPS, snap.flap_angle_left),
+    output!(59, "lift", Some("N"), NONE, "Total lift of both wings", DRIVEN, InitialDeps::AllKnowns, snap.lift),
+    output!(60, "thrust", Some("N"), NONE, "Total thrust of both wings", DRIVEN, InitialDeps::AllKnowns, snap.thrust),
+    output!(61, "liftRight", Some("N"), NONE, "Lift of the right wing", DRIVEN, InitialDeps::AllKnowns, snap.lift_right),
+    output!(62, "liftLeft", Some("N"), NONE, "Lift of the left wing", DRIVEN, InitialDeps::AllKnowns, snap.lift_left),
+    output!(63, "thrustRight", Some("N"), NONE, "Thrust of the right wing", DRIVEN, InitialDeps::AllKnowns, snap.thrust_right),
+    output!(64, "thrustLeft", Some("N"), NONE, "Thrust of the left wing", DRIVEN, InitialDeps::AllKnowns, snap.thrust_left),
+    output!(65, "aeroTorque", Some("N.m"), NONE, "Aerodynamic load torque at the crank", DRIVEN, InitialDeps::AllKnowns, snap.load.aero),
+    output!(66, "springTorque", Some("N.m"), NONE, "Spring load torque at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.spring),
+    output!(67, "inertiaTorque", Some("N.m"), NONE, "Inertia load torque at the crank (D + J_drive)*t1dd + C*t1d^2", DRIVEN, InitialDeps::AllKnowns, snap.load.inertia),
+    output!(68, "gravityTorque", Some("N.m"), NONE, "Gravity load torque at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.gravity),
+    output!(69, "loadTorque", Some("N.m"), NONE, "Total load torque the motor must supply at the crank (equals crankTorque when torque-driven)", DRIVEN, InitialDeps::AllKnowns, snap.load.total),
+    output!(70, "crankPower", Some("W"), NONE, "Power delivered at the crank, loadTorque*crankSpeed", DRIVEN, InitialDeps::AllKnowns, snap.crank_power),
+    output!(71, "aeroPower", Some("W"), NONE, "Power the flapping wings deliver to the air", DRIVEN, InitialDeps::AllKnowns, snap.aero_power),
+    output!(72, "kineticEnergy", Some("J"), NONE, "Kinetic energy of links and drive", MOTION, InitialDeps::AllKnowns, snap.kinetic_energy),
+    output!(73, "potentialEnergy", Some("J"), NONE, "Gravity potential energy (zero at O) plus spring energy", ANGLE, InitialDeps::AllKnowns, snap.potential_energy),
+    output!(74, "crankWork", Some("J"), NONE, "Work done at the crank since the start, integral of crankTorque*crankSpeed (prescribed speed: loadTorque*crankSpeed)", &["crankWork"], InitialDeps::Only(&[]), crank_work),
+    output!(75, "aeroWork", Some("J"), NONE, "Work done on the air since the start, integral of aeroPower", &["aeroWork"], InitialDeps::Only(&[]), aero_work),
+    derivative!(80, "crankAngle", Some("rad/s"), "Derivative of crankAngle: crankSpeed (prescribed speed: 2*pi*flappingFrequency)", &["crankSpeed"], 0),
+    derivative!(81, "crankSpeed", Some("rad/s2"), "Derivative of crankSpeed: crankAcceleration (prescribed speed: 0)", DRIVEN, 1),
+    derivative!(82, "crankWork", Some("W"), "Derivative of crankWork: crankTorque*crankSpeed (prescribed speed: crankPower)", DRIVEN, 2),
+    derivative!(83, "aeroWork", Some("W"), "Derivative of aeroWork: aeroPower", DRIVEN, 3),
 ];
 
-/// The variable with this base type and value reference.
-pub fn find(base: BaseType, vr: u32) -> Option<&'static Variable> {
-    VARIABLES
-        .iter()
-        .find(|v| v.vr == vr && v.base_type() == base)
+/// The table with its lookups.
+pub fn table() -> Table<Settings, VehicleOutputs> {
+    Table(VARIABLES)
 }
 
 /// The variable with this name.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
+    table().by_name(name)
 }
 
-/// The 1-based index of a variable in ModelVariables.
-pub fn index_of(name: &str) -> Option<usize> {
-    VARIABLES.iter().position(|v| v.name == name).map(|i| i + 1)
-}
-
-/// The value references of a base type as compact ranges, e.g. "0..=31, 40, 50..=73".
-pub fn vr_ranges(base: BaseType) -> String {
-    let mut vrs: Vec<u32> = VARIABLES
-        .iter()
-        .filter(|v| v.base_type() == base)
-        .map(|v| v.vr)
-        .collect();
-    vrs.sort_unstable();
-    let mut parts = Vec::new();
-    let mut i = 0;
-    while i < vrs.len() {
-        let mut j = i;
-        while j + 1 < vrs.len() && vrs[j + 1] == vrs[j] + 1 {
-            j += 1;
-        }
-        parts.push(if j == i {
-            vrs[i].to_string()
-        } else {
-            format!("{}..={}", vrs[i], vrs[j])
-        });
-        i = j + 1;
-    }
-    if parts.is_empty() {
-        "none".to_owned()
-    } else {
-        parts.join(", ")
-    }
-}
-
-/// Canonical text of the table (everything that defines the FMU's interface), hashed into
-/// the GUID.
-pub fn canonical_text() -> String {
-    let mut t = String::from("FlappingWing FMI 2.0 co-simulation\n");
-    for v in VARIABLES {
-        t.push_str(&format!(
-            "{}|{}|{}|{}|{}|{}|{}|{}|{}\n",
-            v.vr,
-            v.name,
-            v.base_type().name(),
-            v.causality_name(),
-            v.variability(),
-            v.initial().unwrap_or("-"),
-            v.unit.unwrap_or("-"),
-            v.display_unit.unwrap_or("-"),
-            v.start_text().unwrap_or_else(|| "-".into()),
-        ));
-    }
-    t
-}
-
-/// FNV-1a, 128 bits.
-pub fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
-    const PRIME: u128 = 0x0000000001000000000000000000013B;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
-}
-
-/// The GUID, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`, a hash of [`canonical_text`].
+/// The GUID of this FMU (a hash of the table).
 pub fn guid() -> String {
-    let h = format!("{:032x}", fnv1a_128(canonical_text().as_bytes()));
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &h[0..8],
-        &h[8..12],
-        &h[12..16],
-        &h[16..20],
-        &h[20..32]
-    )
+    fmi2_slave::guid::<super::VehicleFmu>()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashSet;
 
     #[test]
-    fn names_and_value_references_are_unique() {
-        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(names.len(), VARIABLES.len());
-        let vrs: HashSet<_> = VARIABLES.iter().map(|v| v.vr).collect();
+    fn the_table_is_consistent() {
+        table().check(UNITS).unwrap();
         assert_eq!(
-            vrs.len(),
-            VARIABLES.len(),
-            "value references are unique across types too"
+            table().state_names(),
+            ["crankAngle", "crankSpeed", "crankWork", "aeroWork"]
         );
-    }
-
-    #[test]
-    fn every_unit_and_display_unit_is_defined() {
-        for v in VARIABLES {
-            if let Some(u) = v.unit {
-                let unit = UNITS
-                    .iter()
-                    .find(|x| x.name == u)
-                    .unwrap_or_else(|| panic!("{}: unit {u}", v.name));
-                if let Some(d) = v.display_unit {
-                    assert!(
-                        unit.display.iter().any(|(n, _)| *n == d),
-                        "{}: display unit {d}",
-                        v.name
-                    );
-                }
-            } else {
-                assert!(v.display_unit.is_none());
-            }
-        }
-    }
-
-    #[test]
-    fn initial_dependencies_name_parameters_or_inputs() {
-        for v in VARIABLES {
-            if let Access::RealOutput {
-                initial: InitialDeps::Only(names),
-                ..
-            } = v.access
-            {
-                for n in names {
-                    let d =
-                        by_name(n).unwrap_or_else(|| panic!("{}: unknown dependency {n}", v.name));
-                    assert_ne!(d.causality(), Causality::Output);
-                }
-            }
-        }
     }
 
     #[test]
@@ -640,7 +393,7 @@ mod tests {
         let p = crate::model::Params::default();
         assert_eq!(
             by_name("wingChord").unwrap().start_text(),
-            Some(format_real(p.aero.chord))
+            Some(fmi2_slave::variables::format_real(p.aero.chord))
         );
         assert_eq!(
             by_name("strips").unwrap().start_text(),
@@ -663,7 +416,11 @@ mod tests {
 
     #[test]
     fn ranges_are_compact() {
-        assert_eq!(vr_ranges(BaseType::Integer), "100");
-        assert!(vr_ranges(BaseType::Real).starts_with("0..=31, 40, 50..="));
+        use fmi2_slave::variables::BaseType;
+        assert_eq!(table().vr_ranges(BaseType::Integer), "100");
+        assert_eq!(
+            table().vr_ranges(BaseType::Real),
+            "0..=31, 40, 50..=75, 80..=83"
+        );
     }
 }

@@ -1,13 +1,13 @@
-//! One FMU instance: the FMI 2.0 co-simulation state machine, the step bookkeeping and the
-//! get/set dispatch through the variable table. Safe Rust: the C side lives in `exports.rs`.
+//! One FMU instance: the FMI 2.0 state machines of model exchange and co-simulation, the
+//! step bookkeeping, the integrator calls and the get/set dispatch through the model's
+//! variable table. Safe Rust: the C side lives in `exports.rs`.
 
-use super::settings::Settings;
-use super::types::{Fmi2Status, Fmi2StatusKind};
-use super::variables::{self, Access, BaseType, Variable, VR_CRANK_TORQUE};
-use crate::model::{Snapshot, Vehicle};
-use crate::solver;
+use crate::model::{Model, States};
+use crate::types::{Fmi2EventInfo, Fmi2Status, Fmi2StatusKind, Fmi2Type, FMI2_FALSE};
+use crate::variables::{Access, BaseType, Table, Variable};
 
-/// The states of the FMI 2.0 co-simulation state machine (FMI 2.0.4, section 4.2.4), as bits.
+/// The states of the FMI 2.0 state machines (model exchange: FMI 2.0.4 section 3.2.3,
+/// co-simulation: section 4.2.4), as bits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Phase {
     /// After fmi2Instantiate or fmi2Reset.
@@ -22,6 +22,30 @@ pub enum Phase {
     Terminated = 16,
     /// A panic was caught: only fmi2FreeInstance is allowed.
     Fatal = 32,
+    /// Model exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode.
+    EventMode = 64,
+    /// Model exchange: after fmi2EnterContinuousTimeMode.
+    ContinuousTimeMode = 128,
+}
+
+/// The states an instance of each interface can be in, in the order messages list them.
+fn phases_of(kind: Fmi2Type) -> &'static [Phase] {
+    match kind {
+        Fmi2Type::CoSimulation => &[
+            Phase::Instantiated,
+            Phase::InitializationMode,
+            Phase::StepComplete,
+            Phase::StepFailed,
+            Phase::Terminated,
+        ],
+        Fmi2Type::ModelExchange => &[
+            Phase::Instantiated,
+            Phase::InitializationMode,
+            Phase::EventMode,
+            Phase::ContinuousTimeMode,
+            Phase::Terminated,
+        ],
+    }
 }
 
 impl Phase {
@@ -34,6 +58,8 @@ impl Phase {
             Phase::StepFailed => "StepFailed",
             Phase::Terminated => "Terminated",
             Phase::Fatal => "Fatal",
+            Phase::EventMode => "EventMode",
+            Phase::ContinuousTimeMode => "ContinuousTimeMode",
         }
     }
 
@@ -50,6 +76,8 @@ impl Phase {
             Phase::StepComplete,
             Phase::StepFailed,
             Phase::Terminated,
+            Phase::EventMode,
+            Phase::ContinuousTimeMode,
         ]
         .into_iter()
         .find(|p| *p as u8 == b)
@@ -61,10 +89,24 @@ const INIT: u32 = Phase::InitializationMode as u32;
 const DONE: u32 = Phase::StepComplete as u32;
 const FAIL: u32 = Phase::StepFailed as u32;
 const TERM: u32 = Phase::Terminated as u32;
-const ANY_ALIVE: u32 = INST | INIT | DONE | FAIL | TERM;
+const EVNT: u32 = Phase::EventMode as u32;
+const CONT: u32 = Phase::ContinuousTimeMode as u32;
+const ANY_ALIVE: u32 = INST | INIT | DONE | FAIL | TERM | EVNT | CONT;
+
+/// Which interface a function belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// Both model exchange and co-simulation.
+    Common,
+    /// Model exchange only.
+    ModelExchange,
+    /// Co-simulation only.
+    CoSimulation,
+}
 
 /// Every FMI 2.0 function that takes an instance, with the states it is allowed in (the
-/// masks of the Reference FMUs' `fmi2Functions.c`, co-simulation part).
+/// masks of the Reference FMUs' `fmi2Functions.c`; the two interfaces' states are distinct
+/// bits, so one mask serves both).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
     /// fmi2SetDebugLogging.
@@ -119,8 +161,26 @@ pub enum Call {
     CancelStep,
     /// fmi2GetStatus and its typed siblings.
     GetStatus,
-    /// A model-exchange function (never allowed: this build is co-simulation only).
-    ModelExchange,
+    /// fmi2EnterEventMode.
+    EnterEventMode,
+    /// fmi2NewDiscreteStates.
+    NewDiscreteStates,
+    /// fmi2EnterContinuousTimeMode.
+    EnterContinuousTimeMode,
+    /// fmi2CompletedIntegratorStep.
+    CompletedIntegratorStep,
+    /// fmi2SetTime.
+    SetTime,
+    /// fmi2SetContinuousStates.
+    SetContinuousStates,
+    /// fmi2GetDerivatives.
+    GetDerivatives,
+    /// fmi2GetEventIndicators.
+    GetEventIndicators,
+    /// fmi2GetContinuousStates.
+    GetContinuousStates,
+    /// fmi2GetNominalsOfContinuousStates.
+    GetNominalsOfContinuousStates,
 }
 
 impl Call {
@@ -130,43 +190,69 @@ impl Call {
             Call::SetDebugLogging => ANY_ALIVE,
             Call::SetupExperiment | Call::EnterInitializationMode => INST,
             Call::ExitInitializationMode => INIT,
-            Call::Terminate => DONE | FAIL,
+            Call::Terminate => DONE | FAIL | EVNT | CONT,
             Call::Reset => ANY_ALIVE,
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => {
-                INIT | DONE | FAIL | TERM
+                INIT | DONE | FAIL | TERM | EVNT | CONT
             }
-            Call::SetReal => INST | INIT | DONE,
-            Call::SetInteger | Call::SetBoolean | Call::SetString => INST | INIT | DONE,
+            Call::SetReal => INST | INIT | DONE | EVNT | CONT,
+            Call::SetInteger | Call::SetBoolean | Call::SetString => INST | INIT | DONE | EVNT,
             Call::GetFmuState
             | Call::SetFmuState
             | Call::FreeFmuState
             | Call::SerializedFmuStateSize
             | Call::SerializeFmuState
             | Call::DeSerializeFmuState => ANY_ALIVE,
-            Call::GetDirectionalDerivative => INIT | DONE | FAIL | TERM,
+            Call::GetDirectionalDerivative => INIT | DONE | FAIL | TERM | EVNT | CONT,
             Call::SetRealInputDerivatives => INST | INIT | DONE,
             Call::GetRealOutputDerivatives => DONE | FAIL | TERM,
             Call::DoStep => DONE,
             Call::CancelStep => 0,
             Call::GetStatus => DONE | FAIL | TERM,
-            Call::ModelExchange => 0,
+            Call::EnterEventMode => EVNT | CONT,
+            Call::NewDiscreteStates => EVNT,
+            Call::EnterContinuousTimeMode => EVNT,
+            Call::CompletedIntegratorStep => CONT,
+            Call::SetTime => EVNT | CONT,
+            Call::SetContinuousStates => CONT,
+            Call::GetDerivatives | Call::GetEventIndicators | Call::GetContinuousStates => {
+                INIT | EVNT | CONT | TERM
+            }
+            Call::GetNominalsOfContinuousStates => INST | EVNT | CONT | TERM,
         }
     }
 
-    /// Names of the states in a mask, for messages.
-    pub fn allowed_states(self) -> String {
+    /// The interface the call belongs to.
+    pub fn interface(self) -> Interface {
+        match self {
+            Call::SetRealInputDerivatives
+            | Call::GetRealOutputDerivatives
+            | Call::DoStep
+            | Call::CancelStep
+            | Call::GetStatus => Interface::CoSimulation,
+            Call::EnterEventMode
+            | Call::NewDiscreteStates
+            | Call::EnterContinuousTimeMode
+            | Call::CompletedIntegratorStep
+            | Call::SetTime
+            | Call::SetContinuousStates
+            | Call::GetDerivatives
+            | Call::GetEventIndicators
+            | Call::GetContinuousStates
+            | Call::GetNominalsOfContinuousStates => Interface::ModelExchange,
+            _ => Interface::Common,
+        }
+    }
+
+    /// Names of the states of an instance of `kind` in which the call is allowed, for
+    /// messages.
+    pub fn allowed_states(self, kind: Fmi2Type) -> String {
         let m = self.mask();
-        let names: Vec<_> = [
-            Phase::Instantiated,
-            Phase::InitializationMode,
-            Phase::StepComplete,
-            Phase::StepFailed,
-            Phase::Terminated,
-        ]
-        .into_iter()
-        .filter(|p| m & (*p as u32) != 0)
-        .map(Phase::name)
-        .collect();
+        let names: Vec<_> = phases_of(kind)
+            .iter()
+            .filter(|p| m & (**p as u32) != 0)
+            .map(|p| p.name())
+            .collect();
         if names.is_empty() {
             "none".into()
         } else {
@@ -255,7 +341,8 @@ pub struct Clock {
 }
 
 impl Clock {
-    fn new(start: f64) -> Self {
+    /// A clock at `start` with no step taken.
+    pub fn new(start: f64) -> Self {
         Self {
             start,
             base: start,
@@ -271,7 +358,7 @@ impl Clock {
 
     /// The clock after one more step of size `h`. Step sizes within a relative 1e-9 of the
     /// current one (a host's rounding of `t_(k+1) - t_k`) count as the same step.
-    fn advanced(&self, h: f64) -> Clock {
+    pub fn advanced(&self, h: f64) -> Clock {
         if self.n > 0 && (h - self.step).abs() <= 1e-9 * self.step {
             Clock {
                 n: self.n + 1,
@@ -289,20 +376,21 @@ impl Clock {
 }
 
 /// Everything an FMU state captures: restoring it replays bit-identically.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Core {
+pub struct Core<M: Model> {
     /// State-machine state.
     pub phase: Phase,
     /// Parameters.
-    pub settings: Settings,
-    /// Input `crankTorque` at the current communication point [N m].
-    pub crank_torque: f64,
-    /// Its first time derivative (fmi2SetRealInputDerivatives) [N m/s].
-    pub crank_torque_derivative: f64,
-    /// Crank angle and speed [rad, rad/s].
-    pub y: [f64; 2],
-    /// Communication time.
+    pub settings: M::Settings,
+    /// The Real inputs, in table order.
+    pub inputs: Vec<f64>,
+    /// Their first time derivatives (fmi2SetRealInputDerivatives, co-simulation).
+    pub input_derivatives: Vec<f64>,
+    /// The continuous states.
+    pub x: M::States,
+    /// Communication time (co-simulation).
     pub clock: Clock,
+    /// Time set by fmi2SetTime (model exchange) [s].
+    pub time: f64,
     /// The integrator's proposed next step [s] (0: let it choose).
     pub h_next: f64,
     /// Time of the last successful step [s].
@@ -313,16 +401,72 @@ pub struct Core {
     pub last_step_status: Fmi2Status,
 }
 
-impl Default for Core {
+impl<M: Model> Clone for Core<M> {
+    fn clone(&self) -> Self {
+        Self {
+            phase: self.phase,
+            settings: self.settings.clone(),
+            inputs: self.inputs.clone(),
+            input_derivatives: self.input_derivatives.clone(),
+            x: self.x,
+            clock: self.clock,
+            time: self.time,
+            h_next: self.h_next,
+            last_successful_time: self.last_successful_time,
+            tolerance: self.tolerance,
+            last_step_status: self.last_step_status,
+        }
+    }
+}
+
+impl<M: Model> PartialEq for Core<M> {
+    fn eq(&self, o: &Self) -> bool {
+        self.phase == o.phase
+            && self.settings == o.settings
+            && self.inputs == o.inputs
+            && self.input_derivatives == o.input_derivatives
+            && self.x == o.x
+            && self.clock == o.clock
+            && self.time == o.time
+            && self.h_next == o.h_next
+            && self.last_successful_time == o.last_successful_time
+            && self.tolerance == o.tolerance
+            && self.last_step_status == o.last_step_status
+    }
+}
+
+impl<M: Model> std::fmt::Debug for Core<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Core")
+            .field("phase", &self.phase)
+            .field("settings", &self.settings)
+            .field("inputs", &self.inputs)
+            .field("x", &self.x)
+            .field("clock", &self.clock)
+            .field("time", &self.time)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<M: Model> Default for Core<M> {
     fn default() -> Self {
-        let settings = Settings::default();
+        let settings = M::Settings::default();
+        let inputs: Vec<f64> = table::<M>()
+            .inputs()
+            .iter()
+            .map(|v| match v.access {
+                Access::RealInput { start } => start(),
+                _ => 0.0,
+            })
+            .collect();
         Self {
             phase: Phase::Instantiated,
-            y: [settings.crank_angle_start, settings.crank_speed_start],
+            x: M::initial_states(&settings),
             settings,
-            crank_torque: super::settings::crank_torque_start(),
-            crank_torque_derivative: 0.0,
+            input_derivatives: vec![0.0; inputs.len()],
+            inputs,
             clock: Clock::new(0.0),
+            time: 0.0,
             h_next: 0.0,
             last_successful_time: 0.0,
             tolerance: None,
@@ -331,21 +475,37 @@ impl Default for Core {
     }
 }
 
-/// One instance of the FMU.
-pub struct Instance {
-    name: String,
-    logger: Box<dyn Logger>,
-    categories: u32,
-    core: Core,
-    vehicle: Option<Vehicle>,
-    outputs: Option<Snapshot>,
+/// The variable table of a model.
+pub fn table<M: Model>() -> Table<M::Settings, M::Outputs> {
+    Table(M::variables())
 }
 
-impl Instance {
-    /// A new instance in state Instantiated. With `logging_on` every category is logged;
-    /// without it every category but logEvents (warnings, discards, errors and fatal errors
-    /// are always reported unless fmi2SetDebugLogging turns them off).
+/// One instance of the FMU.
+pub struct Instance<M: Model> {
+    name: String,
+    kind: Fmi2Type,
+    logger: Box<dyn Logger>,
+    categories: u32,
+    core: Core<M>,
+    model: Option<M>,
+    outputs: Option<M::Outputs>,
+}
+
+impl<M: Model> Instance<M> {
+    /// A new co-simulation instance in state Instantiated; see [`Instance::with_type`].
     pub fn new(name: &str, logger: Box<dyn Logger>, logging_on: bool) -> Self {
+        Self::with_type(name, Fmi2Type::CoSimulation, logger, logging_on)
+    }
+
+    /// A new instance of `kind` in state Instantiated. With `logging_on` every category is
+    /// logged; without it every category but logEvents (warnings, discards, errors and fatal
+    /// errors are always reported unless fmi2SetDebugLogging turns them off).
+    pub fn with_type(
+        name: &str,
+        kind: Fmi2Type,
+        logger: Box<dyn Logger>,
+        logging_on: bool,
+    ) -> Self {
         let events = category_bit("logEvents").unwrap_or(0);
         let categories = if logging_on {
             ALL_CATEGORIES
@@ -354,10 +514,11 @@ impl Instance {
         };
         Self {
             name: name.to_owned(),
+            kind,
             logger,
             categories,
             core: Core::default(),
-            vehicle: None,
+            model: None,
             outputs: None,
         }
     }
@@ -367,14 +528,28 @@ impl Instance {
         &self.name
     }
 
+    /// The interface the instance was created for.
+    pub fn kind(&self) -> Fmi2Type {
+        self.kind
+    }
+
     /// The current state.
     pub fn phase(&self) -> Phase {
         self.core.phase
     }
 
     /// Everything an FMU state captures.
-    pub fn core(&self) -> &Core {
+    pub fn core(&self) -> &Core<M> {
         &self.core
+    }
+
+    /// The current time: the communication time (co-simulation) or the time of
+    /// fmi2SetTime (model exchange) [s].
+    pub fn time(&self) -> f64 {
+        match self.kind {
+            Fmi2Type::CoSimulation => self.core.clock.time(),
+            Fmi2Type::ModelExchange => self.core.time,
+        }
     }
 
     /// Logs through the host's logger if the message's category is enabled.
@@ -390,15 +565,23 @@ impl Instance {
         self.core.phase = Phase::Fatal;
     }
 
-    /// Checks that `call` is allowed in the current state.
+    /// Checks that `call` is allowed for this instance's interface and in the current state.
     pub fn check(&self, call: Call) -> CallResult {
         if self.core.phase == Phase::Fatal {
             return Err(Failure { status: Fmi2Status::Fatal, message: "the instance is in state Fatal after an earlier fatal error; only fmi2FreeInstance is allowed".into() });
         }
-        if call == Call::ModelExchange {
-            return Err(Failure::error(
-                "model exchange is not implemented by this FMU (co-simulation only)",
-            ));
+        match (call.interface(), self.kind) {
+            (Interface::ModelExchange, Fmi2Type::CoSimulation) => {
+                return Err(Failure::error(
+                    "a model-exchange function; this instance was instantiated for co-simulation (fmi2CoSimulation)",
+                ))
+            }
+            (Interface::CoSimulation, Fmi2Type::ModelExchange) => {
+                return Err(Failure::error(
+                    "a co-simulation function; this instance was instantiated for model exchange (fmi2ModelExchange)",
+                ))
+            }
+            _ => {}
         }
         if call == Call::CancelStep {
             return Err(Failure::error(
@@ -409,7 +592,7 @@ impl Instance {
             return Err(Failure::error(format!(
                 "not allowed in state {}; allowed in: {}",
                 self.core.phase.name(),
-                call.allowed_states()
+                call.allowed_states(self.kind)
             )));
         }
         Ok(())
@@ -468,6 +651,7 @@ impl Instance {
         }
         self.core.tolerance = tolerance;
         self.core.clock = Clock::new(start);
+        self.core.time = start;
         self.core.last_successful_time = start;
         Ok(())
     }
@@ -479,44 +663,28 @@ impl Instance {
         Ok(())
     }
 
-    fn initial_state(&self) -> [f64; 2] {
-        let s = &self.core.settings;
-        if s.prescribed_speed {
-            [s.crank_angle_start, s.prescribed_crank_speed()]
-        } else {
-            [s.crank_angle_start, s.crank_speed_start]
-        }
-    }
-
-    fn build_vehicle(settings: &Settings) -> CallResult<Vehicle> {
-        settings.validate().map_err(Failure::error)?;
-        Vehicle::new(settings.params.clone()).map_err(|e| Failure::error(e.to_string()))
-    }
-
-    /// fmi2ExitInitializationMode: validates the parameters and builds the vehicle.
+    /// fmi2ExitInitializationMode: validates the settings and builds the model; co-simulation
+    /// goes to StepComplete, model exchange to EventMode.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        let vehicle = Self::build_vehicle(&self.core.settings)?;
-        self.vehicle = Some(vehicle);
-        self.core.y = self.initial_state();
+        let model = M::build(&self.core.settings).map_err(Failure::error)?;
+        self.core.x = M::initial_states(&self.core.settings);
         self.core.h_next = 0.0;
         self.core.last_successful_time = self.core.clock.time();
         self.core.last_step_status = Fmi2Status::Ok;
-        self.core.phase = Phase::StepComplete;
+        self.core.phase = match self.kind {
+            Fmi2Type::CoSimulation => Phase::StepComplete,
+            Fmi2Type::ModelExchange => Phase::EventMode,
+        };
         self.outputs = None;
         self.log(
             Fmi2Status::Ok,
             &format!(
-                "initialised at t = {} s, crank angle {} rad, speed {} rad/s, {}",
-                self.core.clock.time(),
-                self.core.y[0],
-                self.core.y[1],
-                if self.core.settings.prescribed_speed {
-                    "prescribed speed"
-                } else {
-                    "torque-driven"
-                }
+                "initialised at t = {} s, {}",
+                self.time(),
+                model.describe(&self.core.x)
             ),
         );
+        self.model = Some(model);
         Ok(())
     }
 
@@ -529,16 +697,21 @@ impl Instance {
     /// fmi2Reset: back to Instantiated with every start value.
     pub fn reset(&mut self) -> CallResult {
         self.core = Core::default();
-        self.vehicle = None;
+        self.model = None;
         self.outputs = None;
         Ok(())
     }
 
-    fn lookup(&self, base: BaseType, vr: u32) -> CallResult<&'static Variable> {
-        variables::find(base, vr).ok_or_else(|| {
+    fn lookup(
+        &self,
+        base: BaseType,
+        vr: u32,
+    ) -> CallResult<&'static Variable<M::Settings, M::Outputs>> {
+        let t = table::<M>();
+        t.find(base, vr).ok_or_else(|| {
             let other = [BaseType::Real, BaseType::Integer, BaseType::Boolean]
                 .into_iter()
-                .filter_map(|b| variables::find(b, vr))
+                .filter_map(|b| t.find(b, vr))
                 .next()
                 .map(|v| {
                     format!(
@@ -551,45 +724,39 @@ impl Instance {
             Failure::error(format!(
                 "value reference {vr} is not a {} variable{other}; valid references are {}",
                 base.name(),
-                variables::vr_ranges(base)
+                t.vr_ranges(base)
             ))
         })
     }
 
-    /// The outputs at the current time, state and input, computed on first use.
-    fn outputs(&mut self) -> CallResult<Snapshot> {
-        if let Some(s) = self.outputs {
-            return Ok(s);
-        }
-        let built;
-        let vehicle = match (&self.vehicle, self.core.phase) {
-            (Some(v), _) if self.core.phase != Phase::InitializationMode => v,
+    /// The model and the states to evaluate: in initialization mode a model built from the
+    /// current settings and the initial states, else the built model and the current states.
+    fn with_model<T>(
+        &self,
+        what: &str,
+        f: impl FnOnce(&M, &M::States) -> Result<T, String>,
+    ) -> CallResult<T> {
+        let t = self.time();
+        let r = match (&self.model, self.core.phase) {
+            (Some(m), p) if p != Phase::InitializationMode => f(m, &self.core.x),
             _ => {
-                built = Self::build_vehicle(&self.core.settings).map_err(|f| {
-                    Failure::error(format!("cannot compute the outputs: {}", f.message))
-                })?;
-                &built
+                let m = M::build(&self.core.settings)
+                    .map_err(|e| Failure::error(format!("cannot compute the {what}: {e}")))?;
+                f(&m, &M::initial_states(&self.core.settings))
             }
         };
-        let y = if self.core.phase == Phase::InitializationMode {
-            self.initial_state()
-        } else {
-            self.core.y
-        };
-        let snap = if self.core.settings.prescribed_speed {
-            vehicle.snapshot(y[0], y[1], 0.0)
-        } else {
-            vehicle
-                .snapshot_torque_driven(y[0], y[1], self.core.crank_torque)
-                .map_err(|e| {
-                    Failure::error(format!(
-                        "cannot compute the outputs at t = {} s: {e}",
-                        self.core.clock.time()
-                    ))
-                })?
-        };
-        self.outputs = Some(snap);
-        Ok(snap)
+        r.map_err(|e| Failure::error(format!("cannot compute the {what} at t = {t} s: {e}")))
+    }
+
+    /// The outputs at the current time, state and input, computed on first use.
+    fn outputs(&mut self) -> CallResult<M::Outputs> {
+        if let Some(s) = &self.outputs {
+            return Ok(s.clone());
+        }
+        let (t, u) = (self.time(), self.core.inputs.clone());
+        let out = self.with_model("outputs", |m, x| m.outputs(t, x, &u))?;
+        self.outputs = Some(out.clone());
+        Ok(out)
     }
 
     /// fmi2GetReal.
@@ -598,11 +765,17 @@ impl Instance {
             .iter()
             .map(|&vr| self.lookup(BaseType::Real, vr))
             .collect::<CallResult<Vec<_>>>()?;
+        let t = table::<M>();
         for (var, out) in vars.into_iter().zip(values.iter_mut()) {
             *out = match var.access {
                 Access::RealParameter { get, .. } => get(&self.core.settings),
-                Access::RealInput => self.core.crank_torque,
-                Access::RealOutput { get, .. } => get(&self.outputs()?),
+                Access::RealInput { .. } => {
+                    let i = t.input_position(var.vr).expect("an input of the table");
+                    self.core.inputs[i]
+                }
+                Access::RealOutput { get, .. } | Access::RealDerivative { get, .. } => {
+                    get(&self.outputs()?)
+                }
                 _ => unreachable!("lookup returned a Real variable"),
             };
         }
@@ -647,13 +820,14 @@ impl Instance {
         }
     }
 
-    fn check_settable(&self, var: &Variable) -> CallResult {
+    fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {
         match var.access {
-            Access::RealOutput { .. } => Err(Failure::error(format!(
-                "`{}` (value reference {}) is an output; only inputs and parameters can be set",
-                var.name, var.vr
+            Access::RealOutput { .. } | Access::RealDerivative { .. } => Err(Failure::error(format!(
+                "`{}` (value reference {}) is {}; only inputs and parameters can be set",
+                var.name, var.vr,
+                if matches!(var.access, Access::RealOutput { .. }) { "an output" } else { "a calculated local" }
             ))),
-            Access::RealInput => Ok(()),
+            Access::RealInput { .. } => Ok(()),
             _ if matches!(self.core.phase, Phase::Instantiated | Phase::InitializationMode) => Ok(()),
             _ => Err(Failure::error(format!(
                 "parameter `{}` has variability fixed and cannot be set in state {}; set it before fmi2ExitInitializationMode",
@@ -669,7 +843,7 @@ impl Instance {
         for (&vr, &x) in vrs.iter().zip(values) {
             let var = self.lookup(BaseType::Real, vr)?;
             self.check_settable(var)?;
-            if matches!(var.access, Access::RealInput) && !x.is_finite() {
+            if matches!(var.access, Access::RealInput { .. }) && !x.is_finite() {
                 return Err(Failure::error(format!(
                     "input `{}` must be finite, got {x}",
                     var.name
@@ -677,10 +851,14 @@ impl Instance {
             }
             vars.push(var);
         }
+        let t = table::<M>();
         for (var, &x) in vars.into_iter().zip(values) {
             match var.access {
                 Access::RealParameter { set, .. } => set(&mut self.core.settings, x),
-                Access::RealInput => self.core.crank_torque = x,
+                Access::RealInput { .. } => {
+                    let i = t.input_position(var.vr).expect("an input of the table");
+                    self.core.inputs[i] = x;
+                }
                 _ => unreachable!("checked settable"),
             }
         }
@@ -718,7 +896,7 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2SetRealInputDerivatives: first derivatives of `crankTorque` only; the input is
+    /// fmi2SetRealInputDerivatives: first derivatives of Real inputs only; each input is
     /// extrapolated linearly from the current communication point during the next steps.
     pub fn set_real_input_derivatives(
         &mut self,
@@ -726,26 +904,40 @@ impl Instance {
         orders: &[i32],
         values: &[f64],
     ) -> CallResult {
+        let t = table::<M>();
+        let mut positions = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            if vr != VR_CRANK_TORQUE {
-                return Err(Failure::error(format!("value reference {vr} is not a Real input; the only input is crankTorque ({VR_CRANK_TORQUE})")));
-            }
+            let Some(i) = t.input_position(vr) else {
+                let inputs: Vec<String> = t
+                    .inputs()
+                    .iter()
+                    .map(|v| format!("{} ({})", v.name, v.vr))
+                    .collect();
+                return Err(Failure::error(format!(
+                    "value reference {vr} is not a Real input; the inputs are {}",
+                    inputs.join(", ")
+                )));
+            };
             if order != 1 {
                 return Err(Failure::error(format!("derivative order {order} is not supported; only order 1 is (maxOutputDerivativeOrder and interpolation are first order)")));
             }
             if !x.is_finite() {
                 return Err(Failure::error(format!(
-                    "the derivative of crankTorque must be finite, got {x}"
+                    "the derivative of {} must be finite, got {x}",
+                    t.inputs()[i].name
                 )));
             }
+            positions.push((i, x));
         }
-        if let Some(&x) = values.get(..vrs.len()).and_then(|v| v.last()) {
-            self.core.crank_torque_derivative = x;
+        for (i, x) in positions {
+            self.core.input_derivatives[i] = x;
         }
         Ok(())
     }
 
-    /// fmi2DoStep: integrates from the current communication point to the next.
+    /// fmi2DoStep: integrates the continuous states from the current communication point to
+    /// the next with the adaptive Dormand-Prince integrator; inputs are held, or extrapolated
+    /// linearly after fmi2SetRealInputDerivatives.
     pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
         let now = self.core.clock.time();
         if !(h > 0.0 && h.is_finite()) {
@@ -760,45 +952,41 @@ impl Instance {
         }
         let clock = self.core.clock.advanced(h);
         let t_end = clock.time();
-        let settings = &self.core.settings;
-        if settings.prescribed_speed {
-            let w = settings.prescribed_crank_speed();
-            self.core.y = [settings.crank_angle_start + w * (t_end - clock.start), w];
-        } else {
-            let vehicle = self
-                .vehicle
-                .as_ref()
-                .ok_or_else(|| Failure::error("no vehicle: the instance was not initialised"))?;
-            let (u0, du) = (self.core.crank_torque, self.core.crank_torque_derivative);
-            let rhs = |t: f64, y: &[f64; 2]| {
-                vehicle
-                    .crank_acceleration(y[0], y[1], u0 + du * (t - now))
-                    .map(|a| [y[1], a])
-            };
-            let mut opts = solver::Options::default();
-            if let Some(tol) = self.core.tolerance {
-                opts.rtol = tol;
-                opts.atol = tol * 1e-2;
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| Failure::error("no model: the instance was not initialised"))?;
+        let (u0, du) = (&self.core.inputs, &self.core.input_derivatives);
+        let mut u = u0.clone();
+        let rhs = |t: f64, x: &M::States| {
+            for ((ui, u0i), dui) in u.iter_mut().zip(u0).zip(du) {
+                *ui = u0i + dui * (t - now);
             }
-            match solver::integrate(rhs, now, self.core.y, t_end, self.core.h_next, &opts) {
-                Ok(out) => {
-                    self.core.y = out.y;
-                    self.core.h_next = out.h_next;
+            model.derivatives(t, x, &u)
+        };
+        let mut opts = ode_solver::Options::default();
+        if let Some(tol) = self.core.tolerance {
+            opts.rtol = tol;
+            opts.atol = tol * 1e-2;
+        }
+        match M::States::integrate(rhs, now, self.core.x, t_end, self.core.h_next, &opts) {
+            Ok((x, h_next)) => {
+                self.core.x = x;
+                self.core.h_next = h_next;
+            }
+            Err(e) => {
+                let (t, y) = last_accepted(&e).unwrap_or((now, self.core.x.as_slice().to_vec()));
+                if y.len() == M::States::LEN {
+                    self.core.x.as_mut_slice().copy_from_slice(&y);
                 }
-                Err(e) => {
-                    let (t, y) = last_accepted(&e).unwrap_or((now, self.core.y.to_vec()));
-                    if let [a, b] = y[..] {
-                        self.core.y = [a, b];
-                    }
-                    self.core.last_successful_time = t;
-                    self.core.last_step_status = Fmi2Status::Discard;
-                    self.core.phase = Phase::StepFailed;
-                    self.outputs = None;
-                    return Err(Failure {
-                        status: Fmi2Status::Discard,
-                        message: format!("integration from t = {now} s to {t_end} s failed: {e}; last successful time {t} s"),
-                    });
-                }
+                self.core.last_successful_time = t;
+                self.core.last_step_status = Fmi2Status::Discard;
+                self.core.phase = Phase::StepFailed;
+                self.outputs = None;
+                return Err(Failure {
+                    status: Fmi2Status::Discard,
+                    message: format!("integration from t = {now} s to {t_end} s failed: {e}; last successful time {t} s"),
+                });
             }
         }
         self.core.clock = clock;
@@ -828,7 +1016,7 @@ impl Instance {
         }
     }
 
-    /// fmi2GetBooleanStatus(fmi2Terminated): this FMU never asks to terminate.
+    /// fmi2GetBooleanStatus(fmi2Terminated): the FMU never asks to terminate.
     pub fn boolean_status(&self, kind: Fmi2StatusKind) -> CallResult<bool> {
         match kind {
             Fmi2StatusKind::Terminated => Ok(false),
@@ -838,175 +1026,143 @@ impl Instance {
         }
     }
 
+    // -----------------------------------------------------------------------------------
+    // Model exchange
+
+    fn check_length(&self, what: &str, n: usize, expected: usize) -> CallResult {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(Failure::error(format!(
+                "{what} is {n}; this FMU has {expected}"
+            )))
+        }
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.core.phase = Phase::EventMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: the model has no events, so nothing changes and no further
+    /// iteration or time event is needed.
+    pub fn new_discrete_states(&mut self, info: &mut Fmi2EventInfo) -> CallResult {
+        *info = Fmi2EventInfo {
+            new_discrete_states_needed: FMI2_FALSE,
+            terminate_simulation: FMI2_FALSE,
+            nominals_of_continuous_states_changed: FMI2_FALSE,
+            values_of_continuous_states_changed: FMI2_FALSE,
+            next_event_time_defined: FMI2_FALSE,
+            next_event_time: 0.0,
+        };
+        Ok(())
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.core.phase = Phase::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation), never an event.
+    pub fn completed_integrator_step(&mut self) -> CallResult<(bool, bool)> {
+        Ok((false, false))
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(Failure::error(format!("time must be finite, got {t}")));
+        }
+        self.core.time = t;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        self.check_length("nx", x.len(), M::States::LEN)?;
+        let names = table::<M>().state_names();
+        if let Some((i, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(Failure::error(format!(
+                "state {i} (`{}`) must be finite, got {v}",
+                names.get(i).copied().unwrap_or("?")
+            )));
+        }
+        self.core.x.as_mut_slice().copy_from_slice(x);
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2GetContinuousStates (in initialization mode: the initial states).
+    pub fn get_continuous_states(&self, x: &mut [f64]) -> CallResult {
+        self.check_length("nx", x.len(), M::States::LEN)?;
+        let s = if self.core.phase == Phase::InitializationMode {
+            M::initial_states(&self.core.settings)
+        } else {
+            self.core.x
+        };
+        x.copy_from_slice(s.as_slice());
+        Ok(())
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn get_derivatives(&self, dx: &mut [f64]) -> CallResult {
+        self.check_length("nx", dx.len(), M::States::LEN)?;
+        let (t, u) = (self.time(), &self.core.inputs);
+        let d = self.with_model("derivatives", |m, x| m.derivatives(t, x, u))?;
+        dx.copy_from_slice(d.as_slice());
+        Ok(())
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn get_nominals(&self, x: &mut [f64]) -> CallResult {
+        self.check_length("nx", x.len(), M::States::LEN)?;
+        x.copy_from_slice(M::nominals(&self.core.settings).as_slice());
+        Ok(())
+    }
+
+    /// fmi2GetEventIndicators: the model has none.
+    pub fn get_event_indicators(&self, z: &[f64]) -> CallResult {
+        self.check_length("ni", z.len(), 0).map_err(|f| {
+            Failure::error(format!(
+                "{} event indicators (numberOfEventIndicators=\"0\")",
+                f.message
+            ))
+        })
+    }
+
     /// fmi2SetFMUstate / fmi2DeSerializeFMUstate then fmi2SetFMUstate: restores a saved core.
-    pub fn restore(&mut self, core: &Core) -> CallResult {
-        let vehicle = match core.phase {
-            Phase::StepComplete | Phase::StepFailed | Phase::Terminated => {
-                Some(Self::build_vehicle(&core.settings)?)
-            }
-            _ => None,
+    pub fn restore(&mut self, core: &Core<M>) -> CallResult {
+        if !phases_of(self.kind).contains(&core.phase) {
+            return Err(Failure::error(format!(
+                "the FMU state is in state {}, which a {} instance cannot be in",
+                core.phase.name(),
+                match self.kind {
+                    Fmi2Type::CoSimulation => "co-simulation",
+                    Fmi2Type::ModelExchange => "model-exchange",
+                }
+            )));
+        }
+        let model = match core.phase {
+            Phase::Instantiated | Phase::InitializationMode => None,
+            _ => Some(M::build(&core.settings).map_err(Failure::error)?),
         };
         self.core = core.clone();
-        self.vehicle = vehicle;
+        self.model = model;
         self.outputs = None;
         Ok(())
     }
 }
 
-fn last_accepted(e: &solver::SolverError) -> Option<(f64, Vec<f64>)> {
-    use solver::SolverError as S;
+fn last_accepted(e: &ode_solver::SolverError) -> Option<(f64, Vec<f64>)> {
+    use ode_solver::SolverError as S;
     match e {
         S::StepSizeTooSmall { t, y, .. }
         | S::NonFinite { t, y }
         | S::TooManySteps { t, y, .. }
         | S::Rhs { t, y, .. } => Some((*t, y.clone())),
         S::InvalidRequest(_) => None,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use std::cell::RefCell;
-    use std::rc::Rc;
-
-    #[derive(Clone, Default)]
-    struct Captured(Rc<RefCell<Vec<(Fmi2Status, String, String)>>>);
-
-    impl Logger for Captured {
-        fn log(&self, status: Fmi2Status, category: &str, message: &str) {
-            self.0
-                .borrow_mut()
-                .push((status, category.into(), message.into()));
-        }
-    }
-
-    fn instance() -> (Instance, Captured) {
-        let log = Captured::default();
-        (Instance::new("test", Box::new(log.clone()), false), log)
-    }
-
-    #[test]
-    fn wrong_state_is_refused_with_the_allowed_states() {
-        let (inst, _) = instance();
-        let f = inst.check(Call::DoStep).unwrap_err();
-        assert_eq!(f.status, Fmi2Status::Error);
-        assert!(f.message.contains("state Instantiated"), "{}", f.message);
-        assert!(f.message.contains("StepComplete"), "{}", f.message);
-    }
-
-    #[test]
-    fn unknown_value_reference_names_the_valid_ones() {
-        let (mut inst, _) = instance();
-        inst.enter_initialization_mode().unwrap();
-        let mut v = [0.0];
-        let f = inst.get_real(&[99], &mut v).unwrap_err();
-        assert!(
-            f.message.starts_with(
-                "value reference 99 is not a Real variable; valid references are 0..=31"
-            ),
-            "{}",
-            f.message
-        );
-        let f = inst.get_real(&[100], &mut v).unwrap_err();
-        assert!(
-            f.message.contains("Integer variable `strips`"),
-            "{}",
-            f.message
-        );
-    }
-
-    #[test]
-    fn parameters_read_back_and_reset_restores_starts() {
-        let (mut inst, _) = instance();
-        inst.set_real(&[12], &[0.2]).unwrap();
-        inst.set_boolean(&[200], &[true]).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        let mut v = [0.0];
-        inst.get_real(&[12], &mut v).unwrap();
-        assert_eq!(v[0], 0.2);
-        inst.reset().unwrap();
-        assert_eq!(inst.core(), &Core::default());
-    }
-
-    #[test]
-    fn outputs_cannot_be_set_and_fixed_parameters_only_before_initialisation() {
-        let (mut inst, _) = instance();
-        let f = inst.set_real(&[59], &[1.0]).unwrap_err();
-        assert!(
-            f.message
-                .contains("`lift` (value reference 59) is an output"),
-            "{}",
-            f.message
-        );
-        inst.core.phase = Phase::StepComplete;
-        let f = inst.set_real(&[12], &[1.0]).unwrap_err();
-        assert!(
-            f.message.contains("cannot be set in state StepComplete"),
-            "{}",
-            f.message
-        );
-        inst.set_real(&[VR_CRANK_TORQUE], &[0.01]).unwrap();
-        assert!(inst.set_real(&[VR_CRANK_TORQUE], &[f64::NAN]).is_err());
-    }
-
-    #[test]
-    fn invalid_parameters_are_refused_at_exit_with_the_model_message() {
-        let (mut inst, _) = instance();
-        inst.set_real(&[12], &[f64::NAN]).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        let f = inst.exit_initialization_mode().unwrap_err();
-        assert!(f.message.contains("aero.chord"), "{}", f.message);
-        assert_eq!(inst.phase(), Phase::InitializationMode);
-    }
-
-    #[test]
-    fn debug_logging_categories_are_honoured() {
-        let (mut inst, log) = instance();
-        inst.log(Fmi2Status::Ok, "hidden");
-        inst.log(Fmi2Status::Error, "shown");
-        assert_eq!(log.0.borrow().len(), 1);
-        inst.set_debug_logging(true, &["logEvents"]).unwrap();
-        inst.log(Fmi2Status::Ok, "shown");
-        inst.log(Fmi2Status::Error, "hidden");
-        assert_eq!(log.0.borrow().len(), 2);
-        assert_eq!(log.0.borrow()[1].1, "logEvents");
-        let f = inst.set_debug_logging(true, &["logNothing"]).unwrap_err();
-        assert!(
-            f.message.contains("unknown log category `logNothing`"),
-            "{}",
-            f.message
-        );
-    }
-
-    #[test]
-    fn clock_counts_steps_and_absorbs_host_rounding() {
-        let mut c = Clock::new(0.0);
-        for k in 1..=1000u32 {
-            let next = f64::from(k) * 1e-3;
-            c = c.advanced(next - c.time());
-        }
-        assert_eq!(c.n, 1000);
-        assert_eq!(c.time(), 1000.0 * 1e-3);
-    }
-
-    #[test]
-    fn prescribed_speed_steps_need_no_physics_to_advance_the_crank() {
-        let (mut inst, _) = instance();
-        inst.set_boolean(&[200], &[true]).unwrap();
-        inst.setup_experiment(None, 0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        inst.exit_initialization_mode().unwrap();
-        inst.do_step(0.0, 0.1).unwrap();
-        let w = std::f64::consts::TAU * 3.5;
-        assert_eq!(inst.core().y, [w * 0.1, w]);
-        let f = inst.do_step(0.5, 0.1).unwrap_err();
-        assert!(
-            f.message
-                .contains("currentCommunicationPoint 0.5 does not match the instance's time 0.1"),
-            "{}",
-            f.message
-        );
-        assert!(inst.do_step(0.1, 0.0).is_err());
     }
 }

@@ -1,20 +1,21 @@
 //! Serialized FMU states: a versioned, GUID-stamped, checksummed byte blob.
 //!
-//! Layout (little endian): magic `FWFMU2ST`, format version (u32), GUID length (u16) and
+//! Layout (little endian): magic `FMI2SLST`, format version (u32), GUID length (u16) and
 //! bytes, payload length (u32), payload, FNV-1a 64 checksum of everything before it. The
-//! payload holds the state-machine state, every parameter and the input in variable-table
-//! order, then the integrator state and the step bookkeeping. Reals are stored as raw bits,
-//! so a round trip is bit-identical.
+//! payload holds the state-machine state, every parameter and input in variable-table
+//! order, the input derivatives, the continuous states, then the step bookkeeping. Reals are
+//! stored as raw bits, so a round trip is bit-identical. The GUID ties a blob to one model
+//! and one build of its table.
 
-use super::instance::{Clock, Core, Phase};
-use super::settings::Settings;
-use super::types::Fmi2Status;
-use super::variables::{self, Access};
+use crate::instance::{table, Clock, Core, Phase};
+use crate::model::{guid, Model, States};
+use crate::types::Fmi2Status;
+use crate::variables::Access;
 
 /// First bytes of every blob.
-pub const MAGIC: &[u8; 8] = b"FWFMU2ST";
+pub const MAGIC: &[u8; 8] = b"FMI2SLST";
 /// Version of the layout; bump it whenever the payload changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 fn fnv1a_64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf29ce484222325, |h, &b| {
@@ -23,31 +24,38 @@ fn fnv1a_64(bytes: &[u8]) -> u64 {
 }
 
 /// Serializes a core.
-pub fn encode(core: &Core) -> Vec<u8> {
+pub fn encode<M: Model>(core: &Core<M>) -> Vec<u8> {
     let mut p = Vec::new();
     p.push(core.phase.to_byte());
-    for v in variables::VARIABLES {
+    let mut inputs = core.inputs.iter();
+    for v in M::variables() {
         match v.access {
             Access::RealParameter { get, .. } => {
                 p.extend(get(&core.settings).to_bits().to_le_bytes())
             }
             Access::IntegerParameter { get, .. } => p.extend(get(&core.settings).to_le_bytes()),
             Access::BooleanParameter { get, .. } => p.push(u8::from(get(&core.settings))),
-            Access::RealInput => p.extend(core.crank_torque.to_bits().to_le_bytes()),
-            Access::RealOutput { .. } => {}
+            Access::RealInput { .. } => {
+                let u = inputs.next().copied().unwrap_or(0.0);
+                p.extend(u.to_bits().to_le_bytes())
+            }
+            Access::RealOutput { .. } | Access::RealDerivative { .. } => {}
         }
     }
     let c = &core.clock;
-    for x in [
-        core.crank_torque_derivative,
-        core.y[0],
-        core.y[1],
-        c.start,
-        c.base,
-        c.step,
-        core.h_next,
-        core.last_successful_time,
-    ] {
+    for x in core
+        .input_derivatives
+        .iter()
+        .chain(core.x.as_slice())
+        .chain(&[
+            c.start,
+            c.base,
+            c.step,
+            core.time,
+            core.h_next,
+            core.last_successful_time,
+        ])
+    {
         p.extend(x.to_bits().to_le_bytes());
     }
     p.extend(c.n.to_le_bytes());
@@ -55,7 +63,7 @@ pub fn encode(core: &Core) -> Vec<u8> {
     p.extend(core.tolerance.unwrap_or(0.0).to_bits().to_le_bytes());
     p.push(core.last_step_status as u8);
 
-    let guid = variables::guid();
+    let guid = guid::<M>();
     let mut out = Vec::with_capacity(p.len() + 64);
     out.extend(MAGIC);
     out.extend(FORMAT_VERSION.to_le_bytes());
@@ -97,10 +105,13 @@ impl<'a> Reader<'a> {
 
 /// Reads a blob made by [`encode`]; a foreign, corrupted or truncated one is refused with a
 /// message saying what was expected.
-pub fn decode(bytes: &[u8]) -> Result<Core, String> {
+pub fn decode<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
     let mut r = Reader { bytes, at: 0 };
     if r.take(8, "the magic number")? != MAGIC {
-        return Err("not a serialized FlappingWing FMU state (wrong magic number)".into());
+        return Err(format!(
+            "not a serialized {} FMU state (wrong magic number)",
+            M::MODEL_IDENTIFIER
+        ));
     }
     let version = u32::from_le_bytes(r.array("format version")?);
     if version != FORMAT_VERSION {
@@ -108,7 +119,7 @@ pub fn decode(bytes: &[u8]) -> Result<Core, String> {
     }
     let n = u16::from_le_bytes(r.array("GUID length")?) as usize;
     let guid = String::from_utf8_lossy(r.take(n, "GUID")?).into_owned();
-    let ours = variables::guid();
+    let ours = crate::model::guid::<M>();
     if guid != ours {
         return Err(format!(
             "serialized FMU state was made by an FMU with GUID {guid}; this FMU's GUID is {ours}"
@@ -136,25 +147,35 @@ pub fn decode(bytes: &[u8]) -> Result<Core, String> {
     let phase_byte = p.u8("state")?;
     let phase = Phase::from_byte(phase_byte)
         .ok_or_else(|| format!("serialized FMU state has unknown machine state {phase_byte}"))?;
-    let mut settings = Settings::default();
-    let mut crank_torque = 0.0;
-    for v in variables::VARIABLES {
+    let mut settings = M::Settings::default();
+    let mut inputs = Vec::new();
+    for v in M::variables() {
         match v.access {
             Access::RealParameter { set, .. } => set(&mut settings, p.f64(v.name)?),
             Access::IntegerParameter { set, .. } => {
                 set(&mut settings, i32::from_le_bytes(p.array(v.name)?))?
             }
             Access::BooleanParameter { set, .. } => set(&mut settings, p.u8(v.name)? != 0),
-            Access::RealInput => crank_torque = p.f64(v.name)?,
-            Access::RealOutput { .. } => {}
+            Access::RealInput { .. } => inputs.push(p.f64(v.name)?),
+            Access::RealOutput { .. } | Access::RealDerivative { .. } => {}
         }
     }
-    let crank_torque_derivative = p.f64("crank torque derivative")?;
-    let y = [p.f64("crank angle")?, p.f64("crank speed")?];
-    let (start, base, step) = (
+    let inputs_vars = table::<M>().inputs();
+    let mut input_derivatives = Vec::with_capacity(inputs.len());
+    for v in &inputs_vars {
+        input_derivatives.push(p.f64(&format!("derivative of {}", v.name))?);
+    }
+    let mut x = M::States::zeros();
+    for (i, name) in table::<M>().state_names().iter().enumerate() {
+        if let Some(xi) = x.as_mut_slice().get_mut(i) {
+            *xi = p.f64(name)?;
+        }
+    }
+    let (start, base, step, time) = (
         p.f64("start time")?,
         p.f64("clock base")?,
         p.f64("clock step")?,
+        p.f64("model-exchange time")?,
     );
     let h_next = p.f64("next step size")?;
     let last_successful_time = p.f64("last successful time")?;
@@ -180,73 +201,19 @@ pub fn decode(bytes: &[u8]) -> Result<Core, String> {
     Ok(Core {
         phase,
         settings,
-        crank_torque,
-        crank_torque_derivative,
-        y,
+        inputs,
+        input_derivatives,
+        x,
         clock: Clock {
             start,
             base,
             step,
             n,
         },
+        time,
         h_next,
         last_successful_time,
         tolerance: has_tol.then_some(tol),
         last_step_status: status,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn sample() -> Core {
-        let mut settings = Settings::default();
-        settings.params.aero.strips = 13;
-        settings.prescribed_speed = true;
-        Core {
-            phase: Phase::StepComplete,
-            settings,
-            y: [1.234_567_890_123, -0.1 / 3.0],
-            clock: Clock {
-                start: 0.0,
-                base: 0.5,
-                step: 1e-3,
-                n: 17,
-            },
-            tolerance: Some(1e-7),
-            h_next: 3.3e-4,
-            ..Core::default()
-        }
-    }
-
-    #[test]
-    fn round_trip_is_exact() {
-        let c = sample();
-        assert_eq!(decode(&encode(&c)).unwrap(), c);
-    }
-
-    #[test]
-    fn corrupted_blobs_are_refused() {
-        let b = encode(&sample());
-        let mut bad = b.clone();
-        let k = bad.len() / 2;
-        bad[k] ^= 0x40;
-        assert!(decode(&bad).unwrap_err().contains("corrupted"));
-        assert!(decode(&b[..b.len() - 3]).unwrap_err().contains("truncated"));
-        assert!(decode(b"hello world, not a state")
-            .unwrap_err()
-            .contains("magic"));
-    }
-
-    #[test]
-    fn foreign_builds_are_refused() {
-        let mut b = encode(&sample());
-        b[8] = 9;
-        assert!(decode(&b).unwrap_err().contains("format version 9"));
-        let mut b = encode(&sample());
-        b[15] = b'z';
-        let e = decode(&b).unwrap_err();
-        assert!(e.contains("this FMU's GUID is"), "{e}");
-    }
 }

@@ -1,10 +1,10 @@
-//! The default experiment simulated in-process through the same [`Instance`] code the C
-//! functions use: the FMU's reference result.
+//! A model's default experiment simulated in-process through the same [`Instance`] code the
+//! C functions use: the FMU's reference result.
 
-use super::instance::{Instance, Logger};
-use super::types::Fmi2Status;
-use super::variables::{format_real, Access, VARIABLES};
-use super::xml::DEFAULT_EXPERIMENT;
+use crate::instance::{Failure, Instance, Logger};
+use crate::model::Model;
+use crate::types::Fmi2Status;
+use crate::variables::{format_real, Access};
 
 /// Rows of the reference result are written every this many communication steps.
 pub const REFERENCE_EVERY: u64 = 10;
@@ -17,17 +17,18 @@ impl Logger for Collect {
     }
 }
 
-/// Simulates the default experiment (all start values, `crankTorque` = its start) with a
-/// step of [`DEFAULT_EXPERIMENT`]'s step size and returns a CSV of `time` and every output,
-/// one row every [`REFERENCE_EVERY`] steps, Reals in their shortest round-trip form.
-pub fn default_experiment_csv() -> Result<String, String> {
-    let (t0, t1, h) = DEFAULT_EXPERIMENT;
-    let mut inst = Instance::new("reference", Box::new(Collect(Default::default())), false);
-    let fail = |f: super::instance::Failure| format!("default experiment failed: {}", f.message);
+/// Simulates the default experiment in co-simulation (all start values, inputs at their
+/// starts) with the step size of [`Model::DEFAULT_EXPERIMENT`] and returns a CSV of `time`
+/// and every output, one row every [`REFERENCE_EVERY`] steps, Reals in their shortest
+/// round-trip form.
+pub fn default_experiment_csv<M: Model>() -> Result<String, String> {
+    let (t0, t1, h) = M::DEFAULT_EXPERIMENT;
+    let mut inst = Instance::<M>::new("reference", Box::new(Collect(Default::default())), false);
+    let fail = |f: Failure| format!("default experiment failed: {}", f.message);
     inst.setup_experiment(None, t0, Some(t1)).map_err(fail)?;
     inst.enter_initialization_mode().map_err(fail)?;
     inst.exit_initialization_mode().map_err(fail)?;
-    let outputs: Vec<_> = VARIABLES
+    let outputs: Vec<_> = M::variables()
         .iter()
         .filter(|v| matches!(v.access, Access::RealOutput { .. }))
         .collect();
@@ -41,11 +42,11 @@ pub fn default_experiment_csv() -> Result<String, String> {
     let mut values = vec![0.0; vrs.len()];
     for k in 0..=steps {
         if k > 0 {
-            inst.do_step(inst.core().clock.time(), h).map_err(fail)?;
+            inst.do_step(inst.time(), h).map_err(fail)?;
         }
         if k % REFERENCE_EVERY == 0 {
             inst.get_real(&vrs, &mut values).map_err(fail)?;
-            csv.push_str(&format_real(inst.core().clock.time()));
+            csv.push_str(&format_real(inst.time()));
             for x in &values {
                 csv.push(',');
                 csv.push_str(&format_real(*x));

@@ -1,17 +1,13 @@
-//! modelDescription.xml, generated from the variable table with quick-xml in the order of the
-//! FMI 2.0 schema (fmi2ModelDescription.xsd).
+//! modelDescription.xml, generated from a model's variable table with quick-xml in the order
+//! of the FMI 2.0 schema (fmi2ModelDescription.xsd). Model exchange and co-simulation are
+//! both declared, with the same model identifier.
 
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-use super::instance::LOG_CATEGORIES;
-use super::variables::{self, format_real, Access, Causality, InitialDeps, VARIABLES};
-
-/// The model identifier: the name of the shared library and of the .fmu.
-pub const MODEL_IDENTIFIER: &str = "FlappingWing";
-
-/// The default experiment: start, stop and step size [s].
-pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 2.0, 1e-3);
+use crate::instance::{table, LOG_CATEGORIES};
+use crate::model::{guid, Model};
+use crate::variables::{format_real, Access, Causality, InitialDeps, Table};
 
 type W = Writer<Vec<u8>>;
 
@@ -39,40 +35,64 @@ fn index_list(indices: impl IntoIterator<Item = usize>) -> String {
         .join(" ")
 }
 
-/// The complete modelDescription.xml.
-pub fn model_description() -> String {
+/// The complete modelDescription.xml of a model.
+pub fn model_description<M: Model>() -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_all(&mut w).expect("writing XML to memory cannot fail");
+    write_all::<M>(&mut w).expect("writing XML to memory cannot fail");
     let mut s = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
     s.push('\n');
     s
 }
 
-fn write_all(w: &mut W) -> std::io::Result<()> {
+/// Dependencies as sorted 1-based indices.
+fn indices<S: Default, O>(t: &Table<S, O>, names: &[&str]) -> String {
+    let mut idx: Vec<usize> = names
+        .iter()
+        .map(|n| t.index_of(n).expect("checked by Table::check"))
+        .collect();
+    idx.sort_unstable();
+    index_list(idx)
+}
+
+fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let guid = variables::guid();
-    let version = env!("CARGO_PKG_VERSION");
-    let tool = format!("flapping-wing {version}");
+    let guid = guid::<M>();
+    let t = table::<M>();
+    let vars = M::variables();
     start(
         w,
         "fmiModelDescription",
         &[
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
+            ("modelName", M::MODEL_IDENTIFIER),
             ("guid", &guid),
-            ("description", "Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs"),
-            ("version", version),
-            ("license", "MIT OR Apache-2.0"),
-            ("generationTool", &tool),
+            ("description", M::DESCRIPTION),
+            ("version", M::VERSION),
+            ("license", M::LICENSE),
+            ("generationTool", M::GENERATION_TOOL),
             ("variableNamingConvention", "flat"),
             ("numberOfEventIndicators", "0"),
         ],
     )?;
     empty(
         w,
+        "ModelExchange",
+        &[
+            ("modelIdentifier", M::MODEL_IDENTIFIER),
+            ("needsExecutionTool", "false"),
+            ("completedIntegratorStepNotNeeded", "true"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    )?;
+    empty(
+        w,
         "CoSimulation",
         &[
-            ("modelIdentifier", MODEL_IDENTIFIER),
+            ("modelIdentifier", M::MODEL_IDENTIFIER),
             ("needsExecutionTool", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
             ("canInterpolateInputs", "true"),
@@ -87,9 +107,15 @@ fn write_all(w: &mut W) -> std::io::Result<()> {
     )?;
 
     start(w, "UnitDefinitions", &[])?;
-    for u in variables::UNITS {
+    for u in M::units() {
         start(w, "Unit", &[("name", u.name)])?;
-        let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
+        let exps = [
+            ("kg", u.kg),
+            ("m", u.m),
+            ("s", u.s),
+            ("A", u.a),
+            ("rad", u.rad),
+        ];
         let texts: Vec<(&str, String)> = exps
             .iter()
             .filter(|(_, e)| *e != 0)
@@ -118,7 +144,7 @@ fn write_all(w: &mut W) -> std::io::Result<()> {
     }
     end(w, "LogCategories")?;
 
-    let (t0, t1, h) = DEFAULT_EXPERIMENT;
+    let (t0, t1, h) = M::DEFAULT_EXPERIMENT;
     empty(
         w,
         "DefaultExperiment",
@@ -130,7 +156,7 @@ fn write_all(w: &mut W) -> std::io::Result<()> {
     )?;
 
     start(w, "ModelVariables", &[])?;
-    for (i, v) in VARIABLES.iter().enumerate() {
+    for (i, v) in vars.iter().enumerate() {
         w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
             " index {} ",
             i + 1
@@ -158,55 +184,79 @@ fn write_all(w: &mut W) -> std::io::Result<()> {
         if let Some(s) = &start_text {
             type_attrs.push(("start", s.as_str()));
         }
+        let derivative_of = match v.access {
+            Access::RealDerivative { state, .. } => t.index_of(state).map(|i| i.to_string()),
+            _ => None,
+        };
+        if let Some(d) = &derivative_of {
+            type_attrs.push(("derivative", d.as_str()));
+        }
         empty(w, v.base_type().name(), &type_attrs)?;
         end(w, "ScalarVariable")?;
     }
     end(w, "ModelVariables")?;
 
-    let input = variables::index_of("crankTorque").expect("the table has crankTorque");
-    let knowns: Vec<usize> = VARIABLES
+    let knowns: Vec<usize> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.causality() != Causality::Output)
+        .filter(|(_, v)| matches!(v.causality(), Causality::Parameter | Causality::Input))
         .map(|(i, _)| i + 1)
         .collect();
     start(w, "ModelStructure", &[])?;
     start(w, "Outputs", &[])?;
-    for (i, v) in VARIABLES.iter().enumerate() {
-        if let Access::RealOutput { feedthrough, .. } = v.access {
-            let deps = if feedthrough {
-                input.to_string()
-            } else {
-                String::new()
-            };
+    for (i, v) in vars.iter().enumerate() {
+        if let Access::RealOutput { depends, .. } = v.access {
             empty(
                 w,
                 "Unknown",
-                &[("index", &(i + 1).to_string()), ("dependencies", &deps)],
+                &[
+                    ("index", &(i + 1).to_string()),
+                    ("dependencies", &indices(&t, depends)),
+                ],
             )?;
         }
     }
     end(w, "Outputs")?;
-    start(w, "InitialUnknowns", &[])?;
-    for (i, v) in VARIABLES.iter().enumerate() {
-        if let Access::RealOutput { initial, .. } = v.access {
-            let deps = match initial {
-                InitialDeps::AllKnowns => index_list(knowns.iter().copied()),
-                InitialDeps::Only(names) => {
-                    let mut idx: Vec<usize> = names
-                        .iter()
-                        .map(|n| variables::index_of(n).expect("checked by a test"))
-                        .collect();
-                    idx.sort_unstable();
-                    index_list(idx)
-                }
-            };
+    let derivatives: Vec<_> = vars
+        .iter()
+        .enumerate()
+        .filter_map(|(i, v)| match v.access {
+            Access::RealDerivative { depends, .. } => Some((i + 1, depends)),
+            _ => None,
+        })
+        .collect();
+    if !derivatives.is_empty() {
+        start(w, "Derivatives", &[])?;
+        for (index, depends) in &derivatives {
             empty(
                 w,
                 "Unknown",
-                &[("index", &(i + 1).to_string()), ("dependencies", &deps)],
+                &[
+                    ("index", &index.to_string()),
+                    ("dependencies", &indices(&t, depends)),
+                ],
             )?;
         }
+        end(w, "Derivatives")?;
+    }
+    // InitialUnknowns: every calculated output and derivative (the states are outputs),
+    // ordered by index; each depends on parameters and inputs only.
+    start(w, "InitialUnknowns", &[])?;
+    for (i, v) in vars.iter().enumerate() {
+        let initial = match v.access {
+            Access::RealOutput { initial, .. } => initial,
+            Access::RealDerivative { .. } => InitialDeps::AllKnowns,
+            _ => continue,
+        };
+        let deps = match initial {
+            InitialDeps::AllKnowns => index_list(knowns.iter().copied()),
+            InitialDeps::Only(names) => indices(&t, names),
+        };
+        empty(
+            w,
+            "Unknown",
+            &[("index", &(i + 1).to_string()), ("dependencies", &deps)],
+        )?;
     }
     end(w, "InitialUnknowns")?;
     end(w, "ModelStructure")?;
@@ -214,9 +264,9 @@ fn write_all(w: &mut W) -> std::io::Result<()> {
 }
 
 /// The variable table as Markdown (for the README and the FMU's documentation).
-pub fn variables_markdown() -> String {
+pub fn variables_markdown<M: Model>() -> String {
     let mut s = String::from("| name | vr | type | causality | unit | start | description |\n|---|---|---|---|---|---|---|\n");
-    for v in VARIABLES {
+    for v in M::variables() {
         let unit = match (v.unit, v.display_unit) {
             (Some(u), Some(d)) => format!("{u} ({d})"),
             (Some(u), None) => u.to_owned(),

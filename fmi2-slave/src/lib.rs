@@ -1,0 +1,34 @@
+//! A model-independent FMI 2.0 layer: model exchange and co-simulation in one binary.
+//!
+//! A model crate implements [`Model`] (its settings, its variable table, its continuous
+//! states with their derivatives and its outputs) and invokes [`export_fmi2!`] once; this
+//! crate provides everything else:
+//!
+//! - [`types`]: the C types of the standard.
+//! - [`variables`]: the types of a variable table (value references, names, units, start
+//!   values, dependencies) and the GUID hash.
+//! - [`model`]: the [`Model`] trait and the continuous-state vector.
+//! - [`instance`]: the state machines, the clock and the integrator calls (safe Rust).
+//! - [`serialize`]: FMU state blobs.
+//! - [`xml`]: modelDescription.xml from the table, in schema order.
+//! - [`reference`]: the default experiment simulated in-process (the reference result).
+//! - [`exports`]: the generic C functions and the [`export_fmi2!`] macro (the only `unsafe`
+//!   code with `types`).
+//!
+//! The co-simulation layer owns the integrator: each fmi2DoStep integrates the model's
+//! continuous states with the adaptive Dormand-Prince integrator of [`ode_solver`].
+
+pub mod exports;
+pub mod instance;
+pub mod model;
+pub mod reference;
+pub mod serialize;
+pub mod types;
+pub mod variables;
+pub mod xml;
+
+#[cfg(test)]
+mod testing;
+
+pub use model::{guid, Model, States};
+pub use ode_solver;

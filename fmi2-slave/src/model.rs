@@ -1,0 +1,125 @@
+//! What a model provides to the FMI layer: the [`Model`] trait (hooks only, no FMI) and the
+//! [`States`] vector of its continuous states.
+
+use crate::variables::{Table, Unit, Variable};
+use ode_solver::{Options, SolverError};
+
+/// The continuous-state vector of a model: `[f64; N]`.
+pub trait States: Copy + PartialEq + std::fmt::Debug + Send + 'static {
+    /// The number of continuous states.
+    const LEN: usize;
+    /// All zeros.
+    fn zeros() -> Self;
+    /// The components.
+    fn as_slice(&self) -> &[f64];
+    /// The components, writable.
+    fn as_mut_slice(&mut self) -> &mut [f64];
+    /// Integrates dx/dt = f(t, x) from (t0, x0) to t_end with the adaptive Dormand-Prince
+    /// integrator of [`ode_solver`]; returns the state at `t_end` and the proposed next step.
+    fn integrate<E: std::fmt::Display>(
+        f: impl FnMut(f64, &Self) -> Result<Self, E>,
+        t0: f64,
+        x0: Self,
+        t_end: f64,
+        h_start: f64,
+        opts: &Options,
+    ) -> Result<(Self, f64), SolverError>;
+}
+
+impl<const N: usize> States for [f64; N] {
+    const LEN: usize = N;
+
+    fn zeros() -> Self {
+        [0.0; N]
+    }
+
+    fn as_slice(&self) -> &[f64] {
+        self
+    }
+
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        self
+    }
+
+    fn integrate<E: std::fmt::Display>(
+        f: impl FnMut(f64, &Self) -> Result<Self, E>,
+        t0: f64,
+        x0: Self,
+        t_end: f64,
+        h_start: f64,
+        opts: &Options,
+    ) -> Result<(Self, f64), SolverError> {
+        ode_solver::integrate(f, t0, x0, t_end, h_start, opts).map(|o| (o.y, o.h_next))
+    }
+}
+
+/// A model the FMI layer can export. The model only fills in hooks: its settings, its
+/// variable table, its continuous states, their derivatives and its outputs, as pure
+/// functions of (time, states, inputs). The FMI layer owns the state machine, the clock, the
+/// integrator (co-simulation) and everything C.
+///
+/// The continuous states are the `state` variables of the table's
+/// [`Access::RealDerivative`](crate::variables::Access::RealDerivative) entries, in table order.
+pub trait Model: Sized + 'static {
+    /// Everything a host sets before fmi2ExitInitializationMode (the parameters).
+    type Settings: Clone + PartialEq + std::fmt::Debug + Default + Send + 'static;
+    /// The continuous states.
+    type States: States;
+    /// Everything the outputs are read from (by the table's getters).
+    type Outputs: Clone;
+
+    /// The model identifier: the name of the shared library and of the .fmu.
+    const MODEL_IDENTIFIER: &'static str;
+    /// One-line description for modelDescription.xml.
+    const DESCRIPTION: &'static str;
+    /// Version of the model (modelDescription.xml `version`).
+    const VERSION: &'static str;
+    /// `generationTool` of modelDescription.xml.
+    const GENERATION_TOOL: &'static str;
+    /// License (modelDescription.xml `license`).
+    const LICENSE: &'static str = "MIT OR Apache-2.0";
+    /// The default experiment: start, stop and step size [s].
+    const DEFAULT_EXPERIMENT: (f64, f64, f64);
+
+    /// THE variable table.
+    fn variables() -> &'static [Variable<Self::Settings, Self::Outputs>];
+
+    /// The units the table uses.
+    fn units() -> &'static [Unit];
+
+    /// The text hashed into the GUID: by default the model identifier and the canonical text
+    /// of the table.
+    fn guid_text() -> String {
+        Table(Self::variables()).canonical_text(&format!("{} FMI 2.0", Self::MODEL_IDENTIFIER))
+    }
+
+    /// Validates the settings and builds the model (at fmi2ExitInitializationMode, and to
+    /// compute outputs in initialization mode). The error is logged as is.
+    fn build(settings: &Self::Settings) -> Result<Self, String>;
+
+    /// The continuous states at the start time, from the settings.
+    fn initial_states(settings: &Self::Settings) -> Self::States;
+
+    /// Nominal values of the continuous states (fmi2GetNominalsOfContinuousStates).
+    fn nominals(_settings: &Self::Settings) -> Self::States {
+        let mut x = Self::States::zeros();
+        x.as_mut_slice().iter_mut().for_each(|v| *v = 1.0);
+        x
+    }
+
+    /// dx/dt at time `t` [s], states `x` and inputs `u` (in table order).
+    fn derivatives(&self, t: f64, x: &Self::States, u: &[f64]) -> Result<Self::States, String>;
+
+    /// Every output (and derivative variable) at time `t`, states `x` and inputs `u`.
+    fn outputs(&self, t: f64, x: &Self::States, u: &[f64]) -> Result<Self::Outputs, String>;
+
+    /// A short description of the initial state for the log at fmi2ExitInitializationMode.
+    fn describe(&self, x: &Self::States) -> String {
+        format!("states {:?}", x.as_slice())
+    }
+}
+
+/// The GUID of a model, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid<M: Model>() -> String {
+    crate::variables::guid_of(&M::guid_text())
+}

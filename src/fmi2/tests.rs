@@ -1,0 +1,212 @@
+//! The vehicle's binding through the generic instance, in-process (no C).
+
+use super::*;
+use fmi2_slave::instance::{Call, Clock, Core, Instance, Logger, Phase};
+use fmi2_slave::serialize::{decode, encode};
+use fmi2_slave::types::Fmi2Status;
+use std::cell::RefCell;
+use std::rc::Rc;
+
+const VR_CRANK_TORQUE: u32 = 40;
+
+#[derive(Clone, Default)]
+struct Captured(Rc<RefCell<Vec<(Fmi2Status, String, String)>>>);
+
+impl Logger for Captured {
+    fn log(&self, status: Fmi2Status, category: &str, message: &str) {
+        self.0
+            .borrow_mut()
+            .push((status, category.into(), message.into()));
+    }
+}
+
+fn instance() -> (Instance<VehicleFmu>, Captured) {
+    let log = Captured::default();
+    (Instance::new("test", Box::new(log.clone()), false), log)
+}
+
+#[test]
+fn wrong_state_is_refused_with_the_allowed_states() {
+    let (inst, _) = instance();
+    let f = inst.check(Call::DoStep).unwrap_err();
+    assert_eq!(f.status, Fmi2Status::Error);
+    assert!(f.message.contains("state Instantiated"), "{}", f.message);
+    assert!(f.message.contains("StepComplete"), "{}", f.message);
+}
+
+#[test]
+fn unknown_value_reference_names_the_valid_ones() {
+    let (mut inst, _) = instance();
+    inst.enter_initialization_mode().unwrap();
+    let mut v = [0.0];
+    let f = inst.get_real(&[99], &mut v).unwrap_err();
+    assert!(
+        f.message
+            .starts_with("value reference 99 is not a Real variable; valid references are 0..=31"),
+        "{}",
+        f.message
+    );
+    let f = inst.get_real(&[100], &mut v).unwrap_err();
+    assert!(
+        f.message.contains("Integer variable `strips`"),
+        "{}",
+        f.message
+    );
+}
+
+#[test]
+fn parameters_read_back_and_reset_restores_starts() {
+    let (mut inst, _) = instance();
+    inst.set_real(&[12], &[0.2]).unwrap();
+    inst.set_boolean(&[200], &[true]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let mut v = [0.0];
+    inst.get_real(&[12], &mut v).unwrap();
+    assert_eq!(v[0], 0.2);
+    inst.reset().unwrap();
+    assert_eq!(inst.core(), &Core::default());
+}
+
+#[test]
+fn outputs_cannot_be_set_and_fixed_parameters_only_before_initialisation() {
+    let (mut inst, _) = instance();
+    let f = inst.set_real(&[59], &[1.0]).unwrap_err();
+    assert!(
+        f.message
+            .contains("`lift` (value reference 59) is an output"),
+        "{}",
+        f.message
+    );
+    let f = inst.set_real(&[81], &[1.0]).unwrap_err();
+    assert!(f.message.contains("`der(crankSpeed)`"), "{}", f.message);
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let f = inst.set_real(&[12], &[1.0]).unwrap_err();
+    assert!(
+        f.message.contains("cannot be set in state StepComplete"),
+        "{}",
+        f.message
+    );
+    inst.set_real(&[VR_CRANK_TORQUE], &[0.01]).unwrap();
+    assert!(inst.set_real(&[VR_CRANK_TORQUE], &[f64::NAN]).is_err());
+}
+
+#[test]
+fn invalid_parameters_are_refused_at_exit_with_the_model_message() {
+    let (mut inst, _) = instance();
+    inst.set_real(&[12], &[f64::NAN]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let f = inst.exit_initialization_mode().unwrap_err();
+    assert!(f.message.contains("aero.chord"), "{}", f.message);
+    assert_eq!(inst.phase(), Phase::InitializationMode);
+}
+
+#[test]
+fn debug_logging_categories_are_honoured() {
+    let (mut inst, log) = instance();
+    inst.log(Fmi2Status::Ok, "hidden");
+    inst.log(Fmi2Status::Error, "shown");
+    assert_eq!(log.0.borrow().len(), 1);
+    inst.set_debug_logging(true, &["logEvents"]).unwrap();
+    inst.log(Fmi2Status::Ok, "shown");
+    inst.log(Fmi2Status::Error, "hidden");
+    assert_eq!(log.0.borrow().len(), 2);
+    assert_eq!(log.0.borrow()[1].1, "logEvents");
+    let f = inst.set_debug_logging(true, &["logNothing"]).unwrap_err();
+    assert!(
+        f.message.contains("unknown log category `logNothing`"),
+        "{}",
+        f.message
+    );
+}
+
+#[test]
+fn clock_counts_steps_and_absorbs_host_rounding() {
+    let mut c = Clock::new(0.0);
+    for k in 1..=1000u32 {
+        let next = f64::from(k) * 1e-3;
+        c = c.advanced(next - c.time());
+    }
+    assert_eq!(c.n, 1000);
+    assert_eq!(c.time(), 1000.0 * 1e-3);
+}
+
+/// With prescribed speed the states are integrated too: the angle's derivative is the
+/// constant w, which Dormand-Prince integrates exactly up to rounding, and the speed's is 0.
+#[test]
+fn prescribed_speed_steps_turn_the_crank_at_two_pi_f() {
+    let (mut inst, _) = instance();
+    inst.set_boolean(&[200], &[true]).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.do_step(0.0, 0.1).unwrap();
+    let w = std::f64::consts::TAU * 3.5;
+    let x = inst.core().x;
+    assert!((x[0] - w * 0.1).abs() < 1e-13, "{x:?}");
+    assert_eq!(x[1], w);
+    let f = inst.do_step(0.5, 0.1).unwrap_err();
+    assert!(
+        f.message
+            .contains("currentCommunicationPoint 0.5 does not match the instance's time 0.1"),
+        "{}",
+        f.message
+    );
+    assert!(inst.do_step(0.1, 0.0).is_err());
+}
+
+fn sample() -> Core<VehicleFmu> {
+    let mut settings = Settings::default();
+    settings.params.aero.strips = 13;
+    settings.prescribed_speed = true;
+    Core {
+        phase: Phase::StepComplete,
+        settings,
+        x: [1.234_567_890_123, -0.1 / 3.0, 0.25, 0.125],
+        clock: Clock {
+            start: 0.0,
+            base: 0.5,
+            step: 1e-3,
+            n: 17,
+        },
+        tolerance: Some(1e-7),
+        h_next: 3.3e-4,
+        ..Core::default()
+    }
+}
+
+#[test]
+fn serialized_round_trip_is_exact() {
+    let c = sample();
+    assert_eq!(decode::<VehicleFmu>(&encode(&c)).unwrap(), c);
+}
+
+#[test]
+fn corrupted_blobs_are_refused() {
+    let b = encode(&sample());
+    let mut bad = b.clone();
+    let k = bad.len() / 2;
+    bad[k] ^= 0x40;
+    assert!(decode::<VehicleFmu>(&bad)
+        .unwrap_err()
+        .contains("corrupted"));
+    assert!(decode::<VehicleFmu>(&b[..b.len() - 3])
+        .unwrap_err()
+        .contains("truncated"));
+    let e = decode::<VehicleFmu>(b"hello world, not a state").unwrap_err();
+    assert!(e.contains("not a serialized FlappingWing FMU state"), "{e}");
+}
+
+#[test]
+fn foreign_builds_are_refused() {
+    let mut b = encode(&sample());
+    b[8] = 9;
+    assert!(decode::<VehicleFmu>(&b)
+        .unwrap_err()
+        .contains("format version 9"));
+    let mut b = encode(&sample());
+    b[15] = b'z';
+    let e = decode::<VehicleFmu>(&b).unwrap_err();
+    assert!(e.contains("this FMU's GUID is"), "{e}");
+}
