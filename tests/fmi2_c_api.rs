@@ -438,3 +438,211 @@ fn exported_symbols_are_exactly_the_fmi2_functions() {
     assert_eq!(syms, expected, "{}", so.display());
     assert_eq!(expected.len(), 44);
 }
+
+impl Fmu {
+    fn new_me() -> Self {
+        let (c, log, cb) = Self::try_new(0, &guid());
+        assert!(!c.is_null());
+        Fmu { c, _cb: cb, log }
+    }
+}
+
+/// Model exchange: the host integrates the four continuous states itself (here explicit
+/// Euler with a small step against the FMU's own co-simulation, which is not the point);
+/// every call answers in the right state and refuses in the wrong one with a message.
+#[test]
+fn model_exchange_calls_and_their_state_machine() {
+    let f = Fmu::new_me();
+    let mut x = [0.0; 4];
+    let mut dx = [0.0; 4];
+    // SAFETY: live instance; arrays of the lengths passed; the bad calls are what is tested.
+    unsafe {
+        let mut nominal = [0.0; 4];
+        assert_eq!(
+            fmi2GetNominalsOfContinuousStates(f.c, nominal.as_mut_ptr(), 4),
+            Fmi2Status::Ok
+        );
+        assert_eq!(nominal, [1.0, 10.0, 1.0, 1.0]);
+        assert_eq!(fmi2SetTime(f.c, 0.0), Fmi2Status::Error);
+        assert!(f.messages().contains(
+            "fmi2SetTime: not allowed in state Instantiated; allowed in: EventMode, ContinuousTimeMode"
+        ), "{}", f.messages());
+        assert_eq!(
+            fmi2SetupExperiment(f.c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0),
+            Fmi2Status::Ok
+        );
+        assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2GetContinuousStates(f.c, x.as_mut_ptr(), 4),
+            Fmi2Status::Ok
+        );
+        assert_eq!(x, [0.0, std::f64::consts::TAU * 3.5, 0.0, 0.0]);
+        assert_eq!(fmi2ExitInitializationMode(f.c), Fmi2Status::Ok);
+
+        assert_eq!(fmi2DoStep(f.c, 0.0, 1e-3, FMI2_TRUE), Fmi2Status::Error);
+        assert!(f.messages().contains(
+            "fmi2DoStep: a co-simulation function; this instance was instantiated for model exchange"
+        ), "{}", f.messages());
+        assert_eq!(
+            fmi2SetContinuousStates(f.c, x.as_ptr(), 4),
+            Fmi2Status::Error,
+            "only in ContinuousTimeMode"
+        );
+        let mut info = Fmi2EventInfo {
+            new_discrete_states_needed: FMI2_TRUE,
+            terminate_simulation: FMI2_TRUE,
+            nominals_of_continuous_states_changed: FMI2_TRUE,
+            values_of_continuous_states_changed: FMI2_TRUE,
+            next_event_time_defined: FMI2_TRUE,
+            next_event_time: 1.0,
+        };
+        assert_eq!(fmi2NewDiscreteStates(f.c, &mut info), Fmi2Status::Ok);
+        assert_eq!(
+            [
+                info.new_discrete_states_needed,
+                info.terminate_simulation,
+                info.nominals_of_continuous_states_changed,
+                info.values_of_continuous_states_changed,
+                info.next_event_time_defined
+            ],
+            [FMI2_FALSE; 5]
+        );
+        assert_eq!(fmi2EnterContinuousTimeMode(f.c), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2NewDiscreteStates(f.c, &mut info),
+            Fmi2Status::Error,
+            "only in EventMode"
+        );
+        assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), Fmi2Status::Ok);
+        let mut z = [0.0];
+        assert_eq!(
+            fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 1),
+            Fmi2Status::Error
+        );
+        assert!(
+            f.messages()
+                .contains("ni is 1; this FMU has 0 event indicators"),
+            "{}",
+            f.messages()
+        );
+        assert_eq!(
+            fmi2GetDerivatives(f.c, dx.as_mut_ptr(), 3),
+            Fmi2Status::Error
+        );
+        assert!(
+            f.messages()
+                .contains("fmi2GetDerivatives: nx is 3; this FMU has 4"),
+            "{}",
+            f.messages()
+        );
+
+        // Explicit Euler from the initial state; the derivative variables read the same.
+        let h = 1e-5;
+        let (mut enter, mut stop) = (FMI2_TRUE, FMI2_TRUE);
+        for k in 0..1000 {
+            assert_eq!(fmi2SetTime(f.c, k as f64 * h), Fmi2Status::Ok);
+            assert_eq!(fmi2SetContinuousStates(f.c, x.as_ptr(), 4), Fmi2Status::Ok);
+            assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), 4), Fmi2Status::Ok);
+            if k == 0 {
+                let der = f.get(&[
+                    "der(crankAngle)",
+                    "der(crankSpeed)",
+                    "der(crankWork)",
+                    "der(aeroWork)",
+                ]);
+                assert_eq!(der, dx);
+                let p = f.get(&[
+                    "crankTorque",
+                    "crankSpeed",
+                    "aeroPower",
+                    "crankAcceleration",
+                ]);
+                assert_eq!(dx, [x[1], p[3], p[0] * p[1], p[2]]);
+            }
+            for i in 0..4 {
+                x[i] += h * dx[i];
+            }
+            assert_eq!(
+                fmi2CompletedIntegratorStep(f.c, FMI2_TRUE, &mut enter, &mut stop),
+                Fmi2Status::Ok
+            );
+            assert_eq!((enter, stop), (FMI2_FALSE, FMI2_FALSE));
+        }
+        assert_eq!(fmi2SetContinuousStates(f.c, x.as_ptr(), 4), Fmi2Status::Ok);
+        let v = f.get(&["crankAngle", "crankSpeed", "crankWork", "aeroWork"]);
+        assert_eq!(v, x);
+        assert!(x[0] > 0.1 && x[1] > 0.0, "the crank turns: {x:?}");
+        assert!(x[2] > 0.0 && x[3] > 0.0, "{x:?}");
+        let nan = [f64::NAN, 0.0, 0.0, 0.0];
+        assert_eq!(
+            fmi2SetContinuousStates(f.c, nan.as_ptr(), 4),
+            Fmi2Status::Error
+        );
+        assert!(
+            f.messages()
+                .contains("state 0 (`crankAngle`) must be finite"),
+            "{}",
+            f.messages()
+        );
+
+        assert_eq!(fmi2EnterEventMode(f.c), Fmi2Status::Ok);
+        assert_eq!(fmi2Terminate(f.c), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2GetContinuousStates(f.c, x.as_mut_ptr(), 4),
+            Fmi2Status::Ok,
+            "allowed in Terminated"
+        );
+        assert_eq!(fmi2EnterEventMode(f.c), Fmi2Status::Error);
+    }
+}
+
+/// Model exchange in prescribed-speed mode: the states still integrate, with the angle's
+/// derivative 2 pi f and the speed's 0; the crank-work rate is the required power.
+#[test]
+fn model_exchange_with_prescribed_speed() {
+    let f = Fmu::new_me();
+    f.init(&[("crankAngleStart", 0.3)], true);
+    let w = std::f64::consts::TAU * 3.5;
+    let mut x = [0.0; 4];
+    let mut dx = [0.0; 4];
+    // SAFETY: live instance; arrays of the lengths passed.
+    unsafe {
+        assert_eq!(fmi2EnterContinuousTimeMode(f.c), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2GetContinuousStates(f.c, x.as_mut_ptr(), 4),
+            Fmi2Status::Ok
+        );
+        assert_eq!(x, [0.3, w, 0.0, 0.0]);
+        assert_eq!(fmi2GetDerivatives(f.c, dx.as_mut_ptr(), 4), Fmi2Status::Ok);
+    }
+    let p = f.get(&["crankPower", "aeroPower", "loadTorque"]);
+    assert_eq!(dx, [w, 0.0, p[0], p[1]]);
+    assert_eq!(p[0], p[2] * w);
+}
+
+#[test]
+fn model_exchange_states_save_and_restore_but_not_into_co_simulation() {
+    let me = Fmu::new_me();
+    me.init(&[], false);
+    let cs = Fmu::new();
+    let mut state: Fmi2FmuState = null_mut();
+    // SAFETY: live instances; the state is freed by the instance that made it.
+    unsafe {
+        assert_eq!(fmi2EnterContinuousTimeMode(me.c), Fmi2Status::Ok);
+        assert_eq!(fmi2GetFMUstate(me.c, &mut state), Fmi2Status::Ok);
+        let x = [1.0, 2.0, 3.0, 4.0];
+        assert_eq!(fmi2SetContinuousStates(me.c, x.as_ptr(), 4), Fmi2Status::Ok);
+        assert_eq!(fmi2SetFMUstate(me.c, state), Fmi2Status::Ok);
+        let mut y = [0.0; 4];
+        assert_eq!(
+            fmi2GetContinuousStates(me.c, y.as_mut_ptr(), 4),
+            Fmi2Status::Ok
+        );
+        assert_eq!(y[2..], [0.0, 0.0]);
+        assert_eq!(fmi2SetFMUstate(cs.c, state), Fmi2Status::Error);
+        assert!(cs.messages().contains(
+            "the FMU state is in state ContinuousTimeMode, which a co-simulation instance cannot be in"
+        ), "{}", cs.messages());
+        assert_eq!(fmi2FreeFMUstate(me.c, &mut state), Fmi2Status::Ok);
+    }
+}

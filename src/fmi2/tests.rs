@@ -210,3 +210,49 @@ fn foreign_builds_are_refused() {
     let e = decode::<VehicleFmu>(&b).unwrap_err();
     assert!(e.contains("this FMU's GUID is"), "{e}");
 }
+
+/// crankWork - aeroWork - (kineticEnergy + potentialEnergy - E0) after a torque-driven run
+/// of 2 s with steps of 1 ms under a varying crankTorque, with springs; and the crank work.
+fn work_balance_error(tolerance: Option<f64>) -> (f64, f64) {
+    let (mut inst, _) = instance();
+    inst.set_real(&[18], &[200.0]).unwrap(); // springStiffness: the springs store energy too
+    inst.setup_experiment(tolerance, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    // crankWork, aeroWork, kineticEnergy, potentialEnergy
+    let vrs = [74, 75, 72, 73];
+    let mut v = [0.0; 4];
+    inst.get_real(&vrs, &mut v).unwrap();
+    let e0 = v[2] + v[3];
+    assert_eq!((v[0], v[1]), (0.0, 0.0));
+    let h = 1e-3;
+    for k in 0..2000 {
+        let t = k as f64 * h;
+        let u = 0.065 + 0.02 * (7.0 * t).sin();
+        inst.set_real(&[VR_CRANK_TORQUE], &[u]).unwrap();
+        inst.do_step(t, h).unwrap();
+    }
+    inst.get_real(&vrs, &mut v).unwrap();
+    (v[0] - v[1] - (v[2] + v[3] - e0), v[0])
+}
+
+/// The work integrals close the energy balance W_crank - W_air = dE. The right-hand side
+/// jumps where a strip's stall state flips, which no embedded error estimate sees fully, so
+/// the balance closes at the integrator's accuracy only up to those jumps. Measured over 2 s
+/// (crank work 3.3 J): 2.9e-6 J at the default tolerances (rtol 1e-8, atol 1e-10; ~1e-6 of
+/// the work, the integrator's accuracy over ~2000 restarted steps) and 2.0e-9 J at tolerance
+/// 1e-12 (rtol 1e-12, atol 1e-14), where the stall jumps dominate (as in tests/energy.rs).
+/// The bounds leave a factor 5 to 7; a missing or mis-signed power term would leave an
+/// error of order the air work (~2 J).
+#[test]
+fn work_integrals_balance_the_mechanical_energy() {
+    let (default, work) = work_balance_error(None);
+    let (tight, _) = work_balance_error(Some(1e-12));
+    eprintln!("W - dE: default {default:e} J, tight {tight:e} J, crank work {work} J");
+    assert!(work > 1.0, "crank work {work} J");
+    assert!(
+        default.abs() < 2e-5,
+        "default tolerances: W - dE = {default:e} J"
+    );
+    assert!(tight.abs() < 1e-8, "tolerance 1e-12: W - dE = {tight:e} J");
+}
