@@ -59,7 +59,7 @@ fn documentation() -> String {
          <h1>FlappingWing FMU</h1>\n\
          <p>Flapping-wing micro air vehicle of Madangopal, Khan and Agrawal (J. Mech. Design 127, 2005): a crank \
          drives two four-bar linkages that flap the wings; rigid-link dynamics, DeLaurier's strip aerodynamics and \
-         tension springs. FMI 2.0 co-simulation, linux64, version {}.</p>\n\
+         tension springs. FMI 2.0 model exchange and co-simulation, linux64, version {}.</p>\n\
          <p>Default: torque-driven by the input <code>crankTorque</code>, integrated with an adaptive Dormand-Prince \
          5(4) method across each communication step. With <code>prescribedSpeed</code> = true the crank turns at \
          2&pi;&middot;<code>flappingFrequency</code> and <code>loadTorque</code> is the torque the motor must supply.</p>\n\
