@@ -68,7 +68,7 @@ pub struct GearboxParams {
 }
 
 /// All parameters of the drive.
-#[derive(Serialize, Deserialize, Clone, PartialEq, Debug)]
+#[derive(Serialize, Deserialize, Clone, PartialEq, Debug, Default)]
 #[serde(deny_unknown_fields)]
 pub struct DriveParams {
     pub battery: BatteryParams,
@@ -126,16 +126,6 @@ impl Default for GearboxParams {
         GearboxParams {
             ratio: 45.0,
             efficiency: 0.70,
-        }
-    }
-}
-
-impl Default for DriveParams {
-    fn default() -> Self {
-        DriveParams {
-            battery: BatteryParams::default(),
-            motor: MotorParams::default(),
-            gearbox: GearboxParams::default(),
         }
     }
 }

@@ -235,7 +235,8 @@ fn field_of(p: &DriveParams) -> String {
 
 #[test]
 fn validation_errors_name_their_fields() {
-    let cases: Vec<(&str, Box<dyn Fn(&mut DriveParams)>)> = vec![
+    type Mutation = Box<dyn Fn(&mut DriveParams)>;
+    let cases: Vec<(&str, Mutation)> = vec![
         ("battery.cells", Box::new(|p| p.battery.cells = 0)),
         (
             "battery.capacity_ah",
