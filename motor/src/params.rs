@@ -273,8 +273,8 @@ impl DriveParams {
 
     /// Steady crank speed [rad/s] at which the drive's crank torque equals `load_torque`
     /// (throttle clamped to [0, 1]), for `load_torque >= 0`. Bisection on [0, V_oc / (k N)];
-    /// returns 0 if even the
-    /// stall torque is below the load (the crank would stall or turn backwards).
+    /// returns 0 if even the stall torque is below the load (the crank would stall or turn
+    /// backwards).
     pub fn steady_crank_speed(&self, soc: f64, throttle: f64, load_torque: f64) -> f64 {
         let f = |w: f64| crate::operating_point(self, soc, throttle, w).crank_torque - load_torque;
         let mut lo = 0.0;
