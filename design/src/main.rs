@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Result};
 use clap::{Args, Parser, Subcommand};
 use flapping_design::analysis::paper;
-use flapping_design::cmd::{cycle, optimize, simulate, sweep, trim};
+use flapping_design::cmd::{cycle, drive, optimize, simulate, sweep, trim};
 use flapping_design::optim::Settings;
 use flapping_design::paths;
 use flapping_design::spring::Bounds;
@@ -152,6 +152,38 @@ enum Command {
         /// Relative tolerance of the integrator.
         #[arg(long, default_value_t = 1e-8)]
         rtol: f64,
+    },
+    /// The vehicle driven by the battery, DC motor and gearbox of `dc-motor-drive`: the
+    /// constant-speed steady state for the motor curve, the periodic orbit, and the
+    /// monolithic coupled run from rest with its energy balance.
+    Drive {
+        #[command(flatten)]
+        common: Common,
+        /// Motor parameter file (JSON, `DriveParams` of dc-motor-drive with every field);
+        /// the defaults (FAULHABER 1524 T 003 SR, 45:1, 1S 240 mAh) when omitted.
+        #[arg(long)]
+        motor: Option<PathBuf>,
+        /// Throttle (PWM duty) [-]; default: 22 rad/s at the mean load on a fresh battery.
+        #[arg(long, default_value_t = drive::DEFAULT_THROTTLE)]
+        throttle: f64,
+        /// Initial state of charge; default: the motor file's battery.initial_soc.
+        #[arg(long)]
+        soc: Option<f64>,
+        /// End time [s].
+        #[arg(long, default_value_t = 5.0)]
+        t_end: f64,
+        /// Output interval [s].
+        #[arg(long, default_value_t = 1e-3)]
+        dt: f64,
+        /// Relative tolerance of the integrator (absolute: 1e-2 of it).
+        #[arg(long, default_value_t = 1e-10)]
+        rtol: f64,
+        /// Final window for the settled frequency, lift and thrust [s].
+        #[arg(long, default_value_t = 1.0)]
+        window: f64,
+        /// Skip the periodic-orbit (shooting) refinement.
+        #[arg(long)]
+        no_periodic: bool,
     },
 }
 
@@ -422,6 +454,37 @@ fn run() -> Result<()> {
                     angle0,
                     speed0,
                     rtol,
+                    plots: !common.no_plots,
+                },
+                &common.out,
+            )?;
+            print(&s);
+        }
+        Command::Drive {
+            common,
+            motor,
+            throttle,
+            soc,
+            t_end,
+            dt,
+            rtol,
+            window,
+            no_periodic,
+        } => {
+            let p = paths::load(common.params.as_deref())?;
+            let m = drive::load_motor(motor.as_deref())?;
+            let s = drive::run(
+                &p,
+                &m,
+                &drive::Options {
+                    throttle,
+                    soc0: soc,
+                    t_end,
+                    dt,
+                    rtol,
+                    samples: common.samples,
+                    window,
+                    periodic: !no_periodic,
                     plots: !common.no_plots,
                 },
                 &common.out,

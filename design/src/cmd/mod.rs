@@ -1,6 +1,7 @@
 //! The subcommands: each reads parameters, runs one analysis and writes its files.
 
 pub mod cycle;
+pub mod drive;
 pub mod optimize;
 pub mod simulate;
 pub mod sweep;
