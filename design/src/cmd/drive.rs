@@ -85,12 +85,11 @@ pub fn brent(
     max_iter: usize,
 ) -> Result<(f64, usize)> {
     let (mut fa, mut fb) = (g(a)?, g(b)?);
-    let mut evals = 2;
     if fa == 0.0 {
-        return Ok((a, evals));
+        return Ok((a, 2));
     }
     if fb == 0.0 {
-        return Ok((b, evals));
+        return Ok((b, 2));
     }
     if fa.signum() == fb.signum() {
         bail!("no sign change on [{a}, {b}]: g = {fa:e}, {fb:e}");
@@ -98,7 +97,9 @@ pub fn brent(
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;
     let mut e = d;
-    for _ in 0..max_iter {
+    for it in 0..max_iter {
+        // Evaluations so far: the two ends and one per iteration.
+        let evals = 2 + it;
         if fb.signum() == fc.signum() {
             c = a;
             fc = fa;
@@ -150,7 +151,6 @@ pub fn brent(
         fa = fb;
         b += if d.abs() > tol { d } else { tol.copysign(m) };
         fb = g(b)?;
-        evals += 1;
     }
     bail!("Brent did not converge in {max_iter} iterations (last {b})")
 }
