@@ -426,19 +426,20 @@ fn hermite(t0: f64, t1: f64, y0: f64, y1: f64, d0: f64, d1: f64, t: f64) -> f64 
         + (s3 - s2) * h * d1
 }
 
-/// Finds the settled values from rows of `drive.csv` (columns by [`COLUMNS`]).
-pub fn settled(rows: &[Vec<f64>], window: f64) -> Option<Settled> {
+/// Crossings of the crank angle through multiples of 2 pi at or after `from` [s]: (time,
+/// lift impulse, thrust impulse) there, by cubic Hermite interpolation between output rows
+/// (columns by [`COLUMNS`]).
+pub fn crossings(rows: &[Vec<f64>], from: f64) -> Vec<(f64, f64, f64)> {
     let (ti, ai, wi) = (0, 1, 2);
     let (li, thi, lii, tii) = (5, 6, 23, 24);
-    let t_end = rows.last()?[ti];
-    let mut cross: Vec<(f64, f64, f64)> = Vec::new();
+    let mut cross = Vec::new();
     for w in rows.windows(2) {
         let (a, b) = (&w[0], &w[1]);
-        if b[ti] < t_end - window {
+        if a[ti] < from {
             continue;
         }
         let (ka, kb) = ((a[ai] / (2.0 * PI)).floor(), (b[ai] / (2.0 * PI)).floor());
-        if kb > ka && a[ti] >= t_end - window {
+        if kb > ka {
             let target = kb * 2.0 * PI;
             let (mut lo, mut hi) = (a[ti], b[ti]);
             for _ in 0..60 {
@@ -455,6 +456,14 @@ pub fn settled(rows: &[Vec<f64>], window: f64) -> Option<Settled> {
             cross.push((t, il, it));
         }
     }
+    cross
+}
+
+/// Finds the settled values from rows of `drive.csv` (columns by [`COLUMNS`]): the whole
+/// revolutions that start inside the final `window` seconds.
+pub fn settled(rows: &[Vec<f64>], window: f64) -> Option<Settled> {
+    let t_end = rows.last()?[0];
+    let cross = crossings(rows, t_end - window);
     if cross.len() < 2 {
         return None;
     }
@@ -674,11 +683,19 @@ pub fn run(params: &Params, motor: &DriveParams, opts: &Options, out: &Path) -> 
 
 fn plot(rows: &[Vec<f64>], f_star: f64, path: &Path) -> Result<()> {
     let col = |j: usize| rows.iter().map(|r| (r[0], r[j])).collect::<Vec<_>>();
+    // One point per revolution: 1 / its period, at its middle.
+    let per_rev: Vec<(f64, f64)> = crossings(rows, 0.0)
+        .windows(2)
+        .map(|c| (0.5 * (c[0].0 + c[1].0), 1.0 / (c[1].0 - c[0].0)))
+        .collect();
     let freq = Panel {
         title: "Spin-up from rest: crank (flapping) frequency".into(),
         x_label: "time t [s]".into(),
-        y_label: "crank speed / 2 pi [Hz]".into(),
-        series: vec![Series::line("crank speed / 2 pi", col(3), PALETTE[0])],
+        y_label: "frequency [Hz]".into(),
+        series: vec![
+            Series::line("crank speed / 2 pi", col(3), PALETTE[0]).thin(),
+            Series::line("1 / period of each revolution", per_rev, PALETTE[2]).with_markers(),
+        ],
         lines: vec![RefLine {
             label: format!("constant-speed steady state f* = {f_star:.4} Hz"),
             value: f_star,
