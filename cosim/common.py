@@ -273,6 +273,11 @@ def analyse(table: dict[str, np.ndarray], window: float = WINDOW) -> dict:
     e_b = end["motor.batteryEnergy"]
     aero = end["vehicle.aeroWork"]
     residual = e_b - (aero + losses + stored)
+    # Leading term of the coupling error: over each step the motor delivers its torque at
+    # the held speed w_k, the vehicle takes the held torque at the true speed (trapezoid).
+    w, h = table["vehicle.crankSpeed"], np.diff(t)
+    estimate = float(np.sum(h * (table["motor.crankTorque"][:-1] * w[:-1]
+                                 - table["vehicle.crankTorque"][:-1] * 0.5 * (w[:-1] + w[1:]))))
     return {
         "settled": {
             "window_s": window,
@@ -295,6 +300,7 @@ def analyse(table: dict[str, np.ndarray], window: float = WINDOW) -> dict:
             "residual_relative": residual / e_b,
             "motor_residual_J": e_b - losses - end["motor.shaftWork"],
             "coupling_residual_J": end["motor.shaftWork"] - end["vehicle.crankWork"],
+            "coupling_estimate_J": estimate,
             "vehicle_residual_J": end["vehicle.crankWork"] - aero - stored,
         },
         "final": {

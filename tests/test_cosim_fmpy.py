@@ -67,6 +67,8 @@ def test_energy_balance_closes_to_the_coupling_error(coupled):
     # Each FMU balances its own energy to its integrator's accuracy.
     assert abs(e["motor_residual_J"]) < 1e-6 * eb, e
     assert abs(e["vehicle_residual_J"]) < 1e-6 * eb, e
+    # The coupling error is the held-value error the master makes (within 10 %).
+    assert abs(e["coupling_residual_J"] - e["coupling_estimate_J"]) < 0.1 * abs(e["coupling_estimate_J"]), e
     # The whole balance: the coupling error dominates.
     assert abs(e["residual_J"]) < 1e-3 * eb, e
     # Every loss is positive and the battery delivered energy at every step.

@@ -97,8 +97,11 @@ def test_agrees_with_the_fmpy_master(coupled):
     table, _, a = coupled
     jac, _ = fmpy_master.run(scheme="jacobi")
     gs, _ = fmpy_master.run(scheme="gauss-seidel")
-    # Same scheme, same FMUs: the same numbers up to rounding.
-    for name in ("vehicle.crankSpeed", "vehicle.lift", "motor.batteryEnergy", "motor.crankTorque"):
+    # Same scheme, same FMUs: the same states and integrals up to rounding. (Outputs that
+    # depend on the current input, such as the torques and the lift, are recorded before the
+    # transfer by libcosim's observer and after it by the fmpy master.)
+    for name in ("vehicle.crankAngle", "vehicle.crankSpeed", "vehicle.crankWork", "vehicle.aeroWork",
+                 "motor.stateOfCharge", "motor.batteryEnergy", "motor.shaftWork"):
         scale = np.abs(jac[name]).max()
         assert np.abs(table[name] - jac[name]).max() <= 1e-9 * scale, name
     # Gauss-Seidel differs by the coupling error only.
