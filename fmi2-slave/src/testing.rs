@@ -121,6 +121,7 @@ static UNITS: &[Unit] = &[Unit {
     s: -1,
     a: 0,
     rad: 0,
+    factor: 1.0,
     display: &[],
 }];
 

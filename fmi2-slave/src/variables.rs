@@ -216,6 +216,9 @@ pub struct Unit {
     pub a: i32,
     /// Exponent of rad.
     pub rad: i32,
+    /// Factor to the SI base units: value in base units = factor * value (1 for SI units;
+    /// 3600 for A.h).
+    pub factor: f64,
     /// Display units: (name, factor) with display = factor * value.
     pub display: &'static [(&'static str, f64)],
 }

@@ -121,7 +121,11 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
             .filter(|(_, e)| *e != 0)
             .map(|(n, e)| (*n, e.to_string()))
             .collect();
-        let attrs: Vec<(&str, &str)> = texts.iter().map(|(n, e)| (*n, e.as_str())).collect();
+        let factor = format_real(u.factor);
+        let mut attrs: Vec<(&str, &str)> = texts.iter().map(|(n, e)| (*n, e.as_str())).collect();
+        if u.factor != 1.0 {
+            attrs.push(("factor", &factor));
+        }
         empty(w, "BaseUnit", &attrs)?;
         for (name, factor) in u.display {
             empty(

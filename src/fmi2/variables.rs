@@ -22,6 +22,7 @@ pub static UNITS: &[Unit] = &[
         s: 0,
         a: 0,
         rad: 1,
+        factor: 1.0,
         display: &[("deg", DEG_PER_RAD)],
     },
     Unit {
@@ -31,6 +32,7 @@ pub static UNITS: &[Unit] = &[
         s: -1,
         a: 0,
         rad: 1,
+        factor: 1.0,
         display: &[("rpm", RPM_PER_RAD_S), ("deg/s", DEG_PER_RAD)],
     },
     Unit {
@@ -40,6 +42,7 @@ pub static UNITS: &[Unit] = &[
         s: -2,
         a: 0,
         rad: 1,
+        factor: 1.0,
         display: &[("deg/s2", DEG_PER_RAD)],
     },
     Unit {
@@ -49,6 +52,7 @@ pub static UNITS: &[Unit] = &[
         s: 0,
         a: 0,
         rad: 1,
+        factor: 1.0,
         display: &[("deg/m", DEG_PER_RAD)],
     },
     Unit {
@@ -58,6 +62,7 @@ pub static UNITS: &[Unit] = &[
         s: -1,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -67,6 +72,7 @@ pub static UNITS: &[Unit] = &[
         s: 0,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[("mm", 1000.0)],
     },
     Unit {
@@ -76,6 +82,7 @@ pub static UNITS: &[Unit] = &[
         s: -1,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -85,6 +92,7 @@ pub static UNITS: &[Unit] = &[
         s: -2,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -94,6 +102,7 @@ pub static UNITS: &[Unit] = &[
         s: -1,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -103,6 +112,7 @@ pub static UNITS: &[Unit] = &[
         s: 0,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[("g", 1000.0)],
     },
     Unit {
@@ -112,6 +122,7 @@ pub static UNITS: &[Unit] = &[
         s: 0,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -121,6 +132,7 @@ pub static UNITS: &[Unit] = &[
         s: 0,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -130,6 +142,7 @@ pub static UNITS: &[Unit] = &[
         s: -2,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -139,6 +152,7 @@ pub static UNITS: &[Unit] = &[
         s: -2,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -148,6 +162,7 @@ pub static UNITS: &[Unit] = &[
         s: -2,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -157,6 +172,7 @@ pub static UNITS: &[Unit] = &[
         s: -3,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
     Unit {
@@ -166,6 +182,7 @@ pub static UNITS: &[Unit] = &[
         s: -2,
         a: 0,
         rad: 0,
+        factor: 1.0,
         display: &[],
     },
 ];
