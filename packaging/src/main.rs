@@ -1,54 +1,51 @@
-//! `cargo run --release -p packaging` builds the FMU `target/fmu/FlappingWing.fmu`:
+//! `cargo run --release -p packaging` builds both FMUs, `target/fmu/FlappingWing.fmu` and
+//! `target/fmu/DcMotorDrive.fmu` (the latter by the binary `package-dc-motor-drive`, which
+//! links only the drive's FMU crate: both model crates export the fmi2* symbols). Each is:
 //!
-//! 1. `cargo build --release --lib -p flapping-wing` (the cdylib) with the same cargo;
+//! 1. `cargo build --release --lib -p <model crate>` (the cdylib) with the same cargo;
 //! 2. modelDescription.xml from the variable table;
 //! 3. the default experiment simulated in-process through the same `Instance` code, as the
-//!    reference result `documentation/FlappingWing_ref.csv`;
-//! 4. the zip: modelDescription.xml, binaries/linux64/FlappingWing.so,
-//!    documentation/index.html, documentation/FlappingWing_ref.csv.
+//!    reference result `documentation/<ID>_ref.csv`;
+//! 4. the zip: modelDescription.xml, binaries/linux64/<ID>.so, documentation/index.html,
+//!    documentation/<ID>_ref.csv.
 //!
-//! Other modes:
+//! Other modes, for the vehicle by default or for `--model FlappingWing|DcMotorDrive`:
 //! - `--write-model-description PATH`: writes the generated modelDescription.xml only;
 //! - `--write-reference PATH`: writes the reference CSV only (tests/reference/ is made so);
-//! - `--print-cycle-means`: prints the library's constant-speed cycle means as JSON;
-//! - `--print-variables`: prints the variable table as Markdown.
+//! - `--print-variables`: prints the variable table as Markdown;
+//! - `--print-cycle-means` (vehicle only): prints the library's constant-speed cycle means as JSON.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 use flapping_wing::fmi2::VehicleFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
-use fmi2_slave::{reference, xml, Model};
+use fmi2_slave::{xml, Model};
+use packaging::{cargo, common_mode, html_escape, package, workspace_root};
 
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("packaging/ is inside the workspace")
-        .to_path_buf()
-}
+/// The binary that packages the DcMotorDrive FMU (it must not link the vehicle's crate).
+const MOTOR_BIN: &str = "package-dc-motor-drive";
 
-fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace_root().join("target"))
-}
-
-fn build_cdylib() -> Result<PathBuf, String> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "flapping-wing"])
+/// Runs the DcMotorDrive packaging binary with `args`.
+fn run_motor(args: &[&str]) -> Result<(), String> {
+    let status = Command::new(cargo())
+        .args([
+            "run",
+            "-q",
+            "--release",
+            "-p",
+            "packaging",
+            "--bin",
+            MOTOR_BIN,
+            "--",
+        ])
+        .args(args)
         .current_dir(workspace_root())
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build of the cdylib failed: {status}"));
-    }
-    let so = target_dir().join("release").join("libflapping_wing.so");
-    if so.is_file() {
-        Ok(so)
+    if status.success() {
+        Ok(())
     } else {
-        Err(format!("the cdylib {} was not built", so.display()))
+        Err(format!("{MOTOR_BIN} {args:?} failed: {status}"))
     }
 }
 
@@ -66,36 +63,8 @@ fn documentation() -> String {
          <p>Default experiment: {t0} s to {t1} s, step {h} s; its result is <code>FlappingWing_ref.csv</code>.</p>\n\
          <h2>Variables</h2>\n<pre>\n{}</pre>\n</body></html>\n",
         env!("CARGO_PKG_VERSION"),
-        xml::variables_markdown::<VehicleFmu>().replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+        html_escape(&xml::variables_markdown::<VehicleFmu>())
     )
-}
-
-fn write_fmu(so: &Path, out: &Path) -> Result<(), String> {
-    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
-    let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    let entries: [(&str, Vec<u8>); 4] = [
-        (
-            "modelDescription.xml",
-            xml::model_description::<VehicleFmu>().into_bytes(),
-        ),
-        ("binaries/linux64/FlappingWing.so", binary),
-        ("documentation/index.html", documentation().into_bytes()),
-        (
-            "documentation/FlappingWing_ref.csv",
-            reference::default_experiment_csv::<VehicleFmu>()?.into_bytes(),
-        ),
-    ];
-    for (name, bytes) in entries {
-        zip.start_file(name, opts)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&bytes)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
-    Ok(())
 }
 
 fn cycle_means() -> Result<String, String> {
@@ -117,28 +86,35 @@ fn cycle_means() -> Result<String, String> {
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    match args.as_slice() {
         [] => {
-            let so = build_cdylib()?;
-            let dir = target_dir().join("fmu");
-            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            let out = dir.join(format!("{}.fmu", VehicleFmu::MODEL_IDENTIFIER));
-            write_fmu(&so, &out)?;
+            let out = package::<VehicleFmu>("flapping-wing", "flapping_wing", &documentation())?;
             println!("wrote {}", out.display());
-            Ok(())
+            run_motor(&[])
         }
-        ["--write-model-description", path] => std::fs::write(path, xml::model_description::<VehicleFmu>()).map_err(|e| format!("{path}: {e}")),
-        ["--write-reference", path] => std::fs::write(path, reference::default_experiment_csv::<VehicleFmu>()?).map_err(|e| format!("{path}: {e}")),
+        ["--model", "FlappingWing", rest @ ..] => vehicle_mode(rest),
+        ["--model", "DcMotorDrive", rest @ ..] => run_motor(rest),
+        ["--model", other, ..] => Err(format!(
+            "unknown model {other}; expected FlappingWing or DcMotorDrive"
+        )),
+        rest => vehicle_mode(rest),
+    }
+}
+
+/// The vehicle's modes (the default model).
+fn vehicle_mode(args: &[&str]) -> Result<(), String> {
+    if let Some(r) = common_mode::<VehicleFmu>(args) {
+        return r;
+    }
+    match args {
         ["--print-cycle-means"] => {
             println!("{}", cycle_means()?);
             Ok(())
         }
-        ["--print-variables"] => {
-            print!("{}", xml::variables_markdown::<VehicleFmu>());
-            Ok(())
-        }
         other => Err(format!(
-            "unknown arguments {other:?}; expected none, --write-model-description PATH, --write-reference PATH, --print-cycle-means or --print-variables"
+            "unknown arguments {other:?}; expected none, [--model FlappingWing|DcMotorDrive] followed by \
+             --write-model-description PATH, --write-reference PATH or --print-variables, or --print-cycle-means"
         )),
     }
 }

@@ -1,0 +1,120 @@
+//! What building an FMU takes, for any [`Model`]: the workspace's paths, the cdylib build
+//! with the same cargo, and the zip (modelDescription.xml from the table, the binary, the
+//! documentation and the default experiment's reference result).
+//!
+//! Each FMU is packaged by its own binary, which links only its own model crate: the two
+//! model crates both export the 44 `fmi2*` symbols, so one executable cannot link both.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use fmi2_slave::{reference, xml, Model};
+
+/// The workspace root (the parent of `packaging/`).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("packaging/ is inside the workspace")
+        .to_path_buf()
+}
+
+/// The cargo target directory (`CARGO_TARGET_DIR` or `target/`).
+pub fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join("target"))
+}
+
+/// The cargo that runs this program (or `cargo`).
+pub fn cargo() -> std::ffi::OsString {
+    std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into())
+}
+
+/// `cargo build --release --lib -p PACKAGE`; returns the path of `lib<LIB_NAME>.so`.
+pub fn build_cdylib(package: &str, lib_name: &str) -> Result<PathBuf, String> {
+    let status = Command::new(cargo())
+        .args(["build", "--release", "--lib", "-p", package])
+        .current_dir(workspace_root())
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!(
+            "cargo build of the cdylib {package} failed: {status}"
+        ));
+    }
+    let so = target_dir()
+        .join("release")
+        .join(format!("lib{lib_name}.so"));
+    if so.is_file() {
+        Ok(so)
+    } else {
+        Err(format!("the cdylib {} was not built", so.display()))
+    }
+}
+
+/// Escapes text for HTML.
+pub fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Writes `out`: modelDescription.xml, binaries/linux64/ID.so (from `so`),
+/// documentation/index.html (`html`) and documentation/ID_ref.csv (the default experiment).
+pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), String> {
+    let id = M::MODEL_IDENTIFIER;
+    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let entries: [(String, Vec<u8>); 4] = [
+        (
+            "modelDescription.xml".into(),
+            xml::model_description::<M>().into_bytes(),
+        ),
+        (format!("binaries/linux64/{id}.so"), binary),
+        ("documentation/index.html".into(), html.as_bytes().to_vec()),
+        (
+            format!("documentation/{id}_ref.csv"),
+            reference::default_experiment_csv::<M>()?.into_bytes(),
+        ),
+    ];
+    for (name, bytes) in entries {
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("zip {name}: {e}"))?;
+        zip.write_all(&bytes)
+            .map_err(|e| format!("zip {name}: {e}"))?;
+    }
+    zip.finish().map_err(|e| format!("zip: {e}"))?;
+    Ok(())
+}
+
+/// Builds the cdylib of `package` and writes `target/fmu/ID.fmu`; returns its path.
+pub fn package<M: Model>(package: &str, lib_name: &str, html: &str) -> Result<PathBuf, String> {
+    let so = build_cdylib(package, lib_name)?;
+    let dir = target_dir().join("fmu");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let out = dir.join(format!("{}.fmu", M::MODEL_IDENTIFIER));
+    write_fmu::<M>(&so, &out, html)?;
+    Ok(out)
+}
+
+/// The modes every FMU's packaging binary understands besides building the FMU:
+/// `--write-model-description PATH`, `--write-reference PATH`, `--print-variables`.
+/// Returns `None` for other arguments.
+pub fn common_mode<M: Model>(args: &[&str]) -> Option<Result<(), String>> {
+    Some(match args {
+        ["--write-model-description", path] => {
+            std::fs::write(path, xml::model_description::<M>()).map_err(|e| format!("{path}: {e}"))
+        }
+        ["--write-reference", path] => reference::default_experiment_csv::<M>()
+            .and_then(|csv| std::fs::write(path, csv).map_err(|e| format!("{path}: {e}"))),
+        ["--print-variables"] => {
+            print!("{}", xml::variables_markdown::<M>());
+            Ok(())
+        }
+        _ => return None,
+    })
+}
