@@ -1,0 +1,124 @@
+"""The packaged DcMotorDrive FMU through fmpy: validation, archive, exported symbols, the
+energy balance of its integrals, the stall torque against the motor crate's closed form,
+the state-of-charge rate, the default experiment against the checked-in reference, and
+model exchange (CVode) against co-simulation."""
+
+import pathlib
+import subprocess
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+FMU = ROOT / "target" / "fmu" / "DcMotorDrive.fmu"
+ENERGIES = ["batteryEnergy", "batteryLoss", "copperLoss", "frictionLoss", "gearLoss", "shaftWork"]
+# Default parameters (motor/README.md): N, eta, k_t, R_m, R_b, capacity, full-cell OCV.
+N, ETA, KT, RM, RB, CAP, VOC = 45.0, 0.70, 2.67e-3, 1.1, 0.080, 0.240, 4.2
+
+
+@pytest.fixture(scope="module")
+def motor_fmu():
+    assert FMU.is_file(), f"{FMU} is missing: run `cargo run --release -p packaging`"
+    return str(FMU)
+
+
+def constant(speed, throttle=0.843, stop=5.0):
+    """A constant input signal for simulate_fmu."""
+    return np.array([(0.0, speed, throttle), (stop, speed, throttle)],
+                    dtype=[("time", np.float64), ("crankSpeed", np.float64), ("throttle", np.float64)])
+
+
+def test_fmpy_validation_reports_no_problems(motor_fmu):
+    assert validate_fmu(motor_fmu) == []
+
+
+def test_archive_and_capabilities(motor_fmu):
+    with zipfile.ZipFile(motor_fmu) as z:
+        assert set(z.namelist()) == {
+            "modelDescription.xml",
+            "binaries/linux64/DcMotorDrive.so",
+            "documentation/index.html",
+            "documentation/DcMotorDrive_ref.csv",
+        }
+        assert z.read("modelDescription.xml") == (ROOT / "modelDescription" / "DcMotorDrive.xml").read_bytes()
+    md = read_model_description(motor_fmu)
+    assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier == "DcMotorDrive"
+    assert [d.variable.derivative.name for d in md.derivatives] == ["stateOfCharge"] + ENERGIES
+    starts = {v.name: v.start for v in md.modelVariables}
+    assert float(starts["throttle"]) == 0.843 and float(starts["crankSpeed"]) == 0.0
+    assert int(starts["batteryCells"]) == 1 and float(starts["batteryCapacity"]) == CAP
+    units = {u.name: u for u in md.unitDefinitions}
+    assert float(units["A.h"].baseUnit.factor) == 3600.0
+
+
+def test_only_fmi2_functions_are_exported(motor_fmu, tmp_path):
+    extract(motor_fmu, str(tmp_path))
+    so = tmp_path / "binaries" / "linux64" / "DcMotorDrive.so"
+    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
+    symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    assert len(symbols) == 44 and all(s.startswith("fmi2") for s in symbols), sorted(symbols)
+    # The same 44 names as the vehicle's FMU exports (tests/test_fmu_validation.py).
+    assert "fmi2DoStep" in symbols and "fmi2GetDerivatives" in symbols
+
+
+def test_energy_integrals_balance_at_constant_crank_speed(motor_fmu):
+    """5 s at crankSpeed 22 rad/s, throttle 0.843 (co-simulation, 1 ms steps): the integrals
+    close to rounding (measured 4.8e-14 J on 13.7 J); the bound 1e-9 J is far above rounding and
+    far below any missing term (the smallest, batteryLoss, is 0.17 J)."""
+    r = simulate_fmu(motor_fmu, input=constant(22.0), stop_time=5.0, output_interval=1e-3)
+    e = {n: r[n] for n in ENERGIES}
+    residual = e["batteryEnergy"] - sum(e[n] for n in ENERGIES[1:])
+    assert np.max(np.abs(residual)) < 1e-9, np.max(np.abs(residual))
+    assert e["batteryEnergy"][-1] > 13.0 and e["batteryLoss"][-1] > 0.1
+    # shaftWork integrates crankTorque * crankSpeed.
+    work = np.trapezoid(r["crankTorque"] * 22.0, r["time"])
+    assert np.isclose(e["shaftWork"][-1], work, rtol=1e-9)
+
+
+def test_stall_torque_equals_the_closed_form(motor_fmu):
+    """crankSpeed 0, full throttle, fresh battery: N eta k_t V_oc / (R_m + R_b) = 0.29936 N m."""
+    r = simulate_fmu(motor_fmu, input=constant(0.0, 1.0, 0.1), stop_time=0.1, output_interval=1e-2)
+    closed = N * ETA * KT * VOC / (RM + RB)
+    assert abs(closed - 0.29935677966101687) < 1e-15
+    assert np.isclose(r["crankTorque"][0], closed, rtol=1e-14, atol=0)
+    assert np.all(r["shaftWork"] == 0.0) and np.all(r["frictionLoss"] == 0.0)
+
+
+def test_state_of_charge_falls_at_battery_current_over_capacity(motor_fmu):
+    r = simulate_fmu(motor_fmu, input=constant(22.0), stop_time=5.0, output_interval=1e-3,
+                     output=["stateOfCharge", "batteryCurrent", "der(stateOfCharge)"])
+    rate = -r["batteryCurrent"] / (3600 * CAP)
+    assert np.allclose(r["der(stateOfCharge)"], rate, rtol=1e-14, atol=0)
+    charge = np.trapezoid(r["batteryCurrent"], r["time"])
+    drop = r["stateOfCharge"][0] - r["stateOfCharge"][-1]
+    # Measured: drop 3.78e-3, agreement 3.8e-13 relative (the trapezoid's error).
+    assert np.isclose(drop, charge / (3600 * CAP), rtol=1e-8), (drop, charge / (3600 * CAP))
+
+
+def test_default_experiment_matches_the_reference_result(motor_fmu):
+    ref = np.genfromtxt(ROOT / "tests" / "reference" / "DcMotorDrive_ref.csv", delimiter=",", names=True)
+    r = simulate_fmu(motor_fmu, output_interval=1e-3)  # DefaultExperiment: 0..5 s, step 1 ms
+    assert np.isclose(r["time"][-1], 5.0)
+    sim = r[::10]
+    assert len(sim) == len(ref)
+    for name in ref.dtype.names:
+        assert np.allclose(sim[name], ref[name], rtol=1e-9, atol=1e-12), (
+            f"{name} differs from the reference; regenerate it with `cargo run --release -p packaging -- "
+            "--model DcMotorDrive --write-reference tests/reference/DcMotorDrive_ref.csv`")
+
+
+def test_model_exchange_agrees_with_co_simulation(motor_fmu):
+    """fmpy's CVode (relative tolerance 1e-9) against the FMU's own Dormand-Prince, 5 s at
+    22 rad/s and full throttle. Measured: batteryEnergy differs by 1.2e-8 J (of 16 J),
+    stateOfCharge by 1.5e-12; CVode's integrals balance to 7e-15 J (the identity is linear)."""
+    u = constant(22.0, 1.0)
+    cs = simulate_fmu(motor_fmu, input=u, stop_time=5.0, output_interval=1e-2)
+    me = simulate_fmu(motor_fmu, fmi_type="ModelExchange", input=u, stop_time=5.0, output_interval=1e-2,
+                      relative_tolerance=1e-9)
+    for n in ["stateOfCharge", "crankTorque"] + ENERGIES:
+        assert np.allclose(me[n], cs[n], rtol=1e-6, atol=1e-9), (n, np.max(np.abs(me[n] - cs[n])))
+    residual = me["batteryEnergy"] - sum(me[n] for n in ENERGIES[1:])
+    assert np.max(np.abs(residual)) < 1e-9, np.max(np.abs(residual))
