@@ -122,3 +122,48 @@ def test_model_exchange_agrees_with_co_simulation(motor_fmu):
         assert np.allclose(me[n], cs[n], rtol=1e-6, atol=1e-9), (n, np.max(np.abs(me[n] - cs[n])))
     residual = me["batteryEnergy"] - sum(me[n] for n in ENERGIES[1:])
     assert np.max(np.abs(residual)) < 1e-9, np.max(np.abs(residual))
+
+
+def test_coupled_to_the_vehicle_flaps_near_three_and_a_half_hertz(motor_fmu, fmu_path):
+    """A fixed-step Gauss-Jacobi master over 3 s (h = 1 ms): the vehicle's crankSpeed into the
+    drive, the drive's crankTorque into the vehicle, driveInertia = reflectedInertia. At the
+    start throttle the crank settles near 22 rad/s (measured mean over the last second
+    21.56 rad/s), the work the vehicle receives equals the drive's shaftWork up to the
+    one-step lag of the held inputs (measured 3.0e-5 J of 3.81 J), and the drive's integrals
+    still close (2e-14 J)."""
+    from fmpy.fmi2 import FMU2Slave
+
+    def load(path, name):
+        md = read_model_description(path)
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=name)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        return s, {v.name: v.valueReference for v in md.modelVariables}
+
+    drive, dv = load(motor_fmu, "drive")
+    wing, wv = load(fmu_path, "wing")
+    drive.exitInitializationMode()
+    inertia, = drive.getReal([dv["reflectedInertia"]])
+    assert np.isclose(inertia, N * N * 0.53e-7, rtol=1e-15)
+    wing.setReal([wv["driveInertia"]], [inertia])
+    wing.exitInitializationMode()
+    h, speeds = 1e-3, []
+    for k in range(3000):
+        speed, = wing.getReal([wv["crankSpeed"]])
+        drive.setReal([dv["crankSpeed"]], [speed])
+        torque, = drive.getReal([dv["crankTorque"]])
+        wing.setReal([wv["crankTorque"]], [torque])
+        drive.doStep(k * h, h)
+        wing.doStep(k * h, h)
+        speeds.append(speed)
+    e = drive.getReal([dv[n] for n in ENERGIES])
+    crank_work, = wing.getReal([wv["crankWork"]])
+    for s in (drive, wing):
+        s.terminate()
+        s.freeInstance()
+    mean = np.mean(speeds[-1000:])
+    assert 20.5 < mean < 23.0, mean
+    assert abs(e[0] - sum(e[1:])) < 1e-9
+    assert np.isclose(crank_work, e[5], rtol=1e-4), (crank_work, e[5])
