@@ -175,3 +175,53 @@ fn default_experiment_matches_the_reference() {
         }
     }
 }
+
+/// fmi2SetRealInputDerivatives: one step of 1 s with crankSpeed ramping from 10 rad/s at
+/// 8 rad/s^2 equals 2000 held steps at the midpoint speeds (midpoint rule, O(h^2)); without
+/// the derivative the held input gives a clearly different shaftWork. Measured: 6.5e-9
+/// relative against 7.4e-2 relative held.
+#[test]
+fn input_derivatives_extrapolate_the_crank_speed() {
+    let (w0, a, t_end) = (10.0, 8.0, 1.0);
+    let mut ramp = initialised(&[("crankSpeed", w0)]);
+    ramp.set_real_input_derivatives(&[vr("crankSpeed")], &[1], &[a])
+        .unwrap();
+    ramp.do_step(0.0, t_end).unwrap();
+    let mut fine = initialised(&[]);
+    let n = 2000;
+    let h = t_end / f64::from(n);
+    for k in 0..n {
+        let t = f64::from(k) * h;
+        fine.set_real(&[vr("crankSpeed")], &[w0 + a * (t + 0.5 * h)])
+            .unwrap();
+        fine.do_step(t, h).unwrap();
+    }
+    let mut held = initialised(&[("crankSpeed", w0)]);
+    held.do_step(0.0, t_end).unwrap();
+    let (r, f, c) = (
+        get(&mut ramp, &["shaftWork"])[0],
+        get(&mut fine, &["shaftWork"])[0],
+        get(&mut held, &["shaftWork"])[0],
+    );
+    eprintln!(
+        "shaftWork ramp {r} J, midpoint steps {f} J ({:e} relative), held {c} J ({:e} relative)",
+        (r - f).abs() / f,
+        (c - f).abs() / f
+    );
+    assert!((r - f).abs() < 1e-7 * f);
+    assert!((c - f).abs() > 1e-2 * f);
+}
+
+/// FMU state blobs of this FMU round-trip exactly and carry its name.
+#[test]
+fn serialized_state_round_trips() {
+    use fmi2_slave::serialize::{decode, encode};
+    let mut inst = initialised(&[("crankSpeed", 22.0), ("gearRatio", 40.0)]);
+    for k in 0..10 {
+        inst.do_step(f64::from(k) * 1e-2, 1e-2).unwrap();
+    }
+    let blob = encode(inst.core());
+    assert_eq!(&decode::<DriveFmu>(&blob).unwrap(), inst.core());
+    let e = decode::<DriveFmu>(b"hello world, not a state").unwrap_err();
+    assert!(e.contains("not a serialized DcMotorDrive FMU state"), "{e}");
+}
