@@ -54,14 +54,19 @@ def test_archive_and_capabilities(motor_fmu):
     assert float(units["A.h"].baseUnit.factor) == 3600.0
 
 
-def test_only_fmi2_functions_are_exported(motor_fmu, tmp_path):
-    extract(motor_fmu, str(tmp_path))
-    so = tmp_path / "binaries" / "linux64" / "DcMotorDrive.so"
+def exported(fmu, directory, identifier):
+    extract(fmu, str(directory))
+    so = directory / "binaries" / "linux64" / f"{identifier}.so"
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
-    symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    return {line.split()[-1] for line in out.splitlines() if line.strip()}
+
+
+def test_only_fmi2_functions_are_exported(motor_fmu, fmu_path, tmp_path):
+    """Exactly the 44 FMI 2.0 functions, the same set as the vehicle's FMU (whose test lists
+    them by name): nothing of the vehicle leaks in, nothing is missing."""
+    symbols = exported(motor_fmu, tmp_path / "drive", "DcMotorDrive")
     assert len(symbols) == 44 and all(s.startswith("fmi2") for s in symbols), sorted(symbols)
-    # The same 44 names as the vehicle's FMU exports (tests/test_fmu_validation.py).
-    assert "fmi2DoStep" in symbols and "fmi2GetDerivatives" in symbols
+    assert symbols == exported(fmu_path, tmp_path / "wing", "FlappingWing")
 
 
 def test_energy_integrals_balance_at_constant_crank_speed(motor_fmu):
