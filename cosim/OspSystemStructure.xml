@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- The flapping-wing vehicle driven by the battery, DC motor and gearbox FMU, for libcosim
      (Open Simulation Platform). Schema: libcosim data/xsd/OspSystemStructure.xsd (version 0.1).
-     Sources are relative to this file: build both FMUs with `cargo run --release -p packaging`.
+     Sources are relative to this file: build both FMUs first with the packaging crate
+     (cosim/README.md gives the command; a double hyphen may not appear in an XML comment).
      Run: python cosim/libcosim_run.py (cosim/README.md). -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
     <StartTime>0.0</StartTime>

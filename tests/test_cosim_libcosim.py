@@ -97,13 +97,19 @@ def test_agrees_with_the_fmpy_master(coupled):
     table, _, a = coupled
     jac, _ = fmpy_master.run(scheme="jacobi")
     gs, _ = fmpy_master.run(scheme="gauss-seidel")
-    # Same scheme, same FMUs: the same states and integrals up to rounding. (Outputs that
-    # depend on the current input, such as the torques and the lift, are recorded before the
-    # transfer by libcosim's observer and after it by the fmpy master.)
+    # Same scheme, same FMUs: the same states and integrals up to rounding differences that
+    # the dynamics amplify. Measured with the real FMUs: the first differences appear at
+    # 1e-13 relative within two steps (libcosim's time arithmetic or call order; not
+    # pinned down) and grow through the stall switches to 3.0e-8 (crank angle), 4.8e-8
+    # (works), 8.5e-8 (battery energy) and 1.6e-6 (crank speed, the most sensitive) of each
+    # variable's peak after 5 s; 1e-5 bounds that growth while a wrong connection or scheme
+    # is off by orders of magnitude more (Gauss-Seidel vs Jacobi: 1.4e-3 in the frequency). Outputs that
+    # depend on the current input (torques, lift) are recorded before the transfer by
+    # libcosim's observer and after it by the fmpy master, so they are not compared.
     for name in ("vehicle.crankAngle", "vehicle.crankSpeed", "vehicle.crankWork", "vehicle.aeroWork",
                  "motor.stateOfCharge", "motor.batteryEnergy", "motor.shaftWork"):
         scale = np.abs(jac[name]).max()
-        assert np.abs(table[name] - jac[name]).max() <= 1e-9 * scale, name
+        assert np.abs(table[name] - jac[name]).max() <= 1e-5 * scale, name
     # Gauss-Seidel differs by the coupling error only.
     b = common.analyse(gs)
     assert abs(a["settled"]["frequency_Hz"] / b["settled"]["frequency_Hz"] - 1) < 5e-3
