@@ -223,6 +223,61 @@ pub struct Unit {
     pub display: &'static [(&'static str, f64)],
 }
 
+impl Unit {
+    /// An SI unit (factor 1, no display units) with its base-unit exponents.
+    pub const fn si(name: &'static str, kg: i32, m: i32, s: i32, a: i32, rad: i32) -> Self {
+        Self {
+            name,
+            kg,
+            m,
+            s,
+            a,
+            rad,
+            factor: 1.0,
+            display: &[],
+        }
+    }
+}
+
+/// A Real parameter of a variable table, read and written at a field path of the settings:
+/// `real_param!(vr, name, unit, display_unit, description, path.to.field)`.
+#[macro_export]
+macro_rules! real_param {
+    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $($field:ident).+) => {
+        $crate::variables::Variable {
+            vr: $vr,
+            name: $name,
+            description: $desc,
+            unit: $unit,
+            display_unit: $disp,
+            access: $crate::variables::Access::RealParameter {
+                get: |s| s.$($field).+,
+                set: |s, v| s.$($field).+ = v,
+            },
+        }
+    };
+}
+
+/// The derivative `der(state)` of a continuous state, read from the outputs' derivative
+/// vector at index `i`: `derivative!(vr, state, unit, description, dependencies, i)`.
+#[macro_export]
+macro_rules! derivative {
+    ($vr:expr, $state:expr, $unit:expr, $desc:expr, $deps:expr, $i:expr) => {
+        $crate::variables::Variable {
+            vr: $vr,
+            name: concat!("der(", $state, ")"),
+            description: $desc,
+            unit: $unit,
+            display_unit: None,
+            access: $crate::variables::Access::RealDerivative {
+                state: $state,
+                get: |o| o.derivatives[$i],
+                depends: $deps,
+            },
+        }
+    };
+}
+
 /// A variable table with its lookups.
 pub struct Table<S: 'static, O: 'static>(pub &'static [Variable<S, O>]);
 

@@ -7,62 +7,37 @@
 use super::DriveOutputs;
 use dc_motor_drive::{DriveError, DriveParams};
 use fmi2_slave::variables::{Access, InitialDeps, Table, Unit};
+use fmi2_slave::{derivative, real_param};
 
 /// A variable of this FMU.
 pub type Variable = fmi2_slave::variables::Variable<DriveParams, DriveOutputs>;
 
 const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
 
-const fn unit(name: &'static str, kg: i32, m: i32, s: i32, a: i32, rad: i32) -> Unit {
-    Unit {
-        name,
-        kg,
-        m,
-        s,
-        a,
-        rad,
-        factor: 1.0,
-        display: &[],
-    }
-}
-
 /// Every unit used in [`VARIABLES`] (a test checks the table against it).
 pub static UNITS: &[Unit] = &[
     Unit {
         display: &[("rpm", RPM_PER_RAD_S)],
-        ..unit("rad/s", 0, 0, -1, 0, 1)
+        ..Unit::si("rad/s", 0, 0, -1, 0, 1)
     },
-    unit("1/s", 0, 0, -1, 0, 0),
-    unit("A", 0, 0, 0, 1, 0),
+    Unit::si("1/s", 0, 0, -1, 0, 0),
+    Unit::si("A", 0, 0, 0, 1, 0),
     Unit {
         factor: 3600.0,
         display: &[("mA.h", 1000.0)],
-        ..unit("A.h", 0, 0, 1, 1, 0)
+        ..Unit::si("A.h", 0, 0, 1, 1, 0)
     },
-    unit("V", 1, 2, -3, -1, 0),
-    unit("Ohm", 1, 2, -3, -2, 0),
-    unit("N.m", 1, 2, -2, 0, 0),
-    unit("N.m/A", 1, 2, -2, -1, 0),
+    Unit::si("V", 1, 2, -3, -1, 0),
+    Unit::si("Ohm", 1, 2, -3, -2, 0),
+    Unit::si("N.m", 1, 2, -2, 0, 0),
+    Unit::si("N.m/A", 1, 2, -2, -1, 0),
     Unit {
         display: &[("g.cm2", 1e7)],
-        ..unit("kg.m2", 1, 2, 0, 0, 0)
+        ..Unit::si("kg.m2", 1, 2, 0, 0, 0)
     },
-    unit("W", 1, 2, -3, 0, 0),
-    unit("J", 1, 2, -2, 0, 0),
+    Unit::si("W", 1, 2, -3, 0, 0),
+    Unit::si("J", 1, 2, -2, 0, 0),
 ];
-
-macro_rules! real_param {
-    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $($field:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            unit: $unit,
-            display_unit: $disp,
-            access: Access::RealParameter { get: |s| s.$($field).+, set: |s, v| s.$($field).+ = v },
-        }
-    };
-}
 
 macro_rules! output {
     ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $deps:expr, $init:expr, $get:expr) => {
@@ -76,23 +51,6 @@ macro_rules! output {
                 get: $get,
                 depends: $deps,
                 initial: $init,
-            },
-        }
-    };
-}
-
-macro_rules! derivative {
-    ($vr:expr, $state:expr, $unit:expr, $desc:expr, $i:expr) => {
-        Variable {
-            vr: $vr,
-            name: concat!("der(", $state, ")"),
-            description: $desc,
-            unit: $unit,
-            display_unit: None,
-            access: Access::RealDerivative {
-                state: $state,
-                get: |o| o.derivatives[$i],
-                depends: DRIVE,
             },
         }
     };
@@ -183,13 +141,13 @@ pub static VARIABLES: &[Variable] = &[
     output!(54, "frictionLoss", J, NONE, "Energy lost in motor friction, integral of friction torque x motorSpeed", &["frictionLoss"], InitialDeps::Only(&[]), |o| o.x[4]),
     output!(55, "gearLoss", J, NONE, "Energy lost in the gearbox", &["gearLoss"], InitialDeps::Only(&[]), |o| o.x[5]),
     output!(56, "shaftWork", J, NONE, "Work delivered to the crank, integral of crankTorque*crankSpeed", &["shaftWork"], InitialDeps::Only(&[]), |o| o.x[6]),
-    derivative!(80, "stateOfCharge", Some("1/s"), "Derivative of stateOfCharge: -batteryCurrent/(3600*batteryCapacity)", 0),
-    derivative!(81, "batteryEnergy", W, "Derivative of batteryEnergy: chemicalPower", 1),
-    derivative!(82, "batteryLoss", W, "Derivative of batteryLoss: R_b*i_b^2", 2),
-    derivative!(83, "copperLoss", W, "Derivative of copperLoss: R_m*i_m^2", 3),
-    derivative!(84, "frictionLoss", W, "Derivative of frictionLoss: friction torque x motorSpeed", 4),
-    derivative!(85, "gearLoss", W, "Derivative of gearLoss: gear loss power", 5),
-    derivative!(86, "shaftWork", W, "Derivative of shaftWork: shaftPower", 6),
+    derivative!(80, "stateOfCharge", Some("1/s"), "Derivative of stateOfCharge: -batteryCurrent/(3600*batteryCapacity)", DRIVE, 0),
+    derivative!(81, "batteryEnergy", W, "Derivative of batteryEnergy: chemicalPower", DRIVE, 1),
+    derivative!(82, "batteryLoss", W, "Derivative of batteryLoss: R_b*i_b^2", DRIVE, 2),
+    derivative!(83, "copperLoss", W, "Derivative of copperLoss: R_m*i_m^2", DRIVE, 3),
+    derivative!(84, "frictionLoss", W, "Derivative of frictionLoss: friction torque x motorSpeed", DRIVE, 4),
+    derivative!(85, "gearLoss", W, "Derivative of gearLoss: gear loss power", DRIVE, 5),
+    derivative!(86, "shaftWork", W, "Derivative of shaftWork: shaftPower", DRIVE, 6),
 ];
 
 /// The FMU parameter behind each dotted field of [`DriveParams`] that

@@ -6,6 +6,7 @@
 use super::settings::{crank_torque_start, Settings};
 use super::VehicleOutputs;
 use fmi2_slave::variables::{Access, InitialDeps, Table, Unit};
+use fmi2_slave::{derivative, real_param};
 
 /// A variable of this FMU.
 pub type Variable = fmi2_slave::variables::Variable<Settings, VehicleOutputs>;
@@ -187,19 +188,6 @@ pub static UNITS: &[Unit] = &[
     },
 ];
 
-macro_rules! real_param {
-    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $($field:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            unit: $unit,
-            display_unit: $disp,
-            access: Access::RealParameter { get: |s| s.$($field).+, set: |s, v| s.$($field).+ = v },
-        }
-    };
-}
-
 macro_rules! output {
     ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $deps:expr, $init:expr, $($field:ident).+) => {
         Variable {
@@ -209,23 +197,6 @@ macro_rules! output {
             unit: $unit,
             display_unit: $disp,
             access: Access::RealOutput { get: |o| o.$($field).+, depends: $deps, initial: $init },
-        }
-    };
-}
-
-macro_rules! derivative {
-    ($vr:expr, $state:expr, $unit:expr, $desc:expr, $deps:expr, $i:expr) => {
-        Variable {
-            vr: $vr,
-            name: concat!("der(", $state, ")"),
-            description: $desc,
-            unit: $unit,
-            display_unit: None,
-            access: Access::RealDerivative {
-                state: $state,
-                get: |o| o.derivatives[$i],
-                depends: $deps,
-            },
         }
     };
 }
