@@ -4,6 +4,7 @@
 
 pub mod analysis;
 pub mod cmd;
+pub mod grid;
 pub mod optim;
 pub mod output;
 pub mod paths;

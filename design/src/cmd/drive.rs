@@ -22,6 +22,7 @@ use flapping_wing::solver::{integrate, Options as SolverOptions};
 use serde_json::{json, Value};
 
 use crate::analysis::summary_json;
+use crate::grid::integrate_on_grid;
 use crate::output::{write_csv, write_json};
 use crate::plot::{save, Panel, RefLine, Series, PALETTE};
 
@@ -521,8 +522,6 @@ pub fn run(params: &Params, motor: &DriveParams, opts: &Options, out: &Path) -> 
     let steps = (opts.t_end / opts.dt).round().max(1.0) as usize;
     let mut y = [0.0; N_STATE];
     y[2] = soc0;
-    let mut h = 0.0;
-    let (mut accepted, mut rejected, mut evals) = (0, 0, 0);
     let mut rows = Vec::with_capacity(steps + 1);
     let e0 = {
         let (_, _, s) = rhs(&v, motor, opts.throttle, &y).map_err(|e| anyhow!("{e}"))?;
@@ -564,28 +563,16 @@ pub fn run(params: &Params, motor: &DriveParams, opts: &Options, out: &Path) -> 
         ])
     };
     let clock = Instant::now();
-    rows.push(row(0.0, &y)?);
-    for k in 0..steps {
-        let (ta, tb) = (
-            k as f64 * opts.dt,
-            ((k + 1) as f64 * opts.dt).min(opts.t_end),
-        );
-        let o = integrate(
-            |_t, y: &[f64; N_STATE]| rhs(&v, motor, opts.throttle, y).map(|r| r.0),
-            ta,
-            y,
-            tb,
-            h,
-            &sopts,
-        )
-        .map_err(|e| anyhow!("integration failed: {e}"))?;
-        y = o.y;
-        h = o.h_next;
-        accepted += o.accepted;
-        rejected += o.rejected;
-        evals += o.evaluations;
-        rows.push(row(tb, &y)?);
-    }
+    let (_, stats) = integrate_on_grid(
+        |_t, y: &[f64; N_STATE]| rhs(&v, motor, opts.throttle, y).map(|r| r.0),
+        y,
+        (opts.dt, steps, opts.t_end),
+        &sopts,
+        |t, y| {
+            rows.push(row(t, y)?);
+            Ok(())
+        },
+    )?;
     let wall = clock.elapsed().as_secs_f64();
     write_csv(&out.join("drive.csv"), &COLUMNS, &rows)?;
 
@@ -651,9 +638,9 @@ pub fn run(params: &Params, motor: &DriveParams, opts: &Options, out: &Path) -> 
             "output_interval_s": opts.dt,
             "rtol": opts.rtol,
             "atol": sopts.atol,
-            "accepted_steps": accepted,
-            "rejected_steps": rejected,
-            "rhs_evaluations": evals,
+            "accepted_steps": stats.accepted,
+            "rejected_steps": stats.rejected,
+            "rhs_evaluations": stats.evaluations,
             "wall_time_s": wall,
             "settled": settled_json,
             "final_crank_speed_rad_s": last[2],

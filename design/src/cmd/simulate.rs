@@ -3,9 +3,10 @@
 use std::f64::consts::PI;
 use std::path::Path;
 
+use crate::grid::integrate_on_grid;
 use anyhow::{anyhow, bail, Result};
 use flapping_wing::model::{Params, Vehicle};
-use flapping_wing::solver::{integrate, Options as SolverOptions};
+use flapping_wing::solver::Options as SolverOptions;
 use serde_json::{json, Value};
 
 use crate::output::{read_csv, write_csv, write_json};
@@ -119,9 +120,6 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
         atol: opts.rtol * 1e-2,
         ..SolverOptions::default()
     };
-    let mut y = [opts.angle0, w0];
-    let mut h = 0.0;
-    let (mut accepted, mut rejected, mut evals) = (0, 0, 0);
     let mut rows = Vec::with_capacity(steps + 1);
     let row = |t: f64, y: [f64; 2]| -> Result<Vec<f64>> {
         let m = opts.torque.at(t);
@@ -148,31 +146,19 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
             s.potential_energy,
         ])
     };
-    rows.push(row(0.0, y)?);
-    for k in 0..steps {
-        let (ta, tb) = (
-            k as f64 * opts.dt,
-            ((k + 1) as f64 * opts.dt).min(opts.t_end),
-        );
-        let o = integrate(
-            |t, y: &[f64; 2]| {
-                v.crank_acceleration(y[0], y[1], opts.torque.at(t))
-                    .map(|a| [y[1], a])
-            },
-            ta,
-            y,
-            tb,
-            h,
-            &sopts,
-        )
-        .map_err(|e| anyhow!("integration failed: {e}"))?;
-        y = o.y;
-        h = o.h_next;
-        accepted += o.accepted;
-        rejected += o.rejected;
-        evals += o.evaluations;
-        rows.push(row(tb, y)?);
-    }
+    let (_, stats) = integrate_on_grid(
+        |t, y: &[f64; 2]| {
+            v.crank_acceleration(y[0], y[1], opts.torque.at(t))
+                .map(|a| [y[1], a])
+        },
+        [opts.angle0, w0],
+        (opts.dt, steps, opts.t_end),
+        &sopts,
+        |t, y| {
+            rows.push(row(t, *y)?);
+            Ok(())
+        },
+    )?;
     write_csv(&out.join("simulate.csv"), &COLUMNS, &rows)?;
     let last = rows.last().expect("at least one row");
     let result = json!({
@@ -183,9 +169,9 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
         "revolutions": (last[2] - opts.angle0) / (2.0 * PI),
         "mean_lift_N": rows.iter().map(|r| r[7]).sum::<f64>() / rows.len() as f64,
         "mean_thrust_N": rows.iter().map(|r| r[8]).sum::<f64>() / rows.len() as f64,
-        "accepted_steps": accepted,
-        "rejected_steps": rejected,
-        "rhs_evaluations": evals,
+        "accepted_steps": stats.accepted,
+        "rejected_steps": stats.rejected,
+        "rhs_evaluations": stats.evaluations,
         "rtol": opts.rtol,
     });
     write_json(&out.join("simulate.json"), &result)?;
