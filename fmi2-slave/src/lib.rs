@@ -29,6 +29,8 @@ pub mod xml;
 
 #[cfg(test)]
 mod testing;
+#[cfg(test)]
+mod tests;
 
 pub use model::{guid, Model, States};
 pub use ode_solver;
