@@ -86,7 +86,10 @@ proptest! {
         let inertia = 2.0 * v.snapshot(0.0, 1.0, 0.0).kinetic_energy;
         let y0 = [0.0, (8.0 * barrier / inertia).sqrt().max(20.0)];
         let period = 2.0 * PI / y0[1];
-        let opts = Options { rtol: 1e-12, atol: 1e-12, ..Options::default() };
+        // A tension spring that goes slack has a kink in its force: the integrator's order drops
+        // there, and at rtol 1e-12 a slack spring loses up to ~2e-9 of the energy (the saved
+        // regression case; 5e-11 at 1e-13, so it is integration error, not the model).
+        let opts = Options { rtol: 1e-13, atol: 1e-13, ..Options::default() };
         let rhs = |_t: f64, y: &[f64; 2]| v.crank_acceleration(y[0], y[1], 0.0).map(|a| [y[1], a]);
         let out = integrate(rhs, 0.0, y0, 3.0 * period, 0.0, &opts).unwrap();
         let e0 = energy(&y0);
