@@ -7,6 +7,9 @@
 //! - [`fmi2`]: the FlappingWing FMU: the vehicle's variable table and its binding to the
 //!   generic FMI 2.0 layer of `fmi2-slave` (no aerodynamics).
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod fmi2;
 pub mod model;
 pub use ode_solver as solver;

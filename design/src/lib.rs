@@ -2,6 +2,9 @@
 //! paper's analyses (constant-speed cycle, twist and flight-speed sweeps, cruise trim, spring
 //! optimisation) and the torque-driven simulation, writing CSV, JSON and PNG plots.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod analysis;
 pub mod cmd;
 pub mod grid;

@@ -1,5 +1,8 @@
 //! `flapping-design`: the paper's analyses from the command line.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 use std::io::IsTerminal;
 use std::path::PathBuf;
 

@@ -18,6 +18,11 @@
 //! The co-simulation layer owns the integrator: each fmi2DoStep integrates the model's
 //! continuous states with the adaptive Dormand-Prince integrator of [`ode_solver`].
 
+#![deny(unsafe_code)]
+#![warn(missing_docs)]
+
+// The C boundary: all the unsafe code of the workspace, each block with its SAFETY line.
+#[allow(unsafe_code)]
 pub mod exports;
 pub mod instance;
 pub mod model;

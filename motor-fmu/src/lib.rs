@@ -13,6 +13,9 @@
 //! [`dc_motor_drive::Operating`], so batteryEnergy = batteryLoss + copperLoss + frictionLoss
 //! + gearLoss + shaftWork holds to rounding: every stage of the integrator sees the identity.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod exports;
 pub mod variables;
 

@@ -18,6 +18,7 @@
 //! ```
 
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 mod drive;
 mod params;
@@ -33,11 +34,19 @@ pub enum DriveError {
     /// A parameter breaks a condition; `field` is its dotted path, e.g. `gearbox.efficiency`.
     #[error("invalid parameter {field} = {value}: must be {condition}")]
     InvalidParameter {
+        /// Dotted path of the parameter.
         field: String,
+        /// The condition it breaks, e.g. "finite and > 0".
         condition: &'static str,
+        /// The value given, in the parameter's SI unit.
         value: f64,
     },
     /// An input of [`try_operating_point`] is NaN or infinite.
     #[error("input {input} = {value} is not finite")]
-    NonFiniteInput { input: &'static str, value: f64 },
+    NonFiniteInput {
+        /// Name of the input.
+        input: &'static str,
+        /// The value given.
+        value: f64,
+    },
 }

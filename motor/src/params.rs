@@ -71,8 +71,11 @@ pub struct GearboxParams {
 #[derive(Serialize, Deserialize, Clone, PartialEq, Debug, Default)]
 #[serde(deny_unknown_fields)]
 pub struct DriveParams {
+    /// The battery pack (cells, capacity, resistance, open-circuit voltage).
     pub battery: BatteryParams,
+    /// The DC motor.
     pub motor: MotorParams,
+    /// The gearbox between motor and crank.
     pub gearbox: GearboxParams,
 }
 

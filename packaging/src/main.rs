@@ -15,6 +15,9 @@
 //! - `--print-variables`: prints the variable table as Markdown;
 //! - `--print-cycle-means` (vehicle only): prints the library's constant-speed cycle means as JSON.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 use std::process::{Command, ExitCode};
 
 use flapping_wing::fmi2::VehicleFmu;

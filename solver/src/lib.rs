@@ -3,6 +3,9 @@
 //! The model is a pure right-hand side `f(t, y) -> dy/dt`; the solver owns the step size and
 //! the error control, and lands exactly on the requested end time.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 use thiserror::Error;
 
 mod dopri5;
@@ -44,18 +47,40 @@ impl Default for Options {
 pub enum SolverError {
     /// The step size fell below `Options::h_min`.
     #[error("step size {h:e} s fell below the minimum at t = {t} s")]
-    StepSizeTooSmall { t: f64, h: f64, y: Vec<f64> },
+    StepSizeTooSmall {
+        /// Last accepted time [s].
+        t: f64,
+        /// The rejected step size [s].
+        h: f64,
+        /// Last accepted state.
+        y: Vec<f64>,
+    },
     /// The right-hand side or the state became NaN or infinite.
     #[error("non-finite state or derivative at t = {t} s")]
-    NonFinite { t: f64, y: Vec<f64> },
+    NonFinite {
+        /// Last accepted time [s].
+        t: f64,
+        /// Last accepted state.
+        y: Vec<f64>,
+    },
     /// `Options::max_steps` were taken without reaching the end time.
     #[error("{steps} steps taken without reaching the end time; stopped at t = {t} s")]
-    TooManySteps { t: f64, steps: usize, y: Vec<f64> },
+    TooManySteps {
+        /// Last accepted time [s].
+        t: f64,
+        /// Steps taken (accepted and rejected).
+        steps: usize,
+        /// Last accepted state.
+        y: Vec<f64>,
+    },
     /// The right-hand side reported an error.
     #[error("model error at t = {t} s: {message}")]
     Rhs {
+        /// Last accepted time [s].
         t: f64,
+        /// The model's message.
         message: String,
+        /// Last accepted state.
         y: Vec<f64>,
     },
     /// The arguments cannot be integrated (end before start, non-finite inputs, bad options).

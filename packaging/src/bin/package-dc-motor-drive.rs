@@ -6,6 +6,9 @@
 //! `--print-variables` (also reachable as `cargo run --release -p packaging -- --model
 //! DcMotorDrive MODE`).
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 use std::process::ExitCode;
 
 use dc_motor_drive_fmu::DriveFmu;
