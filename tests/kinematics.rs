@@ -100,7 +100,7 @@ fn default_strokes_are_27_2_deg_with_a_200_160_split() {
     let v = Vehicle::new(Params::default()).unwrap();
     let [right, left] = strokes(&v);
     for s in [right, left] {
-        // Spec section 3 quotes +-27.2 deg (one decimal).
+        // docs/model.md §3: +-27.2 deg to one decimal, stated before this code was written.
         assert!(
             (s.flap_max.to_degrees() - 27.2).abs() < 0.05,
             "max {}",

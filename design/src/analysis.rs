@@ -6,7 +6,7 @@ use serde_json::{json, Value};
 
 use crate::plot::{Span, PALETTE};
 
-/// Values the paper publishes, as the project reads them (spec sections 8 and 9).
+/// Values the paper publishes, as the project reads them (docs/model.md §8 and §9).
 pub mod paper {
     /// Mean lift at the defaults [N] (paper section 3, Fig. 14).
     pub const MEAN_LIFT: f64 = 0.4568;

@@ -1,8 +1,8 @@
-//! The spring design problem of spec section 8 (paper section 4, eq. 42).
+//! The spring design problem of docs/model.md §8 (paper section 4, eq. 42).
 //!
 //! At prescribed crank speed the spring does not change the motion, so the load torque is
 //! `M_k = b_k + ks * u_k(l0, r)`: the spring-free load `b_k` plus `ks` times the load of a
-//! unit-stiffness spring, `u_k = sum over sides of max(l - l0, 0) * dl/dt1` (spec section 5).
+//! unit-stiffness spring, `u_k = sum over sides of max(l - l0, 0) * dl/dt1` (docs/model.md §5).
 //! The cost is `F = max_k M_k / mean_k M_k` over the cycle samples.
 //!
 //! For fixed `(l0, r)`, `F(ks)` is a piecewise-linear convex function over an affine one: it is
@@ -27,7 +27,7 @@ pub struct Bounds {
 }
 
 impl Bounds {
-    /// Paper Table 3 as the spec reads it: ks in [0, 500] N/m, l0 in [0.01, 0.1] m,
+    /// Paper Table 3 as docs/model.md §8 reads it: ks in [0, 500] N/m, l0 in [0.01, 0.1] m,
     /// r in [0.025, 0.2] m.
     pub fn paper() -> Self {
         Self {

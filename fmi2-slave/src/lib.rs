@@ -21,7 +21,7 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
-// The C boundary: all the unsafe code of the workspace, each block with its SAFETY line.
+// The C boundary: all the unsafe code of the FMU crates, each block with its SAFETY line.
 #[allow(unsafe_code)]
 pub mod exports;
 pub mod instance;

@@ -8,7 +8,7 @@ use crate::model::{cycle, Params, Vehicle};
 pub struct Settings {
     /// The model's parameters.
     pub params: Params,
-    /// true: the crank turns at 2 pi f (prescribed speed, spec section 7) and `crankTorque` is
+    /// true: the crank turns at 2 pi f (prescribed speed, docs/model.md §7) and `crankTorque` is
     /// ignored; false: the crank is driven by `crankTorque` (the default).
     pub prescribed_speed: bool,
     /// Crank angle at the start time [rad].
@@ -58,7 +58,7 @@ impl Settings {
 }
 
 /// Start value of the input `crankTorque` [N m]: the mean load torque of the constant-speed
-/// cycle at the default parameters (spec section 8), rounded to 0.1 mN m so that the
+/// cycle at the default parameters (docs/model.md §8), rounded to 0.1 mN m so that the
 /// generated modelDescription.xml does not depend on the last bit of libm. With it the
 /// default torque-driven run keeps flapping near `flappingFrequency` instead of stopping.
 pub fn crank_torque_start() -> f64 {

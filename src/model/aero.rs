@@ -1,5 +1,5 @@
 //! DeLaurier's quasi-steady strip aerodynamics of one flapping wing (paper section 3,
-//! spec section 6; DeLaurier, Aeronautical J. 97, 1993).
+//! docs/model.md §6; DeLaurier, Aeronautical J. 97, 1993).
 //!
 //! Conventions: the plunge velocity hdot = -y phidot is positive DOWN (DeLaurier), the pitch
 //! of the chord to the stream is theta = theta_a + theta_w + theta_d with the feathering twist

@@ -1,4 +1,4 @@
-//! The constant-speed cycle of the paper's analysis (spec section 8): t1 = 2 pi k / n,
+//! The constant-speed cycle of the paper's analysis (docs/model.md §8): t1 = 2 pi k / n,
 //! t1d = 2 pi f, t1dd = 0.
 
 use std::f64::consts::PI;

@@ -1,4 +1,4 @@
-//! Rigid-body dynamics of the links (paper eqs. 7-16, spec section 4).
+//! Rigid-body dynamics of the links (paper eqs. 7-16, docs/model.md §4).
 //!
 //! Uniform slender bars. With T = D(t1) t1d^2 / 2 the equation of motion is
 //! D t1dd + C t1d^2 + G = Q, with C = D'/2 and G = dV/dt1.

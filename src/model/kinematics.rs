@@ -1,4 +1,4 @@
-//! Closed-form kinematics of the two four-bar loops (paper eqs. 1-3, spec sections 2-3).
+//! Closed-form kinematics of the two four-bar loops (paper eqs. 1-3, docs/model.md §2-3).
 //!
 //! Right loop: l1 e(t1) + l2 e(t2) + l3 e(t3) = C_R = (dx, dy); left loop:
 //! l1 e(t1) + l2 e(t4) + l3 e(t5) = C_L = (-dx, dy), with e(a) = (cos a, sin a). The rocker

@@ -1,7 +1,7 @@
 //! Parameters of the vehicle, grouped as the paper groups them, with sourced defaults.
 //!
 //! Everything is SI: lengths in m, masses in kg, angles in rad, frequencies in Hz.
-//! The defaults are the table of `model-spec.md` section 9 (paper Tables 1 to 3).
+//! The defaults are the table of docs/model.md §9 (paper Tables 1 to 3).
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -91,7 +91,7 @@ pub struct Flight {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Aero {
-    /// Wing chord c [m], constant along the span. Not in the paper: fitted (spec section 9)
+    /// Wing chord c [m], constant along the span. Not in the paper: fitted (docs/model.md §9)
     /// so that the constant-speed mean lift is 0.4568 N.
     pub chord: f64,
     /// Feathering twist rate beta0 [rad/m]: theta_d = -beta0 y cos(t1). Table 2 prints
@@ -99,7 +99,7 @@ pub struct Aero {
     pub twist_rate: f64,
     /// Number of strips per wing N. Ours: 20.
     pub strips: u32,
-    /// Leading-edge suction efficiency eta_s. Not in the paper: fitted (spec section 9) so that
+    /// Leading-edge suction efficiency eta_s. Not in the paper: fitted (docs/model.md §9) so that
     /// the mean thrust is 0.0675 N.
     pub suction_efficiency: f64,
     /// Zero-lift angle of the section alpha0 [rad] (camber). Flat wing: 0.
@@ -120,7 +120,7 @@ pub struct Aero {
     pub moment_projection: MomentProjection,
 }
 
-/// Projection of the strip forces onto the flap axis moment (spec section 6).
+/// Projection of the strip forces onto the flap axis moment (docs/model.md §6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MomentProjection {

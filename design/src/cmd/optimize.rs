@@ -1,4 +1,4 @@
-//! `optimize`: the spring design problem of spec section 8 (paper section 4, Table 3).
+//! `optimize`: the spring design problem of docs/model.md §8 (paper section 4, Table 3).
 
 use std::path::Path;
 use std::time::Instant;

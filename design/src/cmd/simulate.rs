@@ -1,4 +1,4 @@
-//! `simulate`: the torque-driven crank (spec section 7) under a torque profile.
+//! `simulate`: the torque-driven crank (docs/model.md §7) under a torque profile.
 
 use std::f64::consts::PI;
 use std::path::Path;
