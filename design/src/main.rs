@@ -102,7 +102,7 @@ enum Command {
         #[arg(long)]
         deg: bool,
     },
-    /// The spring design problem (paper eq. 42, docs/model.md §8): minimise F = max/mean load torque over
+    /// The spring design problem (docs/model.md §8): minimise F = max/mean load torque over
     /// (ks, l0, r) in the paper's box, with several Nelder-Mead starts and a proven bound.
     Optimize {
         #[command(flatten)]
