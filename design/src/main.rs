@@ -1,5 +1,8 @@
 //! `flapping-design`: the paper's analyses from the command line.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -99,7 +102,7 @@ enum Command {
         #[arg(long)]
         deg: bool,
     },
-    /// The spring design problem (spec section 8): minimise F = max/mean load torque over
+    /// The spring design problem (docs/model.md §8): minimise F = max/mean load torque over
     /// (ks, l0, r) in the paper's box, with several Nelder-Mead starts and a proven bound.
     Optimize {
         #[command(flatten)]
