@@ -1,8 +1,9 @@
-"""Shared pieces of the co-simulation masters: the coupling's variable names, the result
-table, the analysis (settled frequency, mean lift and thrust, energy balance) and the plot.
+"""Shared pieces of the co-simulation masters: the result table, the analysis (settled
+frequency, mean lift and thrust, energy balance) and the plot. The coupling itself (components,
+connections, start values, experiment) is read from the SSP package (cosim/ssp.py).
 
-Both masters record the same columns, `vehicle.<name>` and `motor.<name>` at every
-communication point, so one analysis serves both.
+Every master records the same columns, `vehicle.<name>` and `motor.<name>` at every
+communication point, so one analysis serves all.
 """
 
 from __future__ import annotations
@@ -17,186 +18,15 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-VEHICLE_FMU = ROOT / "target" / "fmu" / "FlappingWing.fmu"
-MOTOR_FMU = ROOT / "target" / "fmu" / "DcMotorDrive.fmu"
 
-#: Throttle of the delivered runs: the motor crate's throttle for 22 rad/s (3.5 Hz) at the
-#: constant-speed mean load on a fresh battery (`flapping-design drive` uses the same).
-THROTTLE = 0.843
-#: Communication step [s] and end time [s] of the delivered runs.
-STEP = 1e-3
-T_END = 5.0
 #: Final window for the settled values [s].
 WINDOW = 1.0
 
-#: The two connections: (from, output) -> (to, input).
-CONNECTIONS = [
-    (("motor", "crankTorque"), ("vehicle", "crankTorque")),
-    (("vehicle", "crankSpeed"), ("motor", "crankSpeed")),
-]
-
-VEHICLE_OUTPUTS = [
-    "crankAngle",
-    "crankSpeed",
-    "crankTorque",
-    "lift",
-    "thrust",
-    "aeroPower",
-    "kineticEnergy",
-    "potentialEnergy",
-    "crankWork",
-    "aeroWork",
-]
-
-MOTOR_OUTPUTS = [
-    "crankTorque",
-    "crankSpeed",
-    "motorCurrent",
-    "batteryCurrent",
-    "batteryVoltage",
-    "openCircuitVoltage",
-    "stateOfCharge",
-    "motorSpeed",
-    "batteryEnergy",
-    "batteryLoss",
-    "copperLoss",
-    "frictionLoss",
-    "gearLoss",
-    "shaftWork",
-]
-
 LOSSES = ["batteryLoss", "copperLoss", "frictionLoss", "gearLoss"]
-
-#: Names of the motor FMU's reflected-inertia variable that the masters look for, in order.
-INERTIA_NAMES = ["reflectedInertia", "driveInertia", "crankInertia"]
-
-
-def reflected_inertia_default() -> float:
-    """N^2 J_rotor of the motor crate's defaults (45^2 x 0.53e-7 kg m^2)."""
-    return 45.0**2 * 0.53e-7
-
-
-def motor_inertia_from_description(md) -> tuple[float, str]:
-    """The motor's rotor inertia reflected to the crank from an fmpy model description:
-    an exposed variable (one of INERTIA_NAMES) if present, else gearRatio^2 * rotorInertia
-    from its parameters, else the crate's default. Returns (value, where it came from)."""
-    by_name = {v.name: v for v in md.modelVariables}
-    for n in INERTIA_NAMES:
-        v = by_name.get(n)
-        if v is not None and v.start is not None:
-            return float(v.start), f"motor FMU variable `{n}`"
-    ratio = next((by_name[n] for n in ("gearRatio", "gearboxRatio", "ratio") if n in by_name), None)
-    rotor = next((by_name[n] for n in ("rotorInertia", "motorInertia") if n in by_name), None)
-    if ratio is not None and rotor is not None and ratio.start and rotor.start:
-        return (
-            float(ratio.start) ** 2 * float(rotor.start),
-            f"motor FMU parameters `{ratio.name}`^2 x `{rotor.name}`",
-        )
-    return reflected_inertia_default(), "dc-motor-drive defaults N^2 J_rotor (not exposed by the FMU)"
-
-
-# ---------------------------------------------------------------------------------------
-# A stand-in motor for dry runs of the master logic before DcMotorDrive.fmu exists. It is a
-# Python transcription of motor/src/drive.rs with the crate's defaults; the delivered runs
-# and the tests use the real FMU.
-
-
-class StandInMotor:
-    """Slave-like stand-in for DcMotorDrive: holds crankSpeed over a step and integrates the
-    state of charge and the energy integrals with the classical RK4 (crankSpeed held)."""
-
-    k = 2.67e-3
-    r_m = 1.1
-    i0 = 0.030
-    j_rotor = 0.53e-7
-    w_s = 0.01 * 10_600.0 * math.pi / 30.0
-    ratio = 45.0
-    eta = 0.70
-    r_b = 0.080
-    capacity_c = 0.240 * 3600.0
-    ocv = ([0.0, 0.30, 0.55, 0.75, 0.87, 1.0], [3.5, 3.8, 3.9, 4.0, 4.1, 4.2])
-
-    def __init__(self, throttle: float, soc0: float = 1.0):
-        self.values = {"throttle": throttle, "crankSpeed": 0.0}
-        self.state = np.array([soc0, 0, 0, 0, 0, 0, 0], dtype=float)
-
-    def operating(self, soc: float, w: float) -> dict:
-        d = min(max(self.values["throttle"], 0.0), 1.0)
-        v_oc = float(np.interp(min(max(soc, 0.0), 1.0), *self.ocv))
-        w_m = self.ratio * w
-        i_m = (d * v_oc - self.k * w_m) / (self.r_m + d * d * self.r_b)
-        i_b = d * i_m
-        t_fr = self.k * self.i0 * math.tanh(w_m / self.w_s)
-        tau = self.k * i_m - t_fr
-        p_tau = tau * w_m
-        if p_tau >= 0.0:
-            m, gear = self.ratio * self.eta * tau, (1.0 - self.eta) * p_tau
-        else:
-            m, gear = self.ratio * tau / self.eta, -p_tau * (1.0 / self.eta - 1.0)
-        return {
-            "crankTorque": m,
-            "motorCurrent": i_m,
-            "batteryCurrent": i_b,
-            "batteryVoltage": v_oc - self.r_b * i_b,
-            "openCircuitVoltage": v_oc,
-            "motorSpeed": w_m,
-            "rates": np.array(
-                [
-                    -i_b / self.capacity_c,
-                    v_oc * i_b,
-                    self.r_b * i_b * i_b,
-                    self.r_m * i_m * i_m,
-                    t_fr * w_m,
-                    gear,
-                    m * w,
-                ]
-            ),
-        }
-
-    def set(self, names, values):
-        for n, v in zip(names, values):
-            self.values[n] = float(v)
-
-    def get(self, names):
-        op = self.operating(self.state[0], self.values["crankSpeed"])
-        s = self.state
-        table = dict(op)
-        table.update(
-            crankSpeed=self.values["crankSpeed"],
-            stateOfCharge=s[0],
-            batteryEnergy=s[1],
-            batteryLoss=s[2],
-            copperLoss=s[3],
-            frictionLoss=s[4],
-            gearLoss=s[5],
-            shaftWork=s[6],
-        )
-        return [float(table[n]) for n in names]
-
-    def do_step(self, t: float, h: float):
-        w = self.values["crankSpeed"]
-
-        def f(y):
-            return self.operating(y[0], w)["rates"]
-
-        y = self.state
-        k1 = f(y)
-        k2 = f(y + 0.5 * h * k1)
-        k3 = f(y + 0.5 * h * k2)
-        k4 = f(y + h * k3)
-        self.state = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
 # ---------------------------------------------------------------------------------------
 # Results
-
-
-def columns() -> list[str]:
-    return (
-        ["time"]
-        + [f"vehicle.{n}" for n in VEHICLE_OUTPUTS]
-        + [f"motor.{n}" for n in MOTOR_OUTPUTS]
-    )
 
 
 def write_csv(path: Path, table: dict[str, np.ndarray]) -> None:
@@ -312,7 +142,7 @@ def analyse(table: dict[str, np.ndarray], window: float = WINDOW) -> dict:
     }
 
 
-def library_steady_state(throttle: float = THROTTLE, timeout: float = 300) -> dict:
+def library_steady_state(throttle: float, timeout: float = 300) -> dict:
     """The `flapping-design drive` summary (steady state, periodic orbit, monolithic run) for
     the default vehicle and motor at `throttle`, computed by the release binary (built by
     cargo if needed) into target/cosim/design-drive."""

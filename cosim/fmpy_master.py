@@ -1,188 +1,174 @@
-"""A fixed-step co-simulation master in fmpy: DcMotorDrive.crankTorque -> FlappingWing.crankTorque,
-FlappingWing.crankSpeed -> DcMotorDrive.crankSpeed, from rest, for 5 s.
+"""A fixed-step co-simulation master in fmpy for the SSP package of the coupled vehicle
+(`target/ssp/FlappingVehicle.ssp`): its components, connections, start values and default
+experiment (1 ms steps, 5 s, from rest, throttle 0.843).
 
-    python cosim/fmpy_master.py [--scheme gauss-seidel|jacobi] [--throttle 0.843] [--out DIR]
+    python -m cosim.fmpy_master [--scheme gauss-seidel|jacobi] [--set motor.throttle=0.9] [--out DIR]
 
 Schemes, at each communication point t_k = k h:
-- gauss-seidel (default): read the vehicle's crank speed w_k, give it to the motor, read the
-  motor's torque M(w_k), give it to the vehicle, then step both over [t_k, t_k + h].
-- jacobi: read both outputs first, then set both inputs and step: the vehicle gets the torque
-  the motor computed with the previous crank speed. This is libcosim's fixed-step algorithm
-  (step all, then transfer), so it reproduces `libcosim_run.py` to rounding.
+- gauss-seidel (default): the connections are transferred in the order of the components in
+  the SSD (the vehicle's outputs first): the motor gets the crank speed w_k, then the vehicle
+  gets the motor's torque M(w_k); then every component steps over [t_k, t_k + h].
+- jacobi: every connected output is read first, then every input is set, then every
+  component steps: the vehicle gets the torque the motor computed with the previous crank
+  speed. This is libcosim's and ecos' fixed-step algorithm (step all, then transfer).
 
-Writes `<out>/fmpy.csv`, `<out>/fmpy.json` (analysis, see common.analyse) and `<out>/fmpy.png`.
-`--stand-in-motor` replaces the motor FMU by a Python transcription of the motor crate, for dry
-runs of the master before DcMotorDrive.fmu exists; the delivered runs use the FMU.
+Writes `<out>/fmpy.csv` (or fmpy_jacobi.csv), the analysis `.json` (see common.analyse) and
+the plot `.png`.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import shutil
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import common  # noqa: E402
+from . import common, ssp
+from .slave import Slave
+
+SCHEMES = ("gauss-seidel", "jacobi")
 
 
-class FmuSlave:
-    """An FMU2Slave with name-based get/set."""
+def real_outputs(md) -> list[str]:
+    """The Real outputs of an FMU, in the order of its model description."""
+    return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
 
-    def __init__(self, path: Path, instance: str):
-        from fmpy import extract, read_model_description
-        from fmpy.fmi2 import FMU2Slave
 
-        self.md = read_model_description(str(path))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.unzip = extract(str(path))
-        self.fmu = FMU2Slave(
-            guid=self.md.guid,
-            unzipDirectory=self.unzip,
-            modelIdentifier=self.md.coSimulation.modelIdentifier,
-            instanceName=instance,
-        )
-        self.fmu.instantiate()
+def default_record(system: ssp.System) -> dict[str, list[str]]:
+    """What the masters record: every Real output of each component and its connected inputs."""
+    from .slave import model_description
 
-    def has(self, name: str) -> bool:
-        return name in self.vr
+    out = {}
+    for name, c in system.components.items():
+        inputs = [b for (_, _), (el, b) in system.connections if el == name]
+        out[name] = real_outputs(model_description(c.fmu)) + [x for x in inputs if x not in out.get(name, [])]
+    return out
 
-    def set(self, names, values):
-        self.fmu.setReal([self.vr[n] for n in names], [float(v) for v in values])
 
-    def get(self, names):
-        return self.fmu.getReal([self.vr[n] for n in names])
-
-    def do_step(self, t: float, h: float):
-        status = self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        if status not in (0, None):
-            raise RuntimeError(f"doStep returned status {status} at t = {t}")
-
-    def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self.unzip, ignore_errors=True)
+def start_values(system: ssp.System, parameters: dict[str, float] | None = None) -> dict[tuple[str, str], float]:
+    """The package's start values with `parameters` ("component.variable" -> value) applied."""
+    values = system.parameters()
+    for key, v in (parameters or {}).items():
+        comp, _, name = key.partition(".")
+        if comp not in system.components or not name:
+            raise KeyError(f"{key!r}: expected <component>.<variable> with a component of {list(system.components)}")
+        values[(comp, name)] = float(v)
+    return values
 
 
 def run(
-    throttle: float = common.THROTTLE,
-    t_end: float = common.T_END,
-    h: float = common.STEP,
+    system: ssp.System | Path | str = ssp.SSP,
     scheme: str = "gauss-seidel",
-    vehicle_fmu: Path = common.VEHICLE_FMU,
-    motor_fmu: Path | None = common.MOTOR_FMU,
-    drive_inertia: float | None = None,
+    t_end: float | None = None,
+    h: float | None = None,
+    parameters: dict[str, float] | None = None,
+    record: dict[str, list[str]] | None = None,
 ) -> tuple[dict[str, np.ndarray], dict]:
-    """Runs the coupled co-simulation; returns the recorded table and run information.
-    `motor_fmu=None` uses the Python stand-in motor."""
-    if scheme not in ("gauss-seidel", "jacobi"):
-        raise ValueError(f"scheme must be gauss-seidel or jacobi, got {scheme!r}")
+    """Runs the system from its start time to `t_end` (default: its stop time) with step `h`
+    (default: its fixed step); returns the table (`time` and `<component>.<output>` at every
+    communication point, after the transfer) and run information. `record` maps component ->
+    output names (default: default_record)."""
+    if scheme not in SCHEMES:
+        raise ValueError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
     wall0 = time.perf_counter()
-    vehicle = FmuSlave(vehicle_fmu, "vehicle")
-    if motor_fmu is None:
-        motor = common.StandInMotor(throttle)
-        inertia, inertia_source = common.reflected_inertia_default(), "stand-in motor (crate defaults)"
-    else:
-        motor = FmuSlave(motor_fmu, "motor")
-        inertia, inertia_source = common.motor_inertia_from_description(motor.md)
-    if drive_inertia is not None:
-        inertia, inertia_source = drive_inertia, "given"
-
-    v_out = [n for n in common.VEHICLE_OUTPUTS if vehicle.has(n)]
-    integrated_here = [n for n in ("crankWork", "aeroWork") if n not in v_out]
-    m_out = common.MOTOR_OUTPUTS
-
-    for s in (vehicle, motor):
-        if isinstance(s, FmuSlave):
-            s.fmu.setupExperiment(startTime=0.0, stopTime=t_end)
+    if not isinstance(system, ssp.System):
+        system = ssp.read(system)
+    t0 = system.start_time
+    t_end = system.stop_time if t_end is None else t_end
+    h = system.step if h is None else h
+    starts = start_values(system, parameters)
+    slaves = {name: Slave.from_fmu(c.fmu, name) for name, c in system.components.items()}
+    order = list(slaves)
+    try:
+        for name, s in slaves.items():
+            s.fmu.setupExperiment(startTime=t0, stopTime=t_end)
             s.fmu.enterInitializationMode()
-    vehicle.set(["crankSpeedStart", "driveInertia"], [0.0, inertia])
-    motor.set(["throttle", "crankSpeed"], [throttle, 0.0])
-    for s in (vehicle, motor):
-        if isinstance(s, FmuSlave):
+            mine = [(n, v) for (c, n), v in starts.items() if c == name]
+            unknown = [n for n, _ in mine if not s.has(n)]
+            if unknown:
+                raise KeyError(f"{name}: no variables {unknown} in {system.components[name].fmu.name}")
+            if mine:
+                s.set_real([n for n, _ in mine], [v for _, v in mine])
+        for s in slaves.values():
             s.fmu.exitInitializationMode()
 
-    n = int(round(t_end / h))
-    rec_v = np.empty((n + 1, len(v_out)))
-    rec_m = np.empty((n + 1, len(m_out)))
-    t_loop = time.perf_counter()
-    for k in range(n + 1):
-        t = k * h
+        conns = list(system.connections)
         if scheme == "gauss-seidel":
-            (w,) = vehicle.get(["crankSpeed"])
-            motor.set(["crankSpeed"], [w])
-            (m,) = motor.get(["crankTorque"])
-            vehicle.set(["crankTorque"], [m])
-        else:
-            (w,) = vehicle.get(["crankSpeed"])
-            (m,) = motor.get(["crankTorque"])
-            motor.set(["crankSpeed"], [w])
-            vehicle.set(["crankTorque"], [m])
-        rec_v[k] = vehicle.get(v_out)
-        rec_m[k] = motor.get(m_out)
-        if k < n:
-            vehicle.do_step(t, h)
-            motor.do_step(t, h)
-    loop_wall = time.perf_counter() - t_loop
-    for s in (vehicle, motor):
-        if isinstance(s, FmuSlave):
-            s.close()
+            conns.sort(key=lambda c: order.index(c[0][0]))
+        transfer = [(slaves[a], [an], slaves[b], [bn]) for (a, an), (b, bn) in conns]
+        rec = record or default_record(system)
+        n = int(round((t_end - t0) / h))
+        arrays = {c: np.empty((n + 1, len(names))) for c, names in rec.items()}
+        vrs = {c: [slaves[c].vr[x] for x in names] for c, names in rec.items()}
+        t_loop = time.perf_counter()
+        for k in range(n + 1):
+            t = t0 + k * h
+            if scheme == "jacobi":
+                values = [src.get_real(out) for src, out, _, _ in transfer]
+                for (_, _, dst, inp), v in zip(transfer, values):
+                    dst.set_real(inp, v)
+            else:
+                for src, out, dst, inp in transfer:
+                    dst.set_real(inp, src.get_real(out))
+            for c, a in arrays.items():
+                a[k] = slaves[c].fmu.getReal(vrs[c])
+            if k < n:
+                for s in slaves.values():
+                    s.do_step(t, h)
+        loop_wall = time.perf_counter() - t_loop
+    except Exception as e:
+        logs = "; ".join(f"{s.name}: {s.text()}" for s in slaves.values() if s.messages)
+        for s in slaves.values():
+            s.close(terminate=False)
+        if logs:
+            raise RuntimeError(f"{e} (FMU log: {logs})") from e
+        raise
+    for s in slaves.values():
+        s.close()
 
-    table = {"time": np.arange(n + 1) * h}
-    for j, name in enumerate(v_out):
-        table[f"vehicle.{name}"] = rec_v[:, j]
-    for j, name in enumerate(m_out):
-        table[f"motor.{name}"] = rec_m[:, j]
-    # A vehicle FMU without the work outputs (before the FMI rework): trapezoids, flagged.
-    tt = table["time"]
-    for name, integrand in (
-        ("crankWork", table["vehicle.crankTorque"] * table["vehicle.crankSpeed"]),
-        ("aeroWork", table.get("vehicle.aeroPower")),
-    ):
-        if name in integrated_here:
-            c = np.zeros_like(tt)
-            c[1:] = np.cumsum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(tt))
-            table[f"vehicle.{name}"] = c
+    table = {"time": t0 + np.arange(n + 1) * h}
+    for c, names in rec.items():
+        for j, x in enumerate(names):
+            table[f"{c}.{x}"] = arrays[c][:, j]
     info = {
         "master": "fmpy " + __import__("fmpy").__version__,
         "scheme": scheme,
+        "system": str(system.path),
         "step_s": h,
         "t_end_s": t_end,
-        "throttle": throttle,
-        "drive_inertia_kg_m2": inertia,
-        "drive_inertia_source": inertia_source,
-        "motor": "stand-in (Python transcription of dc-motor-drive)" if motor_fmu is None else str(motor_fmu),
-        "vehicle": str(vehicle_fmu),
-        "work_outputs_integrated_by_master": integrated_here,
+        "start_values": {f"{a}.{b}": v for (a, b), v in starts.items()},
         "wall_time_loop_s": loop_wall,
         "wall_time_total_s": time.perf_counter() - wall0,
     }
     return table, info
 
 
+def parse_set(items: list[str]) -> dict[str, float]:
+    out = {}
+    for it in items:
+        key, sep, value = it.partition("=")
+        if not sep:
+            raise SystemExit(f"--set {it!r}: expected component.variable=value")
+        out[key] = float(value)
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--throttle", type=float, default=common.THROTTLE)
-    ap.add_argument("--t-end", type=float, default=common.T_END)
-    ap.add_argument("--step", type=float, default=common.STEP)
-    ap.add_argument("--scheme", choices=["gauss-seidel", "jacobi"], default="gauss-seidel")
-    ap.add_argument("--vehicle-fmu", type=Path, default=common.VEHICLE_FMU)
-    ap.add_argument("--motor-fmu", type=Path, default=common.MOTOR_FMU)
-    ap.add_argument("--stand-in-motor", action="store_true", help="dry run with the Python motor")
+    ap.add_argument("--ssp", type=Path, default=ssp.SSP)
+    ap.add_argument("--scheme", choices=SCHEMES, default="gauss-seidel")
+    ap.add_argument("--t-end", type=float, help="default: the package's stop time")
+    ap.add_argument("--step", type=float, help="default: the package's fixed step")
+    ap.add_argument("--set", action="append", default=[], metavar="COMPONENT.VARIABLE=VALUE",
+                    help="override a start value of the package")
     ap.add_argument("--window", type=float, default=common.WINDOW)
     ap.add_argument("--steady-json", type=Path, help="`flapping-design drive` JSON for the plot's f*")
     ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "cosim")
     a = ap.parse_args(argv)
-    if not a.stand_in_motor and not a.motor_fmu.exists():
-        sys.exit(f"{a.motor_fmu} does not exist (build it with `cargo run --release -p packaging`), "
-                 "or pass --stand-in-motor for a dry run")
-    table, info = run(a.throttle, a.t_end, a.step, a.scheme, a.vehicle_fmu,
-                      None if a.stand_in_motor else a.motor_fmu)
-    result = {"run": info, **common.analyse(table, min(a.window, a.t_end))}
+    table, info = run(a.ssp, a.scheme, a.t_end, a.step, parse_set(a.set))
+    result = {"run": info, **common.analyse(table, min(a.window, info["t_end_s"]))}
     a.out.mkdir(parents=True, exist_ok=True)
     tag = "fmpy" if a.scheme == "gauss-seidel" else "fmpy_jacobi"
     common.write_csv(a.out / f"{tag}.csv", table)
@@ -190,7 +176,7 @@ def main(argv=None):
     f_star = None
     if a.steady_json and a.steady_json.exists():
         f_star = json.loads(a.steady_json.read_text())["steady_state"]["frequency_Hz"]
-    common.plot(table, a.out / f"{tag}.png", f"fmpy master ({a.scheme}, h = {a.step} s): spin-up from rest", f_star)
+    common.plot(table, a.out / f"{tag}.png", f"fmpy master ({a.scheme}, h = {info['step_s']} s): spin-up from rest", f_star)
     print(json.dumps(result, indent=2))
 
 

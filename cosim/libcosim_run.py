@@ -1,13 +1,14 @@
 """The coupled co-simulation in libcosim (Open Simulation Platform, through libcosimpy), loaded
-from the system-structure file `cosim/OspSystemStructure.xml`:
+from the SSP package with `CosimExecution.from_ssp_file`:
 
-    python cosim/libcosim_run.py [--config cosim/OspSystemStructure.xml] [--t-end 5] [--out DIR]
+    python -m cosim.libcosim_run [--ssp target/ssp/FlappingVehicle.ssp] [--t-end 5] [--out DIR]
 
-libcosim's fixed-step algorithm steps every simulator over [t_k, t_k + h], then transfers the
-outputs to the connected inputs (a Jacobi scheme; `fmpy_master.py --scheme jacobi` is the same
-scheme). A buffered time-series observer records every output of both simulators at every
-step; the script writes `<out>/libcosim.csv`, `<out>/libcosim.json` (common.analyse) and
-`<out>/libcosim.png`.
+libcosim's fixed-step algorithm (the step comes from the package's OSP annotation) steps every
+simulator over [t_k, t_k + h], then transfers the outputs to the connected inputs (a Jacobi
+scheme; `python -m cosim.fmpy_master --scheme jacobi` is the same scheme). The start values are
+the package's parameter sets. A buffered time-series observer records every Real output of both
+simulators at every step; the script writes `<out>/libcosim.csv`, `.json` (common.analyse) and
+`.png`.
 """
 
 from __future__ import annotations
@@ -15,63 +16,44 @@ from __future__ import annotations
 import argparse
 import importlib.metadata
 import json
-import sys
 import time
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import common  # noqa: E402
+from . import common, ssp
+from .fmpy_master import default_record
 
-CONFIG = Path(__file__).resolve().parent / "OspSystemStructure.xml"
-NS = {"osp": "http://opensimulationplatform.com/MSMI/OSPSystemStructure"}
 NANO = 1_000_000_000
 
 
-def read_config(path: Path) -> dict:
-    """Step size, simulators (name -> FMU path) and initial values from the system structure."""
-    root = ET.parse(path).getroot()
-    step = float(root.findtext("osp:BaseStepSize", namespaces=NS))
-    sims, initial = {}, {}
-    for s in root.iterfind("osp:Simulators/osp:Simulator", NS):
-        name = s.get("name")
-        sims[name] = (path.parent / s.get("source")).resolve()
-        for iv in s.iterfind("osp:InitialValues/osp:InitialValue", NS):
-            real = iv.find("osp:Real", NS)
-            if real is not None:
-                initial[(name, iv.get("variable"))] = float(real.get("value"))
-    return {"step": step, "simulators": sims, "initial": initial}
-
-
-def run(config: Path = CONFIG, t_end: float = common.T_END, record=None) -> tuple[dict, dict]:
-    """Runs the system structure for t_end seconds; returns the recorded table and run
-    information. `record` maps simulator name -> output names (default: the vehicle's and
-    the motor's outputs of common)."""
+def run(path: Path | str = ssp.SSP, t_end: float | None = None, record=None) -> tuple[dict, dict]:
+    """Runs the package for t_end seconds (default: its stop time); returns the recorded table
+    and run information. `record` maps component -> output names (default: fmpy_master.default_record)."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
-    cfg = read_config(config)
-    h = cfg["step"]
+    system = ssp.read(path)
+    h = system.step
+    t_end = system.stop_time if t_end is None else t_end
     n = int(round(t_end / h))
     wall0 = time.perf_counter()
-    ex = CosimExecution.from_osp_config_file(str(config))
-    record = record or {"vehicle": common.VEHICLE_OUTPUTS, "motor": common.MOTOR_OUTPUTS}
+    ex = CosimExecution.from_ssp_file(str(Path(path).resolve()))
+    record = record or default_record(system)
     obs = CosimObserver.create_time_series(buffer_size=n + 16)
     ex.add_observer(obs)
     refs = {}
     for sim, names in record.items():
         idx = ex.slave_index_from_instance_name(sim)
         if idx is None:
-            raise KeyError(f"no simulator {sim!r} in {config}")
+            raise KeyError(f"no simulator {sim!r} in {path}")
         by_name = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
         missing = [x for x in names if x not in by_name]
         if missing:
-            raise KeyError(f"{sim}: no variables {missing} in {cfg['simulators'][sim].name}")
+            raise KeyError(f"{sim}: no variables {missing}")
         for x in names:
             refs[(sim, x)] = (idx, by_name[x])
             obs.start_time_series(idx, by_name[x], CosimVariableType.REAL)
@@ -99,45 +81,26 @@ def run(config: Path = CONFIG, t_end: float = common.T_END, record=None) -> tupl
     info = {
         "master": "libcosim (libcosimpy " + importlib.metadata.version("libcosimpy") + ")",
         "scheme": "fixedStep (Jacobi: step all, then transfer)",
-        "config": str(config),
+        "system": str(path),
         "step_s": h,
         "t_end_s": t_end,
-        "initial_values": {f"{a}.{b}": v for (a, b), v in cfg["initial"].items()},
+        "start_values": {f"{a}.{b}": v for (a, b), v in system.parameters().items()},
         "wall_time_loop_s": loop_wall,
         "wall_time_total_s": time.perf_counter() - wall0,
     }
     return table, info
 
 
-def check_inertia(cfg: dict) -> dict:
-    """The vehicle's driveInertia in the file against the motor FMU's reflected inertia."""
-    from fmpy import read_model_description
-
-    given = cfg["initial"].get(("vehicle", "driveInertia"))
-    md = read_model_description(str(cfg["simulators"]["motor"]))
-    value, source = common.motor_inertia_from_description(md)
-    return {"file_value_kg_m2": given, "motor_value_kg_m2": value, "motor_source": source,
-            "relative_difference": None if given is None else given / value - 1.0}
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--config", type=Path, default=CONFIG)
-    ap.add_argument("--t-end", type=float, default=common.T_END)
+    ap.add_argument("--ssp", type=Path, default=ssp.SSP)
+    ap.add_argument("--t-end", type=float, help="default: the package's stop time")
     ap.add_argument("--window", type=float, default=common.WINDOW)
     ap.add_argument("--steady-json", type=Path, help="`flapping-design drive` JSON for the plot's f*")
     ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "cosim")
     a = ap.parse_args(argv)
-    cfg = read_config(a.config)
-    for name, p in cfg["simulators"].items():
-        if not p.exists():
-            sys.exit(f"{name}: {p} does not exist (build it with `cargo run --release -p packaging`)")
-    inertia = check_inertia(cfg)
-    if inertia["relative_difference"] is not None and abs(inertia["relative_difference"]) > 1e-9:
-        print(f"warning: driveInertia in {a.config} differs from the motor's: {inertia}", file=sys.stderr)
-    table, info = run(a.config, a.t_end)
-    info["drive_inertia"] = inertia
-    result = {"run": info, **common.analyse(table, min(a.window, a.t_end))}
+    table, info = run(a.ssp, a.t_end)
+    result = {"run": info, **common.analyse(table, min(a.window, info["t_end_s"]))}
     a.out.mkdir(parents=True, exist_ok=True)
     common.write_csv(a.out / "libcosim.csv", table)
     (a.out / "libcosim.json").write_text(json.dumps(result, indent=2) + "\n")

@@ -11,6 +11,8 @@ if ! ldconfig -p 2>/dev/null | grep -qE 'libclang(-[0-9.]+)?\.so' && ! ls /usr/l
     need_apt+=(libclang-dev)
 fi
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
+# ecospy's native library (the SSP host ecos) links libtbb.so.12.
+ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12' || need_apt+=(libtbb12)
 if [ ${#need_apt[@]} -gt 0 ]; then
     SUDO=""
     [ "$(id -u)" -ne 0 ] && SUDO="sudo"
@@ -23,4 +25,10 @@ if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt .venv/requirements.ins
     "$PY" -m venv .venv
     .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
     cp requirements.txt .venv/requirements.installed
+fi
+# The co-simulation package cosim/ (masters, SSP reader, the `flapping-campaign` command),
+# editable so that the Dask workers import the working tree.
+if [ ! -x .venv/bin/flapping-campaign ] || ! cmp -s cosim/pyproject.toml .venv/cosim-pyproject.installed; then
+    .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps -e cosim
+    cp cosim/pyproject.toml .venv/cosim-pyproject.installed
 fi

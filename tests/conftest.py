@@ -1,31 +1,16 @@
 """Shared fixtures for the FMU tests: the packaged FMU, the library's cycle means and an
-fmpy slave whose logger messages are captured."""
+fmpy slave whose logger messages are captured (cosim.slave.Slave, the masters' wrapper)."""
 
-import ctypes
 import json
 import os
 import pathlib
 import shutil
 import subprocess
-from ctypes import CFUNCTYPE, c_char_p, c_int, c_void_p
 
 import pytest
 from fmpy import extract, read_model_description
-from fmpy import calloc, free
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
 
-# The FMU always calls the logger as (env, name, status, category, "%s", message). On the
-# x86-64 and aarch64 System V ABIs those six integer arguments reach a six-argument callback
-# exactly as passed, so each instance gets its own logger without fmpy's process-wide
-# formatting proxy (addLoggerProxy keeps one global logger: a freed instance's callback
-# would be called by the next instance).
-LoggerWithMessageTYPE = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
+from cosim.slave import Slave
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "target" / "fmu" / "FlappingWing.fmu"
@@ -60,30 +45,9 @@ def cycle_means():
     return json.loads(out)
 
 
-class LoggedSlave:
-    """An fmpy FMU2Slave whose logger messages are kept in `messages` as (status, category, text)."""
-
-    def __init__(self, md, unzipped, name="instance", logging_on=False):
-        self.md = md
-        self.messages = []
-
-        def logger(env, instance_name, status, category, fmt, message):
-            text = message.decode() if fmt == b"%s" else fmt.decode()
-            self.messages.append((status, category.decode(), text))
-
-        self._logger = LoggerWithMessageTYPE(logger)
-        cb = fmi2CallbackFunctions()
-        cb.logger = ctypes.cast(self._logger, fmi2CallbackLoggerTYPE)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._callbacks = cb
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
-
-    def text(self):
-        return "\n".join(m for _, _, m in self.messages)
+class LoggedSlave(Slave):
+    """The shared fmpy slave (cosim.slave.Slave, which keeps the logger messages in `messages`
+    as (status, category, text)) with the vehicle tests' helpers."""
 
     def init(self, reals=None, prescribed=False, start=0.0):
         f = self.fmu
@@ -108,7 +72,7 @@ class LoggedSlave:
         return rows
 
     def close(self):
-        self.fmu.freeInstance()
+        super().close(terminate=False)
 
 
 @pytest.fixture

@@ -1,9 +1,9 @@
-"""The vehicle FMU coupled with the DcMotorDrive FMU by the fmpy master of cosim/fmpy_master.py
-(Gauss-Seidel, h = 1 ms, throttle 0.843, from rest, 5 s), against the library's monolithic
-reference and steady state (`flapping-design drive`).
+"""The SSP package of the coupled vehicle (target/ssp/FlappingVehicle.ssp: the vehicle FMU
+and the DcMotorDrive FMU) run by the fmpy master of cosim/fmpy_master.py (Gauss-Seidel,
+h = 1 ms, throttle 0.843, from rest, 5 s), against the library's monolithic reference and
+steady state (`flapping-design drive`).
 
-Skips, with the reason, while target/fmu/DcMotorDrive.fmu does not exist or the vehicle FMU
-has no work outputs yet. The stand-in test at the end needs only the vehicle FMU.
+Skips, with the reason, while the package does not exist.
 
 Tolerances (cosim/README.md and docs/coupling.md give the measured values):
 - Energy balance. battery energy - (aero work + losses + stored change) splits exactly into
@@ -17,36 +17,17 @@ Tolerances (cosim/README.md and docs/coupling.md give the measured values):
   ripple (the monolithic run settles 0.45 % below f*).
 """
 
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "cosim"))
-import common  # noqa: E402
-import fmpy_master  # noqa: E402
+from cosim import common, fmpy_master, ssp
 
-
-def _skip_reason():
-    if not common.MOTOR_FMU.exists():
-        return f"{common.MOTOR_FMU} does not exist yet (the DcMotorDrive FMU is built by packaging once it lands)"
-    if not common.VEHICLE_FMU.exists():
-        return f"{common.VEHICLE_FMU} is missing: run `cargo run --release -p packaging`"
-    from fmpy import read_model_description
-
-    names = {v.name for v in read_model_description(str(common.VEHICLE_FMU)).modelVariables}
-    if not {"crankWork", "aeroWork"} <= names:
-        return "the vehicle FMU has no crankWork/aeroWork outputs yet"
-    return None
-
-
-needs_fmus = pytest.mark.skipif(_skip_reason() is not None, reason=str(_skip_reason()))
+REASON = None if ssp.SSP.exists() else f"{ssp.SSP} is missing: run `cargo run --release -p packaging`"
+needs_fmus = pytest.mark.skipif(REASON is not None, reason=str(REASON))
 
 
 @pytest.fixture(scope="module")
 def library():
-    return common.library_steady_state(common.THROTTLE)
+    return common.library_steady_state(ssp.read().parameters()[("motor", "throttle")])
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +42,6 @@ def test_energy_balance_closes_to_the_coupling_error(coupled):
     e = a["energy"]
     eb = e["battery_energy_J"]
     assert 10.0 < eb < 20.0, eb
-    assert info["work_outputs_integrated_by_master"] == []
     parts = (e["motor_residual_J"], e["coupling_residual_J"], e["vehicle_residual_J"])
     assert abs(sum(parts) - e["residual_J"]) < 1e-12 * eb
     # Each FMU balances its own energy to its integrator's accuracy.
@@ -92,17 +72,16 @@ def test_settles_to_the_library_steady_state(coupled, library):
 
 
 @needs_fmus
-def test_drive_inertia_is_the_motors_reflected_inertia(coupled):
+def test_start_values_are_the_packages(coupled):
     _, info, _ = coupled
-    assert info["drive_inertia_kg_m2"] == pytest.approx(common.reflected_inertia_default(), rel=1e-12)
+    starts = {f"{a}.{b}": v for (a, b), v in ssp.read().parameters().items()}
+    assert info["start_values"] == starts
+    assert info["step_s"] == 1e-3 and info["t_end_s"] == 5.0
 
 
-@pytest.mark.skipif(not common.VEHICLE_FMU.exists(), reason=f"{common.VEHICLE_FMU} is missing")
-def test_master_with_the_stand_in_motor_follows_the_monolithic_run(library):
-    """The master logic with the Python transcription of the motor crate in place of the FMU
-    (runs before DcMotorDrive.fmu exists): same settled frequency as the monolithic run."""
-    table, info = fmpy_master.run(scheme="gauss-seidel", motor_fmu=None)
-    a = common.analyse(table)
-    mono = library["monolithic"]["settled"]
-    assert abs(a["settled"]["frequency_Hz"] / mono["frequency_Hz"] - 1) < 1e-3, (a, mono)
-    assert abs(a["energy"]["motor_residual_J"]) < 1e-9 * a["energy"]["battery_energy_J"]
+@needs_fmus
+def test_a_start_value_of_an_unknown_component_is_refused():
+    with pytest.raises(KeyError, match="nosuch.throttle"):
+        fmpy_master.run(parameters={"nosuch.throttle": 0.5}, t_end=0.01)
+    with pytest.raises(KeyError, match="no variables"):
+        fmpy_master.run(parameters={"motor.nosuch": 0.5}, t_end=0.01)

@@ -1,44 +1,31 @@
-"""The vehicle FMU coupled with the DcMotorDrive FMU in libcosim (libcosimpy), from
-cosim/OspSystemStructure.xml (fixedStep, h = 1 ms, throttle 0.843, from rest, 5 s), against
-the library's monolithic reference and steady state, and against the fmpy master.
+"""The SSP package of the coupled vehicle (target/ssp/FlappingVehicle.ssp) in libcosim
+(libcosimpy's `CosimExecution.from_ssp_file`: fixedStep, h = 1 ms, throttle 0.843, from rest,
+5 s), against the library's monolithic reference and steady state, and against the fmpy master.
 
-Skips, with the reason, while target/fmu/DcMotorDrive.fmu or libcosimpy is missing, or the
-vehicle FMU has no work outputs yet.
+Skips, with the reason, while the package or libcosimpy is missing.
 
 libcosim's fixed-step algorithm steps every simulator, then transfers the outputs (a Jacobi
 scheme): the vehicle gets the torque the motor computed at the previous crank speed, one step
-late. Its coupling error is therefore larger than the fmpy master's Gauss-Seidel one (the
-stand-in motor measured 0.17 % on the settled frequency and 0.5 % on the battery energy, against
-0.03 % and 0.1 %); the bounds below are 0.5 % on the frequency and 1 % on the battery energy
-against the monolithic run, 2.5e-3 of the battery energy on the energy balance. The fmpy master
-with the same Jacobi scheme reproduces libcosim to rounding (1e-9 relative).
+late. Its coupling error is therefore larger than the fmpy master's Gauss-Seidel one; the
+bounds below are 0.5 % on the frequency and 1 % on the battery energy against the monolithic
+run, 2.5e-3 of the battery energy on the energy balance. The fmpy master with the same Jacobi
+scheme reproduces libcosim bit for bit (docs/coupling.md: the earlier 1.6e-6 difference was the
+one-ulp driveInertia of the hand-kept OSP file).
 """
 
 import importlib.util
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "cosim"))
-import common  # noqa: E402
-import fmpy_master  # noqa: E402
+from cosim import common, fmpy_master, ssp
 
 
 def _skip_reason():
     if importlib.util.find_spec("libcosimpy") is None:
         return "libcosimpy is not installed (pip install -r requirements.txt)"
-    if not common.MOTOR_FMU.exists():
-        return f"{common.MOTOR_FMU} does not exist yet (the DcMotorDrive FMU is built by packaging once it lands)"
-    if not common.VEHICLE_FMU.exists():
-        return f"{common.VEHICLE_FMU} is missing: run `cargo run --release -p packaging`"
-    from fmpy import read_model_description
-
-    names = {v.name for v in read_model_description(str(common.VEHICLE_FMU)).modelVariables}
-    if not {"crankWork", "aeroWork"} <= names:
-        return "the vehicle FMU has no crankWork/aeroWork outputs yet"
+    if not ssp.SSP.exists():
+        return f"{ssp.SSP} is missing: run `cargo run --release -p packaging`"
     return None
 
 
@@ -48,27 +35,24 @@ pytestmark = pytest.mark.skipif(REASON is not None, reason=str(REASON))
 
 @pytest.fixture(scope="module")
 def library():
-    return common.library_steady_state(common.THROTTLE)
+    return common.library_steady_state(ssp.read().parameters()[("motor", "throttle")])
 
 
 @pytest.fixture(scope="module")
 def coupled():
-    import libcosim_run
+    from cosim import libcosim_run
 
     table, info = libcosim_run.run()
     return table, info, common.analyse(table)
 
 
-def test_system_structure_matches_the_delivered_run():
-    import libcosim_run
-
-    cfg = libcosim_run.read_config(libcosim_run.CONFIG)
-    assert cfg["step"] == common.STEP
-    assert cfg["initial"][("motor", "throttle")] == common.THROTTLE
-    assert cfg["initial"][("vehicle", "crankSpeedStart")] == 0.0
-    assert set(cfg["simulators"]) == {"vehicle", "motor"}
-    inertia = libcosim_run.check_inertia(cfg)
-    assert abs(inertia["relative_difference"]) < 1e-9, inertia
+def test_runs_the_packages_experiment_and_start_values(coupled):
+    table, info, _ = coupled
+    system = ssp.read()
+    assert info["step_s"] == system.step and info["t_end_s"] == system.stop_time
+    assert len(table["time"]) == 5001
+    # crankSpeedStart = 0 from the parameter set (the vehicle's default is 2 pi f).
+    assert table["vehicle.crankSpeed"][0] == 0.0
 
 
 def test_energy_balance_closes_to_the_coupling_error(coupled):
@@ -93,24 +77,36 @@ def test_settles_to_the_library_steady_state(coupled, library):
     assert abs(a["energy"]["battery_energy_J"] / library["monolithic"]["battery_energy_J"] - 1) < 1e-2
 
 
-def test_agrees_with_the_fmpy_master(coupled):
+def test_agrees_with_the_fmpy_jacobi_master_bit_for_bit(coupled):
+    """Same scheme, same FMUs, same start values (the package's): every state, integral and
+    output that does not depend on the current input is identical at every step. libcosim's
+    observer samples after the step and before the transfer, the fmpy master after the
+    transfer, so libcosim's inputs at step k are the fmpy master's at step k - 1 exactly, and
+    the outputs that depend on the input (torques, lift, powers) are not compared."""
     table, _, a = coupled
     jac, _ = fmpy_master.run(scheme="jacobi")
-    gs, _ = fmpy_master.run(scheme="gauss-seidel")
-    # Same scheme, same FMUs: the same states and integrals up to rounding differences that
-    # the dynamics amplify. Measured with the real FMUs: the first differences appear at
-    # 1e-13 relative within two steps (libcosim's time arithmetic or call order; not
-    # pinned down) and grow through the stall switches to 3.0e-8 (crank angle), 4.8e-8
-    # (works), 8.5e-8 (battery energy) and 1.6e-6 (crank speed, the most sensitive) of each
-    # variable's peak after 5 s; 1e-5 bounds that growth while a wrong connection or scheme
-    # is off by orders of magnitude more (Gauss-Seidel vs Jacobi: 1.4e-3 in the frequency). Outputs that
-    # depend on the current input (torques, lift) are recorded before the transfer by
-    # libcosim's observer and after it by the fmpy master, so they are not compared.
     for name in ("vehicle.crankAngle", "vehicle.crankSpeed", "vehicle.crankWork", "vehicle.aeroWork",
-                 "motor.stateOfCharge", "motor.batteryEnergy", "motor.shaftWork"):
-        scale = np.abs(jac[name]).max()
-        assert np.abs(table[name] - jac[name]).max() <= 1e-5 * scale, name
-    # Gauss-Seidel differs by the coupling error only.
-    b = common.analyse(gs)
-    assert abs(a["settled"]["frequency_Hz"] / b["settled"]["frequency_Hz"] - 1) < 5e-3
-    assert abs(a["energy"]["battery_energy_J"] / b["energy"]["battery_energy_J"] - 1) < 1e-2
+                 "vehicle.kineticEnergy", "motor.stateOfCharge", "motor.batteryEnergy", "motor.shaftWork",
+                 "motor.batteryLoss", "motor.copperLoss", "motor.frictionLoss", "motor.gearLoss"):
+        assert np.array_equal(table[name], jac[name]), name
+    for name in ("vehicle.crankTorque", "motor.crankSpeed"):
+        assert table[name][0] == jac[name][0], name
+        assert np.array_equal(table[name][1:], jac[name][:-1]), name
+    b = common.analyse(jac)
+    assert a["settled"]["frequency_Hz"] == b["settled"]["frequency_Hz"]
+    assert a["energy"]["battery_energy_J"] == b["energy"]["battery_energy_J"]
+
+
+def test_one_ulp_of_drive_inertia_is_what_moved_the_crank_speed(coupled, tmp_path):
+    """The package with the old OSP file's decimal 1.07325e-4 (one ulp above the drive's
+    N^2 J_rotor): libcosim still equals the fmpy master given the same value, and the final
+    crank speed moves by the 6e-7 relative that the earlier comparison had put down to libcosim."""
+    from cosim import libcosim_run
+
+    table, _, _ = coupled
+    variant = ssp.with_start_values(ssp.SSP, {"vehicle.driveInertia": 1.07325e-4}, tmp_path / "decimal.ssp")
+    lib, _ = libcosim_run.run(variant)
+    jac, _ = fmpy_master.run(variant, "jacobi")
+    assert np.array_equal(lib["vehicle.crankSpeed"], jac["vehicle.crankSpeed"])
+    moved = lib["vehicle.crankSpeed"][-1] / table["vehicle.crankSpeed"][-1] - 1
+    assert 1e-7 < abs(moved) < 5e-6, moved

@@ -5,6 +5,8 @@
 //! Each FMU is packaged by its own binary, which links only its own model crate: the two
 //! model crates both export the 44 `fmi2*` symbols, so one executable cannot link both.
 
+pub mod ssp;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -9,6 +9,9 @@
 //! 4. the zip: modelDescription.xml, binaries/linux64/<ID>.so, documentation/index.html,
 //!    documentation/<ID>_ref.csv.
 //!
+//! Then it writes the SSP package `target/ssp/FlappingVehicle.ssp` from both FMUs and the
+//! connection list of [`packaging::ssp`].
+//!
 //! Other modes, for the vehicle by default or for `--model FlappingWing|DcMotorDrive`:
 //! - `--write-model-description PATH`: writes the generated modelDescription.xml only;
 //! - `--write-reference PATH`: writes the reference CSV only (tests/reference/ is made so);
@@ -20,7 +23,7 @@ use std::process::{Command, ExitCode};
 use flapping_wing::fmi2::VehicleFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use fmi2_slave::{xml, Model};
-use packaging::{cargo, common_mode, html_escape, package, workspace_root};
+use packaging::{cargo, common_mode, html_escape, package, target_dir, workspace_root};
 
 /// The binary that packages the DcMotorDrive FMU (it must not link the vehicle's crate).
 const MOTOR_BIN: &str = "package-dc-motor-drive";
@@ -91,7 +94,11 @@ fn run() -> Result<(), String> {
         [] => {
             let out = package::<VehicleFmu>("flapping-wing", "flapping_wing", &documentation())?;
             println!("wrote {}", out.display());
-            run_motor(&[])
+            run_motor(&[])?;
+            let fmu_dir = out.parent().ok_or("the FMU has no directory")?;
+            let ssp = packaging::ssp::write_package(fmu_dir, &target_dir().join("ssp"))?;
+            println!("wrote {}", ssp.display());
+            Ok(())
         }
         ["--model", "FlappingWing", rest @ ..] => vehicle_mode(rest),
         ["--model", "DcMotorDrive", rest @ ..] => run_motor(rest),
