@@ -65,11 +65,12 @@ def run(
     h: float | None = None,
     parameters: dict[str, float] | None = None,
     record: dict[str, list[str]] | None = None,
+    record_bool: dict[str, list[str]] | None = None,
 ) -> tuple[dict[str, np.ndarray], dict]:
     """Runs the system from its start time to `t_end` (default: its stop time) with step `h`
     (default: its fixed step); returns the table (`time` and `<component>.<output>` at every
     communication point, after the transfer) and run information. `record` maps component ->
-    output names (default: default_record)."""
+    output names (default: default_record); `record_bool` Boolean outputs (as 0.0/1.0)."""
     if scheme not in SCHEMES:
         raise ValueError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
     wall0 = time.perf_counter()
@@ -102,6 +103,9 @@ def run(
         n = int(round((t_end - t0) / h))
         arrays = {c: np.empty((n + 1, len(names))) for c, names in rec.items()}
         vrs = {c: [slaves[c].vr[x] for x in names] for c, names in rec.items()}
+        rec_b = record_bool or {}
+        arrays_b = {c: np.empty((n + 1, len(names))) for c, names in rec_b.items()}
+        vrs_b = {c: [slaves[c].vr[x] for x in names] for c, names in rec_b.items()}
         t_loop = time.perf_counter()
         for k in range(n + 1):
             t = t0 + k * h
@@ -114,6 +118,8 @@ def run(
                     dst.set_real(inp, src.get_real(out))
             for c, a in arrays.items():
                 a[k] = slaves[c].fmu.getReal(vrs[c])
+            for c, a in arrays_b.items():
+                a[k] = slaves[c].fmu.getBoolean(vrs_b[c])
             if k < n:
                 for s in slaves.values():
                     s.do_step(t, h)
@@ -132,6 +138,9 @@ def run(
     for c, names in rec.items():
         for j, x in enumerate(names):
             table[f"{c}.{x}"] = arrays[c][:, j]
+    for c, names in rec_b.items():
+        for j, x in enumerate(names):
+            table[f"{c}.{x}"] = arrays_b[c][:, j]
     info = {
         "master": "fmpy " + __import__("fmpy").__version__,
         "scheme": scheme,
