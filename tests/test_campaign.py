@@ -1,0 +1,185 @@
+"""flapping-campaign (cosim/campaign.py) on a small campaign of the SSP package: 2 throttles x
+2 drive inertias (one of them negative, which the vehicle FMU refuses), 0.7 s from rest.
+
+- a local Dask cluster with 2 workers gives the serial result bit for bit;
+- the failing runs are rows with status "failed" and the FMU's reason, not dropped;
+- an interrupted campaign resumes: only the missing runs are computed, the result is the same;
+- the spec's errors name what is wrong; the sampled designs are reproducible.
+"""
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cosim import campaign, ssp
+
+pytestmark = pytest.mark.skipif(not ssp.SSP.exists(), reason=f"{ssp.SSP} is missing: run `cargo run --release -p packaging`")
+
+SPEC = """
+[system]
+ssp = "target/ssp/FlappingVehicle.ssp"
+
+[experiment]
+stop_time = 0.7
+step = 1e-3
+scheme = "jacobi"
+window = 0.7
+
+[parameters]
+"motor.throttle" = { values = [0.8, 0.9] }
+"vehicle.driveInertia" = { values = [1.0732499999999999e-4, -1.0] }
+"""
+
+
+def rows_of(path: Path):
+    import pyarrow.parquet as pq
+
+    return pq.read_table(path).to_pylist()
+
+
+def same_rows(a, b):
+    assert len(a) == len(b)
+    for ra, rb in zip(a, b):
+        assert ra.keys() == rb.keys()
+        for k in ra:
+            x, y = ra[k], rb[k]
+            if isinstance(x, float) and isinstance(y, float):
+                assert np.float64(x).tobytes() == np.float64(y).tobytes(), (ra["run_id"], k, x, y)
+            else:
+                assert x == y, (ra["run_id"], k, x, y)
+
+
+@pytest.fixture(scope="module")
+def spec_file(tmp_path_factory):
+    p = tmp_path_factory.mktemp("spec") / "small.toml"
+    p.write_text(SPEC)
+    return p
+
+
+@pytest.fixture(scope="module")
+def serial(spec_file, tmp_path_factory):
+    out = tmp_path_factory.mktemp("serial")
+    summary = campaign.run_campaign(spec_file, out, serial=True, progress=False)
+    return out, summary, rows_of(out / "results.parquet")
+
+
+def test_serial_campaign_rows_metrics_and_failures(serial):
+    out, summary, rows = serial
+    assert summary["complete"] and summary["computed"] == 4 and summary["failed"] == 2
+    assert [r["run_id"] for r in rows] == [0, 1, 2, 3]
+    assert [(r["motor.throttle"], r["vehicle.driveInertia"]) for r in rows] == [
+        (0.8, 1.0732499999999999e-4), (0.8, -1.0), (0.9, 1.0732499999999999e-4), (0.9, -1.0)]
+    for r in rows:
+        if r["vehicle.driveInertia"] < 0:
+            assert r["status"] == "failed"
+            assert "fmi2ExitInitializationMode" in r["error"] and "must be >= 0" in r["error"], r["error"]
+            assert all(r[m] is None for m in campaign.METRICS)
+        else:
+            assert r["status"] == "ok" and r["error"] is None
+            assert 2.5 < r["frequency_Hz"] < 4.5 and r["revolutions"] >= 1
+            assert r["mean_lift_N"] > 0 and r["mean_battery_power_W"] > 0
+            # The coupled run's energy balance closes to the Jacobi coupling error.
+            assert abs(r["energy_residual_relative"]) < 5e-3
+            # This drive has no cutoff output: the column is there and null.
+            assert r["time_to_cutoff_s"] is None
+    ok = [r for r in rows if r["status"] == "ok"]
+    assert ok[1]["frequency_Hz"] > ok[0]["frequency_Hz"]  # more throttle, faster
+    assert (out / "report.md").exists() and (out / "metrics.png").exists()
+
+
+def test_parquet_metadata_has_the_spec_and_versions(serial):
+    import pyarrow.parquet as pq
+
+    out, _, _ = serial
+    meta = pq.read_schema(out / "results.parquet").metadata
+    assert meta[b"flapping.spec"].decode() == SPEC
+    versions = json.loads(meta[b"flapping.versions"])
+    assert {"fmpy", "dask", "distributed", "pyarrow", "numpy", "python"} <= set(versions)
+    assert set(json.loads(meta[b"flapping.metrics"])) == set(campaign.METRICS)
+
+
+def test_two_dask_workers_give_the_serial_rows_bit_for_bit(serial, spec_file, tmp_path):
+    summary = campaign.run_campaign(spec_file, tmp_path, workers=2, progress=False)
+    assert summary["engine"].startswith("dask LocalCluster") and summary["computed"] == 4
+    same_rows(rows_of(tmp_path / "results.parquet"), serial[2])
+
+
+def test_an_interrupted_campaign_resumes_without_recomputing(serial, spec_file, tmp_path):
+    first = campaign.run_campaign(spec_file, tmp_path, serial=True, progress=False, limit=2)
+    assert first["computed"] == 2 and not first["complete"]
+    assert not (tmp_path / "results.parquet").exists()
+    # A part cut off by the interruption is recomputed, not trusted.
+    (tmp_path / "runs" / "000003.json").write_text('{"row": {"run_id": 3, "motor.thr')
+    stamp = {p.name: p.stat().st_mtime_ns for p in (tmp_path / "runs").glob("00000[01].json")}
+    second = campaign.run_campaign(spec_file, tmp_path, serial=True, progress=False)
+    assert second["already_done"] == 2 and second["computed"] == 2 and second["complete"]
+    assert {p.name: p.stat().st_mtime_ns for p in (tmp_path / "runs").glob("00000[01].json")} == stamp
+    same_rows(rows_of(tmp_path / "results.parquet"), serial[2])
+    # Another spec in the same directory is refused.
+    other = tmp_path / "other.toml"
+    other.write_text(SPEC.replace("0.9]", "0.95]"))
+    with pytest.raises(campaign.SpecError, match="another campaign"):
+        campaign.run_campaign(other, tmp_path, serial=True, progress=False)
+
+
+@pytest.mark.parametrize("change, message", [
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.throtle" = { values = [0.8, 0.9] }'),
+     "unknown parameter 'motor.throtle'"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"wing.throttle" = { values = [0.8] }'),
+     "unknown parameter 'wing.throttle'"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.throttle" = { values = [] }'),
+     "'motor.throttle': empty grid"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.throttle" = { linspace = [0.8, 0.9, 0] }'),
+     "'motor.throttle': empty grid"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.throttle" = { linspace = [0.9, 0.8, 3] }'),
+     "'motor.throttle': bad bounds"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.throttle" = { uniform = [0.9, 0.8] }\n[sampling]\nsamples = 2\nseed = 1'),
+     "'motor.throttle': bad bounds"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.throttle" = { uniform = [0.8, 0.9] }'),
+     "need a [sampling] table"),
+    (('"motor.throttle" = { values = [0.8, 0.9] }', '"motor.batteryCells" = { values = [1.0, 2.0] }'),
+     "only Real variables can be varied, batteryCells is Integer"),
+    (('scheme = "jacobi"', 'scheme = "newton"'), "scheme must be one of"),
+    (('window = 0.7', 'window = 2.0'), "window must be in"),
+])
+def test_spec_errors_name_what_is_wrong(change, message):
+    text = SPEC.replace(*change)
+    assert text != SPEC
+    with pytest.raises(campaign.SpecError) as e:
+        campaign.parse_spec(text)
+    assert message in str(e.value), str(e.value)
+
+
+def test_the_command_reports_a_bad_spec(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(SPEC.replace('"motor.throttle"', '"motor.nosuch"'))
+    exe = Path(sys.executable).parent / "flapping-campaign"
+    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "cosim.campaign"]
+    r = subprocess.run(cmd + [str(bad), "--out", str(tmp_path / "o")], capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "unknown parameter 'motor.nosuch'" in r.stderr, r.stderr
+
+
+def test_sampled_designs_are_reproducible_latin_hypercubes():
+    text = SPEC.replace('"vehicle.driveInertia" = { values = [1.0732499999999999e-4, -1.0] }',
+                        '"motor.batteryCapacity" = { uniform = [0.2, 0.3] }\n'
+                        '"vehicle.twistRate" = { uniform = [0.6, 1.2] }\n'
+                        '[sampling]\nmethod = "lhs"\nsamples = 5\nseed = 7')
+    spec = campaign.parse_spec(text)
+    design = spec.design()
+    assert design == campaign.parse_spec(text).design()
+    assert len(design) == 2 * 5
+    assert [r["motor.throttle"] for r in design] == [0.8] * 5 + [0.9] * 5
+    for name, (lo, hi) in (("motor.batteryCapacity", (0.2, 0.3)), ("vehicle.twistRate", (0.6, 1.2))):
+        x = np.array([r[name] for r in design[:5]])
+        # One sample in each of the 5 strata of the range.
+        assert sorted(np.floor((x - lo) / (hi - lo) * 5).astype(int)) == [0, 1, 2, 3, 4]
+    other = campaign.parse_spec(text.replace("seed = 7", "seed = 8")).design()
+    assert other != design
+    rnd = campaign.parse_spec(text.replace('method = "lhs"', 'method = "random"')).design()
+    assert all(0.2 <= r["motor.batteryCapacity"] < 0.3 and not math.isnan(r["vehicle.twistRate"]) for r in rnd)
