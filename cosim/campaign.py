@@ -34,7 +34,9 @@ fastest) with the samples; run_id numbers them in that order. Each task runs one
 with the fmpy master (cosim/fmpy_master.py) and reduces it to the metrics of METRICS. A failed
 run is kept with status "failed" and its error. Each finished run is written at once to
 DIR/runs/<run_id>.json, so an interrupted campaign resumes where it stopped (`--out` the same
-DIR): only the missing runs are computed. DIR/results.parquet has one row per run sorted by
+DIR): only the missing runs are computed. The design hash (the package's bytes, the experiment
+and every run's parameters) identifies the campaign: a DIR holding another one is refused, and
+a rebuilt package is another campaign. DIR/results.parquet has one row per run sorted by
 run_id, the parameters as columns, and the spec, the design hash and the package versions as
 metadata; DIR/report.md and DIR/*.png summarise it.
 """
