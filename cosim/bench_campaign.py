@@ -1,7 +1,8 @@
 """Throughput of flapping-campaign: runs per second of a campaign with 1 and 2 local Dask
 workers, and the overhead per task against a bare loop of the same co-simulations through the
 fmpy master in one process (no Dask, no metrics, no files). The campaign times run from the
-start of the cluster to the last result (Parquet and report excluded):
+start of the cluster to the last result (Parquet and report excluded); the overhead per task
+excludes the cluster's start, which is printed on its own:
 
     python -m cosim.bench_campaign [SPEC.toml] [--stop-time 1.0] [--out out/bench_campaign]
 
@@ -61,18 +62,22 @@ def main(argv=None):
         s = campaign.run_campaign(spec_file, out, progress=False, **kw)
         total = time.perf_counter() - t0
         wall = s["wall_s"]  # the tasks, from the cluster's start to the last result (no report)
-        results[label] = {"wall_s": wall, "wall_with_parquet_and_report_s": total, "runs_per_s": len(design) / wall,
-                          "overhead_per_task_s": (wall - bare) / len(design), "mean_task_wall_s": s["mean_task_wall_s"]}
+        tasks = wall - s["cluster_start_s"]
+        results[label] = {"wall_s": wall, "cluster_start_s": s["cluster_start_s"], "tasks_wall_s": tasks,
+                          "wall_with_parquet_and_report_s": total, "runs_per_s": len(design) / wall,
+                          "runs_per_s_after_start": len(design) / tasks,
+                          "overhead_per_task_s": (tasks - bare) / len(design), "mean_task_wall_s": s["mean_task_wall_s"]}
     b = results["bare_fmpy_loop"]["runs_per_s"]
     for label in ("serial", "dask_1_worker", "dask_2_workers"):
         results[label]["throughput_vs_bare"] = results[label]["runs_per_s"] / b
     (a.out / "bench.json").write_text(json.dumps(results, indent=2) + "\n")
     print(f"{len(design)} runs of {spec.stop_time} s each, {os.cpu_count()} CPUs")
-    print(f"{'':16s} {'wall [s]':>9s} {'runs/s':>8s} {'vs bare':>8s} {'overhead/task [s]':>18s}")
-    print(f"{'bare fmpy loop':16s} {bare:9.2f} {b:8.3f} {1.0:8.2f} {'-':>18s}")
+    print(f"{'':16s} {'wall [s]':>9s} {'start [s]':>9s} {'runs/s':>8s} {'vs bare':>8s} {'runs/s after start':>19s} {'overhead/task [s]':>18s}")
+    print(f"{'bare fmpy loop':16s} {bare:9.2f} {0.0:9.2f} {b:8.3f} {1.0:8.2f} {b:19.3f} {'-':>18s}")
     for label in ("serial", "dask_1_worker", "dask_2_workers"):
         r = results[label]
-        print(f"{label:16s} {r['wall_s']:9.2f} {r['runs_per_s']:8.3f} {r['throughput_vs_bare']:8.2f} {r['overhead_per_task_s']:18.3f}")
+        print(f"{label:16s} {r['wall_s']:9.2f} {r['cluster_start_s']:9.2f} {r['runs_per_s']:8.3f} {r['throughput_vs_bare']:8.2f} "
+              f"{r['runs_per_s_after_start']:19.3f} {r['overhead_per_task_s']:18.3f}")
     print(f"wrote {a.out / 'bench.json'}")
 
 

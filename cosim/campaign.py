@@ -459,6 +459,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
             bar.update(1)
 
     engine = "serial"
+    cluster_start = 0.0
     if todo:
         if serial:
             for i in todo:
@@ -475,6 +476,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
             else:
                 client = Client(scheduler)
                 engine = f"dask scheduler {scheduler}"
+            cluster_start = time.perf_counter() - wall0
             try:
                 shared = client.scatter(blob, broadcast=True)
                 futures = [client.submit(run_one, i, design[i], args[0], shared, *args[2:], key=f"run-{dhash[:12]}-{i}", pure=False)
@@ -491,7 +493,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
     summary = {"runs": len(design), "computed": len(todo), "already_done": n_before,
                "complete": len(done) == len(design), "engine": engine, "wall_s": wall,
                "runs_per_s": len(todo) / wall if todo and wall > 0 else None,
-               "mean_task_wall_s": float(np.mean(walls)) if walls else None,
+               "mean_task_wall_s": float(np.mean(walls)) if walls else None, "cluster_start_s": cluster_start,
                "failed": sum(1 for r in done.values() if r["row"]["status"] == "failed")}
     if len(done) == len(design):
         rows = [done[i]["row"] for i in range(len(design))]
