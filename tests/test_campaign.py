@@ -183,3 +183,18 @@ def test_sampled_designs_are_reproducible_latin_hypercubes():
     assert other != design
     rnd = campaign.parse_spec(text.replace('method = "lhs"', 'method = "random"')).design()
     assert all(0.2 <= r["motor.batteryCapacity"] < 0.3 and not math.isnan(r["vehicle.twistRate"]) for r in rnd)
+
+
+def test_a_campaign_of_the_vehicle_fmu_alone(tmp_path):
+    """[system] fmu = ...: the vehicle alone, torque-driven by its crankTorque start value, from
+    its default start speed; the battery metrics are null, the residual is the vehicle's own."""
+    spec = tmp_path / "alone.toml"
+    spec.write_text('[system]\nfmu = "target/fmu/FlappingWing.fmu"\n'
+                    '[experiment]\nstop_time = 0.7\nwindow = 0.6\n'
+                    '[parameters]\n"vehicle.crankTorque" = { values = [0.06, 0.07] }\n')
+    s = campaign.run_campaign(spec, tmp_path / "out", serial=True, progress=False)
+    rows = rows_of(tmp_path / "out" / "results.parquet")
+    assert s["complete"] and [r["status"] for r in rows] == ["ok", "ok"]
+    assert rows[1]["frequency_Hz"] > rows[0]["frequency_Hz"] > 2.0
+    assert all(r["battery_energy_J"] is None and r["mean_battery_power_W"] is None for r in rows)
+    assert all(abs(r["energy_residual_relative"]) < 1e-6 for r in rows)
