@@ -8,6 +8,8 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod ssp;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
