@@ -22,6 +22,8 @@ pub struct Params {
     pub aero: Aero,
     /// Tension springs (one per wing, the same on both sides).
     pub spring: Spring,
+    /// Torsion springs at the rocker pivots (one per wing).
+    pub torsion: Torsion,
     /// Crank drive.
     pub drive: Drive,
 }
@@ -140,6 +142,29 @@ pub struct Spring {
     pub free_length: f64,
     /// Attachment distance r = |C Q| along the wing [m]. Table 3 start: 0.04.
     pub attachment: f64,
+}
+
+/// Torsion springs at the rocker pivots C_R, C_L: generalised torque -kt (phi - phi0) on each
+/// wing's flap angle phi (tip up positive), energy kt (phi - phi0)^2 / 2. Not in the paper.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Torsion {
+    /// Stiffness kt [N m/rad], the same on both wings. 0 disables them (default).
+    pub stiffness: f64,
+    /// Neutral flap angle phi0 of the right wing [rad].
+    pub neutral_right: f64,
+    /// Neutral flap angle phi0 of the left wing [rad].
+    pub neutral_left: f64,
+}
+
+impl Default for Torsion {
+    fn default() -> Self {
+        Self {
+            stiffness: 0.0,
+            neutral_right: 0.0,
+            neutral_left: 0.0,
+        }
+    }
 }
 
 /// Crank drive.

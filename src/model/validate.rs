@@ -115,10 +115,18 @@ impl Params {
         finite_non_negative("spring.stiffness", s.stiffness)?;
         finite_positive("spring.free_length", s.free_length)?;
         finite_non_negative("spring.attachment", s.attachment)?;
+        self.validate_torsion()?;
         let d = &self.drive;
         finite_positive("drive.frequency", d.frequency)?;
         finite_non_negative("drive.inertia", d.inertia)?;
         self.validate_linkage()
+    }
+
+    fn validate_torsion(&self) -> Result<(), ParamError> {
+        let t = &self.torsion;
+        finite_non_negative("torsion.stiffness", t.stiffness)?;
+        finite("torsion.neutral_right", t.neutral_right)?;
+        finite("torsion.neutral_left", t.neutral_left)
     }
 
     fn validate_linkage(&self) -> Result<(), ParamError> {

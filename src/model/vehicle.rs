@@ -7,7 +7,7 @@ use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
 use super::kinematics::{Linkage, Pose};
 use super::params::Params;
-use super::spring::{spring_state, SpringState};
+use super::spring::{wing_springs, SpringState};
 
 /// Load torques at the crank [N m]: what the motor must supply (paper eq. 41).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -185,11 +185,7 @@ impl Vehicle {
     fn frozen(&self, t1: f64) -> Frozen {
         let pose = self.linkage.pose(t1);
         let reflected = self.inertia.reflected(&self.linkage, t1, &pose);
-        let s = &self.params.spring;
-        let springs = [
-            spring_state(s, self.linkage.right.pivot, pose.psi_right),
-            spring_state(s, self.linkage.left.pivot, pose.psi_left),
-        ];
+        let springs = wing_springs(&self.params, &self.linkage, &pose);
         Frozen {
             pose,
             reflected,
