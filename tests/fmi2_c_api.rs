@@ -232,7 +232,7 @@ fn wrong_calls_return_error_with_a_message() {
         let mut x = 0.0;
         assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
         assert_eq!(fmi2GetReal(f.c, &99, 1, &mut x), Fmi2Status::Error);
-        assert!(f.messages().contains("fmi2GetReal: value reference 99 is not a Real variable; valid references are 0..=31, 40, 50..=75, 80..=83"), "{}", f.messages());
+        assert!(f.messages().contains("fmi2GetReal: value reference 99 is not a Real variable; valid references are 0..=34, 40, 50..=75, 80..=83"), "{}", f.messages());
         assert_eq!(fmi2GetReal(f.c, null(), 1, &mut x), Fmi2Status::Error);
         assert!(f.messages().contains("vr[] is NULL"));
         assert_eq!(
@@ -645,4 +645,47 @@ fn model_exchange_states_save_and_restore_but_not_into_co_simulation() {
         ), "{}", cs.messages());
         assert_eq!(fmi2FreeFMUstate(me.c, &mut state), Fmi2Status::Ok);
     }
+}
+
+/// Torsion springs through the C API: crankWork - aeroWork = change of kineticEnergy +
+/// potentialEnergy over 1 s torque-driven (stall off, so the right-hand side is smooth), and
+/// potentialEnergy holds the torsion energy kt/2 (phi - phi0)^2 of both wings: without it
+/// the balance is off by the change of that energy.
+#[test]
+fn torsion_spring_energy_is_in_potential_energy_and_the_work_balance() {
+    let f = Fmu::new();
+    let (kt, p0r, p0l) = (0.05, 0.2, -0.1);
+    f.init(
+        &[
+            ("torsionStiffness", kt),
+            ("torsionNeutralRight", p0r),
+            ("torsionNeutralLeft", p0l),
+            ("springStiffness", 100.0),
+            ("stallAngleMin", -20.0),
+            ("stallAngleMax", 20.0),
+        ],
+        false,
+    );
+    let names = [
+        "crankWork",
+        "aeroWork",
+        "kineticEnergy",
+        "potentialEnergy",
+        "flapAngleRight",
+        "flapAngleLeft",
+    ];
+    let torsion = |v: &[f64]| 0.5 * kt * ((v[4] - p0r).powi(2) + (v[5] - p0l).powi(2));
+    let v0 = f.get(&names);
+    f.run(0.0, 1000, 1e-3, torque);
+    let v1 = f.get(&names);
+    let work = (v1[0] - v0[0]) - (v1[1] - v0[1]);
+    let d_energy = (v1[2] + v1[3]) - (v0[2] + v0[3]);
+    assert!(v1[0] > 0.5, "crank work {}", v1[0]);
+    assert!(
+        (work - d_energy).abs() < 1e-6,
+        "W - dE = {:e} J",
+        work - d_energy
+    );
+    let d_torsion = torsion(&v1) - torsion(&v0);
+    assert!(d_torsion.abs() > 1e-3, "torsion energy change {d_torsion}");
 }

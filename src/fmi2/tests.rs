@@ -42,7 +42,7 @@ fn unknown_value_reference_names_the_valid_ones() {
     let f = inst.get_real(&[99], &mut v).unwrap_err();
     assert!(
         f.message
-            .starts_with("value reference 99 is not a Real variable; valid references are 0..=31"),
+            .starts_with("value reference 99 is not a Real variable; valid references are 0..=34"),
         "{}",
         f.message
     );

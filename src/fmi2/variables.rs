@@ -49,6 +49,7 @@ pub static UNITS: &[Unit] = &[
     Unit::si("N", 1, 1, -2, 0, 0),
     Unit::si("N/m", 1, 0, -2, 0, 0),
     Unit::si("N.m", 1, 2, -2, 0, 0),
+    Unit::si("N.m/rad", 1, 2, -2, 0, -1),
     Unit::si("W", 1, 2, -3, 0, 0),
     Unit::si("J", 1, 2, -2, 0, 0),
 ];
@@ -128,6 +129,9 @@ pub static VARIABLES: &[Variable] = &[
     real_param!(18, "springStiffness", Some("N/m"), NONE, "Spring stiffness ks (0: no springs)", params.spring.stiffness),
     real_param!(19, "springFreeLength", M, NONE, "Spring free length l0", params.spring.free_length),
     real_param!(20, "springAttachment", M, NONE, "Spring attachment distance r along the wing from the pivot", params.spring.attachment),
+    real_param!(32, "torsionStiffness", Some("N.m/rad"), NONE, "Torsion spring stiffness kt at each rocker pivot: torque -kt*(phi - phi0) on the wing (0: no torsion springs)", params.torsion.stiffness),
+    real_param!(33, "torsionNeutralRight", RAD, DEG, "Neutral flap angle phi0 of the right wing's torsion spring", params.torsion.neutral_right),
+    real_param!(34, "torsionNeutralLeft", RAD, DEG, "Neutral flap angle phi0 of the left wing's torsion spring", params.torsion.neutral_left),
     real_param!(21, "crankAngleStart", RAD, DEG, "Crank angle at the start time", crank_angle_start),
     real_param!(22, "crankSpeedStart", Some("rad/s"), Some("rpm"), "Crank speed at the start time in the torque-driven mode (default 2*pi*f of the default parameters)", crank_speed_start),
     real_param!(23, "zeroLiftAngle", RAD, DEG, "Zero-lift angle alpha0 of the section (camber)", params.aero.zero_lift_angle),
@@ -173,14 +177,14 @@ pub static VARIABLES: &[Variable] = &[
     output!(63, "thrustRight", Some("N"), NONE, "Thrust of the right wing", DRIVEN, InitialDeps::AllKnowns, snap.thrust_right),
     output!(64, "thrustLeft", Some("N"), NONE, "Thrust of the left wing", DRIVEN, InitialDeps::AllKnowns, snap.thrust_left),
     output!(65, "aeroTorque", Some("N.m"), NONE, "Aerodynamic load torque at the crank", DRIVEN, InitialDeps::AllKnowns, snap.load.aero),
-    output!(66, "springTorque", Some("N.m"), NONE, "Spring load torque at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.spring),
+    output!(66, "springTorque", Some("N.m"), NONE, "Load torque of the tension and torsion springs at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.spring),
     output!(67, "inertiaTorque", Some("N.m"), NONE, "Inertia load torque at the crank (D + J_drive)*t1dd + C*t1d^2", DRIVEN, InitialDeps::AllKnowns, snap.load.inertia),
     output!(68, "gravityTorque", Some("N.m"), NONE, "Gravity load torque at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.gravity),
     output!(69, "loadTorque", Some("N.m"), NONE, "Total load torque the motor must supply at the crank (equals crankTorque when torque-driven)", DRIVEN, InitialDeps::AllKnowns, snap.load.total),
     output!(70, "crankPower", Some("W"), NONE, "Power delivered at the crank, loadTorque*crankSpeed", DRIVEN, InitialDeps::AllKnowns, snap.crank_power),
     output!(71, "aeroPower", Some("W"), NONE, "Power the flapping wings deliver to the air", DRIVEN, InitialDeps::AllKnowns, snap.aero_power),
     output!(72, "kineticEnergy", Some("J"), NONE, "Kinetic energy of links and drive", MOTION, InitialDeps::AllKnowns, snap.kinetic_energy),
-    output!(73, "potentialEnergy", Some("J"), NONE, "Gravity potential energy (zero at O) plus spring energy", ANGLE, InitialDeps::AllKnowns, snap.potential_energy),
+    output!(73, "potentialEnergy", Some("J"), NONE, "Gravity potential energy (zero at O) plus tension and torsion spring energy", ANGLE, InitialDeps::AllKnowns, snap.potential_energy),
     output!(74, "crankWork", Some("J"), NONE, "Work done at the crank since the start, integral of crankTorque*crankSpeed (prescribed speed: loadTorque*crankSpeed)", &["crankWork"], InitialDeps::Only(&[]), crank_work),
     output!(75, "aeroWork", Some("J"), NONE, "Work done on the air since the start, integral of aeroPower", &["aeroWork"], InitialDeps::Only(&[]), aero_work),
     derivative!(80, "crankAngle", Some("rad/s"), "Derivative of crankAngle: crankSpeed (prescribed speed: 2*pi*flappingFrequency)", &["crankSpeed"], 0),
@@ -273,7 +277,7 @@ mod tests {
         assert_eq!(table().vr_ranges(BaseType::Integer), "100");
         assert_eq!(
             table().vr_ranges(BaseType::Real),
-            "0..=31, 40, 50..=75, 80..=83"
+            "0..=34, 40, 50..=75, 80..=83"
         );
     }
 }
