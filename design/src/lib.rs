@@ -4,6 +4,7 @@
 
 pub mod analysis;
 pub mod cmd;
+pub mod elastic;
 pub mod grid;
 pub mod optim;
 pub mod output;

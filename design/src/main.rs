@@ -125,6 +125,12 @@ enum Command {
         /// Most branch-and-bound cells.
         #[arg(long, default_value_t = 400_000)]
         bound_cells: usize,
+        /// Knot counts of the ceiling for any elastic element ("" skips it).
+        #[arg(long, value_delimiter = ',', default_values_t = [31, 61, 121])]
+        ceiling_knots: Vec<usize>,
+        /// Rows of the ceiling programs per sample of the cost.
+        #[arg(long, default_value_t = 10)]
+        ceiling_refine: usize,
     },
     /// The torque-driven crank under a motor torque profile (constant or from a CSV).
     Simulate {
@@ -390,6 +396,8 @@ fn run() -> Result<()> {
             no_bound,
             bound_gap,
             bound_cells,
+            ceiling_knots,
+            ceiling_refine,
         } => {
             if lower.len() != 3 || upper.len() != 3 {
                 bail!("--lower and --upper need three values ks,l0,r each");
@@ -422,6 +430,8 @@ fn run() -> Result<()> {
                     bound_gap,
                     bound_cells,
                     plots: !common.no_plots,
+                    ceiling_knots,
+                    ceiling_refine,
                 },
                 &common.out,
             )?;

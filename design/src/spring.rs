@@ -169,6 +169,59 @@ impl SpringProblem {
         self
     }
 
+    /// The paper reading "both wings in phase": the left wing an in-phase mirror of the right
+    /// (its spring the right one's), with the spring-free load `base` of that motion.
+    pub fn in_phase(mut self, base: Vec<f64>) -> Self {
+        assert_eq!(base.len(), self.base.len());
+        for s in &mut self.sides {
+            s[1] = s[0];
+        }
+        self.base = base;
+        self
+    }
+
+    /// The paper reading "spring moment added without the velocity ratio": each spring's
+    /// moment about its pivot, max(l - l0, 0) dl/dphi with phi the flap angle (tip up), is
+    /// added to the crank torque in place of max(l - l0, 0) dl/dt1. Not conservative.
+    pub fn without_velocity_ratio(mut self) -> Self {
+        for s in &mut self.sides {
+            // dphi_R = dpsi_R, dphi_L = -dpsi_L.
+            s[0].dpsi = 1.0;
+            s[1].dpsi = -1.0;
+        }
+        self
+    }
+
+    /// Best design on an n x n grid of cell centres in the (l0, r) box, exact in ks; ks is
+    /// kept where the mean load stays above 1 % of the spring-free mean (F is meaningless
+    /// as the mean falls to zero). Returns ((ks, l0, r), F).
+    pub fn grid_search(&self, n: usize) -> ([f64; 3], f64) {
+        let b = self.bounds;
+        let nn = self.samples() as f64;
+        let m0 = self.base.iter().sum::<f64>() / nn;
+        let zero = vec![0.0; self.samples()];
+        let mut best = ([0.0; 3], f64::INFINITY);
+        for i in 0..n {
+            for j in 0..n {
+                let l0 = b.lower[1] + (b.upper[1] - b.lower[1]) * (i as f64 + 0.5) / n as f64;
+                let r = b.lower[2] + (b.upper[2] - b.lower[2]) * (j as f64 + 0.5) / n as f64;
+                let u = self.unit_load(l0, r);
+                let m1 = u.iter().sum::<f64>() / nn;
+                let mut khi = b.upper[0];
+                if m1 < 0.0 {
+                    khi = khi.min(0.99 * m0 / -m1);
+                }
+                let klo = b.lower[0].min(khi);
+                let (ks, _) = min_ratio(&self.base, &u, &zero, m0, m1, 0.0, klo, khi);
+                let f = self.cost([ks, l0, r]);
+                if f < best.1 {
+                    best = ([ks, l0, r], f);
+                }
+            }
+        }
+        best
+    }
+
     /// Number of samples.
     pub fn samples(&self) -> usize {
         self.base.len()

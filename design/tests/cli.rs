@@ -273,6 +273,20 @@ fn optimize_reduces_f_and_reports_a_valid_bound() {
     let red = f(&s["reductions"]["paper_definition_F_percent"]);
     assert!((100.0 * (f0 - f1) / f0 - red).abs() < 1e-9);
     png(&dir.path().join("optimum").join("fig18_load_torque.png"));
+    // The ceiling for any elastic element lies below the tension and torsion springs.
+    let c = &s["ceiling"];
+    let (same, indep) = (f(&c["same_element_F"]), f(&c["independent_F"]));
+    assert!(indep <= same + 1e-6 && same < f1, "{indep} {same} {f1}");
+    assert!(same <= f(&c["torsion_same_phi0_F"]) + 1e-6, "{c}");
+    assert!((f(&c["same_element_reduction"]) - 100.0 * (f0 - same) / f0).abs() < 1e-9);
+    assert_eq!(c["knots"], serde_json::json!([31, 61, 121]));
+    let t = &s["torsion"]["same_phi0"];
+    assert!(
+        f(&t["F_full_model"]) < f0 && f(&t["kt_N_m_per_rad"]) > 0.0,
+        "{t}"
+    );
+    assert!(f(&s["paper_readings"]["without_velocity_ratio"]["best_F"]) >= 1.0);
+    png(&dir.path().join("elastic_g.png"));
 }
 
 #[test]

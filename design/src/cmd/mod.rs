@@ -1,5 +1,6 @@
 //! The subcommands: each reads parameters, runs one analysis and writes its files.
 
+pub mod ceiling;
 pub mod cycle;
 pub mod drive;
 pub mod optimize;

@@ -36,6 +36,11 @@ pub struct Options {
     pub bound_cells: usize,
     /// Write the cycle files and plots at the optimum.
     pub plots: bool,
+    /// Knot counts of the elastic-element ceiling (empty: skip the ceiling, torsion spring
+    /// and paper readings).
+    pub ceiling_knots: Vec<usize>,
+    /// Rows of the ceiling programs per cost sample.
+    pub ceiling_refine: usize,
 }
 
 fn minmax(m: &[f64]) -> [f64; 3] {
@@ -103,6 +108,24 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
     let v1 = Vehicle::new(p1.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
     let c0 = constant_speed_cycle(&v0, opts.samples).summary;
     let c1 = constant_speed_cycle(&v1, opts.samples).summary;
+    let elastic = if opts.ceiling_knots.is_empty() {
+        None
+    } else {
+        Some(super::ceiling::run(
+            params,
+            &super::ceiling::Options {
+                samples: opts.samples,
+                refine: opts.ceiling_refine,
+                knots: opts.ceiling_knots.clone(),
+                kt_max: 10.0,
+                grid: 40,
+                plots: opts.plots,
+            },
+            b,
+            (best, c1.peak_to_mean),
+            out,
+        )?)
+    };
     let wall = t0.elapsed().as_secs_f64();
 
     // The paper's reported optimum, under each reading of its lost digits.
@@ -160,6 +183,10 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
         },
         "total_wall_time_s": wall,
     });
+    let mut result = result;
+    if let (Some(Value::Object(e)), Value::Object(r)) = (elastic, &mut result) {
+        r.extend(e);
+    }
     write_json(&out.join("optimize.json"), &result)?;
     if opts.plots {
         cycle::run(
