@@ -42,6 +42,11 @@ fn reduction(f0: f64, f: f64) -> f64 {
     100.0 * (f0 - f) / f0
 }
 
+/// ((F0 - 1) - (F - 1)) / (F0 - 1): the reduction of the excess of the peak over the mean [%].
+fn excess_reduction(f0: f64, f: f64) -> f64 {
+    100.0 * (f0 - f) / (f0 - 1.0)
+}
+
 fn max_abs(c: &Ceiling) -> f64 {
     c.table
         .values
@@ -155,9 +160,14 @@ pub fn run(
     let base_ip = in_phase_base(params, opts.samples)?;
     let f0_ip = peak_to_mean(&base_ip);
     let ip = SpringProblem::new(params, opts.samples, bounds)?.in_phase(base_ip.clone());
+    let mean_ip = ip.base.iter().sum::<f64>() / ip.base.len() as f64;
     let (x_ip, f_ip) = ip.grid_search(opts.grid);
     let nr = SpringProblem::new(params, opts.samples, bounds)?.without_velocity_ratio();
     let (x_nr, f_nr) = nr.grid_search(opts.grid);
+    let both = SpringProblem::new(params, opts.samples, bounds)?
+        .without_velocity_ratio()
+        .in_phase(base_ip);
+    let (x_both, f_both) = both.grid_search(opts.grid);
     let mean = |m: &[f64]| m.iter().sum::<f64>() / m.len() as f64;
     let paper_points = |prob: &SpringProblem| -> Vec<Value> {
         paper::L0_READINGS
@@ -215,7 +225,9 @@ pub fn run(
                 "best_spring_ks_l0_r": x_ip,
                 "best_F": f_ip,
                 "reduction_percent_F": reduction(f0_ip, f_ip),
+                "reduction_percent_excess_over_mean": excess_reduction(f0_ip, f_ip),
                 "paper_optimum": paper_points(&ip),
+                "mean_load_Nm": mean_ip,
                 "reading": "the left wing an in-phase mirror of the right (load = crank + twice the right side), the paper's tension spring on both; best over a grid of (l0, r) cell centres in the box, exact in ks",
             },
             "without_velocity_ratio": {
@@ -223,10 +235,21 @@ pub fn run(
                 "best_spring_ks_l0_r": x_nr,
                 "best_F": f_nr,
                 "reduction_percent_F": reduction(f0, f_nr),
+                "reduction_percent_excess_over_mean": excess_reduction(f0, f_nr),
                 "mean_load_before_Nm": mean(&nr.base),
                 "mean_load_after_Nm": mean(&nr.load(x_nr)),
                 "paper_optimum": paper_points(&nr),
                 "reading": "each spring's moment about its pivot, ks max(l - l0, 0) dl/dphi (flap angle tip up), added to the load torque without dphi/dt1; not conservative, the mean load changes; ks kept where the mean stays above 1 % of the spring-free mean",
+            },
+            "in_phase_without_velocity_ratio": {
+                "F_before": f0_ip,
+                "best_spring_ks_l0_r": x_both,
+                "best_F": f_both,
+                "reduction_percent_F": reduction(f0_ip, f_both),
+                "reduction_percent_excess_over_mean": excess_reduction(f0_ip, f_both),
+                "mean_load_after_Nm": mean(&both.load(x_both)),
+                "paper_optimum": paper_points(&both),
+                "reading": "both readings at once",
             },
         },
     }))
