@@ -104,8 +104,8 @@ pub enum Sharing {
     Independent,
 }
 
-/// A piecewise-linear elastic moment g(phi) per wing on uniform knots, g = dU/dphi [N m/rad
-/// ... N m]: the load torque it adds is g(phi) dphi/dt1. Extrapolated linearly outside.
+/// A piecewise-linear elastic moment g(phi) = dU/dphi [N m] per wing on uniform knots: the
+/// load torque it adds is g(phi) dphi/dt1. Extrapolated linearly outside the knots.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ElasticTable {
     /// Knot flap angles [rad], uniform.
