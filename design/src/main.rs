@@ -125,9 +125,12 @@ enum Command {
         /// Most branch-and-bound cells.
         #[arg(long, default_value_t = 400_000)]
         bound_cells: usize,
-        /// Knot counts of the ceiling for any elastic element ("" skips it).
+        /// Knot counts of the ceiling for any elastic element (each >= 2; the last is reported).
         #[arg(long, value_delimiter = ',', default_values_t = [31, 61, 121])]
         ceiling_knots: Vec<usize>,
+        /// Skip the elastic-element ceiling, the torsion spring and the paper readings.
+        #[arg(long)]
+        no_ceiling: bool,
         /// Rows of the ceiling programs per sample of the cost.
         #[arg(long, default_value_t = 10)]
         ceiling_refine: usize,
@@ -398,6 +401,7 @@ fn run() -> Result<()> {
             bound_cells,
             ceiling_knots,
             ceiling_refine,
+            no_ceiling,
         } => {
             if lower.len() != 3 || upper.len() != 3 {
                 bail!("--lower and --upper need three values ks,l0,r each");
@@ -430,7 +434,11 @@ fn run() -> Result<()> {
                     bound_gap,
                     bound_cells,
                     plots: !common.no_plots,
-                    ceiling_knots,
+                    ceiling_knots: if no_ceiling {
+                        Vec::new()
+                    } else {
+                        ceiling_knots
+                    },
                     ceiling_refine,
                 },
                 &common.out,
