@@ -155,3 +155,29 @@ fn torsion_program_beats_a_scan_and_matches_the_model() {
         .peak_to_mean;
     assert!((f - best.cost).abs() < 1e-9, "{f} vs {}", best.cost);
 }
+
+/// The in-phase reading's mechanism (crank plus twice the right side) is a consistent
+/// mechanism: in a vacuum its constant-speed load is dE/dt1 of its own kinetic and gravity
+/// energy, E = D w^2/2 + V (central differences), and its mean is zero.
+#[test]
+fn in_phase_mechanism_load_is_the_derivative_of_its_energy() {
+    use flapping_design::cmd::ceiling::{in_phase_base, in_phase_reflected};
+    let mut p = Params::default();
+    p.flight.air_density = 0.0;
+    let base = in_phase_base(&p, 72).unwrap();
+    let v = Vehicle::new(p).unwrap();
+    let w = 2.0 * PI * 3.5;
+    let energy = |t1: f64| {
+        let (r, _) = in_phase_reflected(&v, t1);
+        0.5 * r.d * w * w + r.potential
+    };
+    let h = 1e-5;
+    let scale = base.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    assert!(scale > 0.01, "{scale}");
+    for (k, b) in base.iter().enumerate() {
+        let t1 = 2.0 * PI * k as f64 / 72.0;
+        let fd = (energy(t1 + h) - energy(t1 - h)) / (2.0 * h);
+        assert!((b - fd).abs() < 1e-7 * scale, "{t1}: {b} vs {fd}");
+    }
+    assert!(base.iter().sum::<f64>().abs() / 72.0 < 1e-12 * scale);
+}

@@ -8,7 +8,8 @@ use std::time::Instant;
 
 use anyhow::Result;
 use flapping_wing::model::cycle::constant_speed_cycle;
-use flapping_wing::model::dynamics::LinkInertia;
+use flapping_wing::model::dynamics::{LinkInertia, Reflected};
+use flapping_wing::model::kinematics::Pose;
 use flapping_wing::model::{Params, Vehicle};
 use serde_json::{json, Value};
 
@@ -61,21 +62,27 @@ fn max_abs(c: &Ceiling) -> f64 {
 pub fn in_phase_base(params: &Params, samples: usize) -> Result<Vec<f64>> {
     let v = spring_free(params)?;
     let w = 2.0 * PI * v.params().drive.frequency;
-    let inertia = LinkInertia::new(v.params());
-    let mut link = *v.linkage();
-    link.left = link.right;
     Ok((0..samples)
         .map(|k| {
             let t1 = 2.0 * PI * k as f64 / samples as f64;
-            let (mut pose, _, _) = v.pose(t1);
-            pose.left = pose.right;
-            pose.psi_left = pose.psi_right;
-            pose.flap_left = pose.flap_right;
-            let r = inertia.reflected(&link, t1, &pose);
+            let (r, pose) = in_phase_reflected(&v, t1);
             let right = v.wings(t1, w, 0.0)[0];
             r.c * w * w + r.g - 2.0 * right.flap_moment * pose.flap_right.d1
         })
         .collect())
+}
+
+/// Reflected inertia and gravity of the in-phase mechanism (crank plus twice the right side)
+/// at t1, with its pose.
+pub fn in_phase_reflected(v: &Vehicle, t1: f64) -> (Reflected, Pose) {
+    let inertia = LinkInertia::new(v.params());
+    let mut link = *v.linkage();
+    link.left = link.right;
+    let (mut pose, _, _) = v.pose(t1);
+    pose.left = pose.right;
+    pose.psi_left = pose.psi_right;
+    pose.flap_left = pose.flap_right;
+    (inertia.reflected(&link, t1, &pose), pose)
 }
 
 fn torsion_json(
