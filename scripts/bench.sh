@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Cost of one fmi2DoStep of the packaged FlappingWing FMU (issue 8), measured the robust way:
+# tests/c_host/bench_host.c dlopens the FMU's binary and runs N doSteps of 1 ms; valgrind
+# counts instructions (callgrind) and heap allocations (memcheck) for N = 1200 and N = 200,
+# and the difference / 1000 is the cost of one doStep (instantiation and initialisation
+# cancel). Wall-clock us per doStep and the real-time factor come from a native run.
+#
+#   bash scripts/bench.sh            # build the FMU, then measure
+#   NO_BUILD=1 bash scripts/bench.sh # measure target/fmu/FlappingWing.fmu as it is
+#   STRIPS="5 20 80" bash scripts/bench.sh   # also the strips scaling (wall clock and Ir)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+[ -n "${NO_BUILD:-}" ] || cargo run --release -p packaging >/dev/null
+out=target/bench
+rm -rf "$out/FlappingWing" && mkdir -p "$out/FlappingWing"
+(cd "$out/FlappingWing" && unzip -q ../../fmu/FlappingWing.fmu)
+md="$out/FlappingWing/modelDescription.xml"
+so="$out/FlappingWing/binaries/linux64/FlappingWing.so"
+guid=$(sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$md" | head -1)
+vr_of() { grep -o "name=\"$1\" valueReference=\"[0-9]*\"" "$md" | head -1 | sed 's/.*valueReference="\([0-9]*\)"/\1/'; }
+gcc -O2 -Wall -Wextra -o "$out/bench_host" tests/c_host/bench_host.c -ldl \
+    -DVR_CRANK_ANGLE="$(vr_of crankAngle)" -DVR_CRANK_WORK="$(vr_of crankWork)"
+host="$out/bench_host"
+
+ir() { # total Ir of one run: ir <steps> <prescribed> [strips]
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" 2>&1 \
+        | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+allocs() { # heap allocations of one run
+    valgrind --tool=memcheck "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" 2>&1 \
+        | sed -n 's/.*total heap usage: \([0-9,]*\) allocs.*/\1/p' | tr -d ,
+}
+per_step() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", (a - b) / 1000 }'; }
+
+for p in 0 1; do
+    mode=$([ "$p" = 1 ] && echo "prescribed speed" || echo "torque-driven")
+    i_hi=$(ir 1200 "$p"); i_lo=$(ir 200 "$p")
+    a_hi=$(allocs 1200 "$p"); a_lo=$(allocs 200 "$p")
+    wall=$("$host" "$so" "$guid" 20000 1e-3 "$p")
+    us=$(echo "$wall" | sed -n 's/.*us_per_step \([0-9.]*\).*/\1/p')
+    rtf=$(echo "$wall" | sed -n 's/.*realtime_factor \([0-9.]*\).*/\1/p')
+    echo "$mode: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep, $us us/doStep, ${rtf}x real time (20000 steps of 1 ms)"
+done
+
+for n in ${STRIPS:-}; do
+    i_hi=$(ir 1200 0 "$n"); i_lo=$(ir 200 0 "$n")
+    wall=$("$host" "$so" "$guid" 5000 1e-3 0 "$n")
+    us=$(echo "$wall" | sed -n 's/.*us_per_step \([0-9.]*\).*/\1/p')
+    echo "strips $n (torque-driven): $(per_step "$i_hi" "$i_lo") Ir/doStep, $us us/doStep"
+done
