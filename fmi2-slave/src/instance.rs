@@ -489,6 +489,41 @@ pub struct Instance<M: Model> {
     core: Core<M>,
     model: Option<M>,
     outputs: Option<M::Outputs>,
+    /// The derivative at the end of the last fmi2DoStep, reused as the first stage of the next
+    /// when time, states and inputs are bit-for-bit those it was evaluated at.
+    fsal: Fsal<M::States>,
+}
+
+/// The last stage of an integration and where it was evaluated (time, states, inputs).
+struct Fsal<X> {
+    at: Option<(f64, X, X)>,
+    inputs: Vec<f64>,
+}
+
+impl<X: crate::model::States> Fsal<X> {
+    fn empty() -> Self {
+        Self {
+            at: None,
+            inputs: Vec::new(),
+        }
+    }
+
+    /// The stored derivative if it was evaluated at exactly (t, x, u).
+    fn get(&self, t: f64, x: &X, u: &[f64]) -> Option<X> {
+        let same = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+        };
+        match &self.at {
+            Some((tc, xc, dx))
+                if tc.to_bits() == t.to_bits()
+                    && same(xc.as_slice(), x.as_slice())
+                    && same(&self.inputs, u) =>
+            {
+                Some(*dx)
+            }
+            _ => None,
+        }
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -520,6 +555,7 @@ impl<M: Model> Instance<M> {
             core: Core::default(),
             model: None,
             outputs: None,
+            fsal: Fsal::empty(),
         }
     }
 
@@ -685,6 +721,7 @@ impl<M: Model> Instance<M> {
             ),
         );
         self.model = Some(model);
+        self.fsal.at = None;
         Ok(())
     }
 
@@ -698,6 +735,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> CallResult {
         self.core = Core::default();
         self.model = None;
+        self.fsal.at = None;
         self.outputs = None;
         Ok(())
     }
@@ -957,8 +995,13 @@ impl<M: Model> Instance<M> {
             .as_ref()
             .ok_or_else(|| Failure::error("no model: the instance was not initialised"))?;
         let (u0, du) = (&self.core.inputs, &self.core.input_derivatives);
-        let mut u = u0.clone();
+        // Held inputs (no input derivatives) are passed as they are, without a copy.
+        let held = du.iter().all(|&d| d == 0.0);
+        let mut u = if held { Vec::new() } else { u0.clone() };
         let rhs = |t: f64, x: &M::States| {
+            if held {
+                return model.derivatives(t, x, u0);
+            }
             for ((ui, u0i), dui) in u.iter_mut().zip(u0).zip(du) {
                 *ui = u0i + dui * (t - now);
             }
@@ -969,12 +1012,25 @@ impl<M: Model> Instance<M> {
             opts.rtol = tol;
             opts.atol = tol * 1e-2;
         }
-        match M::States::integrate(rhs, now, self.core.x, t_end, self.core.h_next, &opts) {
-            Ok((x, h_next)) => {
+        // The right-hand side at the start is the last stage of the previous step when
+        // nothing changed since (the model is rebuilt only with the cache cleared).
+        let f0 = self.fsal.get(now, &self.core.x, u0);
+        let result =
+            M::States::integrate_from(rhs, now, self.core.x, f0, t_end, self.core.h_next, &opts);
+        match result {
+            Ok((x, h_next, f_end)) => {
                 self.core.x = x;
                 self.core.h_next = h_next;
+                self.fsal.at = f_end.map(|k| (t_end, x, k));
+                self.fsal.inputs.clear();
+                self.fsal.inputs.extend(
+                    u0.iter()
+                        .zip(du)
+                        .map(|(u0i, dui)| u0i + dui * (t_end - now)),
+                );
             }
             Err(e) => {
+                self.fsal.at = None;
                 let (t, y) = last_accepted(&e).unwrap_or((now, self.core.x.as_slice().to_vec()));
                 if y.len() == M::States::LEN {
                     self.core.x.as_mut_slice().copy_from_slice(&y);
@@ -1151,6 +1207,7 @@ impl<M: Model> Instance<M> {
         };
         self.core = core.clone();
         self.model = model;
+        self.fsal.at = None;
         self.outputs = None;
         Ok(())
     }

@@ -24,6 +24,17 @@ pub trait States: Copy + PartialEq + std::fmt::Debug + Send + 'static {
         h_start: f64,
         opts: &Options,
     ) -> Result<(Self, f64), SolverError>;
+    /// [`States::integrate`] with the first stage f(t0, x0) given if known; returns also
+    /// f(t_end, x) (`None` if nothing was integrated), see [`ode_solver::integrate_from`].
+    fn integrate_from<E: std::fmt::Display>(
+        f: impl FnMut(f64, &Self) -> Result<Self, E>,
+        t0: f64,
+        x0: Self,
+        f0: Option<Self>,
+        t_end: f64,
+        h_start: f64,
+        opts: &Options,
+    ) -> Result<(Self, f64, Option<Self>), SolverError>;
 }
 
 impl<const N: usize> States for [f64; N] {
@@ -50,6 +61,19 @@ impl<const N: usize> States for [f64; N] {
         opts: &Options,
     ) -> Result<(Self, f64), SolverError> {
         ode_solver::integrate(f, t0, x0, t_end, h_start, opts).map(|o| (o.y, o.h_next))
+    }
+
+    fn integrate_from<E: std::fmt::Display>(
+        f: impl FnMut(f64, &Self) -> Result<Self, E>,
+        t0: f64,
+        x0: Self,
+        f0: Option<Self>,
+        t_end: f64,
+        h_start: f64,
+        opts: &Options,
+    ) -> Result<(Self, f64, Option<Self>), SolverError> {
+        ode_solver::integrate_from(f, t0, x0, f0, t_end, h_start, opts)
+            .map(|o| (o.y, o.h_next, o.f_end))
     }
 }
 

@@ -89,6 +89,10 @@ pub struct Outcome<const N: usize> {
     pub evaluations: usize,
     /// The step size the controller proposes next; pass it as `h_start` of the next call.
     pub h_next: f64,
+    /// f(t_end, y): the last stage (FSAL), the first stage of a following integration that
+    /// starts from (t_end, y) with the same right-hand side ([`integrate_from`]). `None` when
+    /// nothing was integrated.
+    pub f_end: Option<[f64; N]>,
 }
 
 /// Integrates dy/dt = f(t, y) from (t0, y0) to exactly t_end with Dormand-Prince 5(4)
@@ -136,14 +140,38 @@ pub struct Outcome<const N: usize> {
 /// - [`SolverError::TooManySteps`]: `accepted + rejected` reached `opts.max_steps` before
 ///   `t_end`.
 pub fn integrate<const N: usize, E: std::fmt::Display>(
-    mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
     t0: f64,
     y0: [f64; N],
     t_end: f64,
     h_start: f64,
     opts: &Options,
 ) -> Result<Outcome<N>, SolverError> {
+    integrate_from(f, t0, y0, None, t_end, h_start, opts)
+}
+
+/// [`integrate`] with the first stage f(t0, y0) given: `f0 = Some(k)` is used as is instead
+/// of evaluating `f` at the start (first same as last across calls: pass the previous call's
+/// [`Outcome::f_end`] when the right-hand side and the state did not change since). With
+/// `f0 = None` this is [`integrate`]. A given `f0` is trusted; it must be finite (else the
+/// request is invalid).
+pub fn integrate_from<const N: usize, E: std::fmt::Display>(
+    mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    t0: f64,
+    y0: [f64; N],
+    f0: Option<[f64; N]>,
+    t_end: f64,
+    h_start: f64,
+    opts: &Options,
+) -> Result<Outcome<N>, SolverError> {
     validate(t0, &y0, t_end, opts)?;
+    if let Some(k) = f0 {
+        if k.iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::InvalidRequest(
+                "the given first stage is not finite".to_string(),
+            ));
+        }
+    }
     let given_h = h_start.is_finite() && h_start > 0.0;
     if t_end == t0 {
         return Ok(Outcome {
@@ -156,6 +184,7 @@ pub fn integrate<const N: usize, E: std::fmt::Display>(
             } else {
                 0.0
             },
+            f_end: None,
         });
     }
     let span = t_end - t0;
@@ -169,7 +198,11 @@ pub fn integrate<const N: usize, E: std::fmt::Display>(
 
     let tol = Tol { rtol, atol };
     let mut evaluations = 0;
-    let mut k1 = match dopri5::eval(&mut f, t0, &y0, &mut evaluations) {
+    let first = match f0 {
+        Some(k) => Ok(k),
+        None => dopri5::eval(&mut f, t0, &y0, &mut evaluations),
+    };
+    let mut k1 = match first {
         Ok(k) => k,
         Err(StepFailure::Rhs(message)) => {
             return Err(SolverError::Rhs {
@@ -285,6 +318,7 @@ pub fn integrate<const N: usize, E: std::fmt::Display>(
                     rejected,
                     evaluations,
                     h_next: h,
+                    f_end: Some(k1),
                 });
             }
         } else {

@@ -692,3 +692,19 @@ fn rhs_error_in_trial_is_retried_with_halved_steps() {
     assert!(out.rejected >= 1);
     assert!((out.y[0] - (-1.0_f64).exp()).abs() < 1e-2);
 }
+
+/// Passing the previous call's last stage as the first stage of the next call reproduces the
+/// two calls without it bit for bit, with one evaluation fewer.
+#[test]
+fn integrate_from_with_the_last_stage_skips_one_evaluation_and_changes_nothing() {
+    let f = |t: f64, y: &[f64; 2]| -> Result<[f64; 2], String> { Ok([y[1], -y[0] + t.sin()]) };
+    let opts = Options::default();
+    let a = integrate(f, 0.0, [1.0, 0.0], 0.5, 0.0, &opts).unwrap();
+    let b = integrate(f, 0.5, a.y, 1.0, a.h_next, &opts).unwrap();
+    let c = integrate_from(f, 0.5, a.y, a.f_end, 1.0, a.h_next, &opts).unwrap();
+    assert_eq!(c.y, b.y);
+    assert_eq!(c.h_next, b.h_next);
+    assert_eq!(c.evaluations + 1, b.evaluations);
+    assert_eq!(a.f_end, Some(f(0.5, &a.y).unwrap()));
+    assert!(integrate_from(f, 0.5, a.y, Some([f64::NAN, 0.0]), 1.0, 0.0, &opts).is_err());
+}

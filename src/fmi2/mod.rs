@@ -20,7 +20,7 @@ pub mod variables;
 
 pub use fmi2_slave::types;
 
-use crate::model::{Snapshot, Vehicle};
+use crate::model::{Rates, Snapshot, Vehicle};
 use fmi2_slave::variables::{Unit, Variable};
 use fmi2_slave::Model;
 use settings::Settings;
@@ -53,19 +53,23 @@ impl VehicleFmu {
     /// The snapshot and the state derivatives at `x` under the motor torque `u`.
     fn evaluate(&self, x: &VehicleStates, u: f64) -> Result<(Snapshot, VehicleStates), String> {
         let [angle, speed, _, _] = *x;
-        Ok(match self.prescribed_speed {
-            Some(w) => {
-                let s = self.vehicle.snapshot(angle, w, 0.0);
-                (s, [w, 0.0, s.crank_power, s.aero_power])
-            }
-            None => {
-                let s = self
-                    .vehicle
-                    .snapshot_torque_driven(angle, speed, u)
-                    .map_err(|e| e.to_string())?;
-                (s, [speed, s.crank_acceleration, u * speed, s.aero_power])
-            }
-        })
+        let (t1d, torque) = match self.prescribed_speed {
+            Some(w) => (w, None),
+            None => (speed, Some(u)),
+        };
+        let (s, r) = self
+            .vehicle
+            .snapshot_one_pass(angle, t1d, torque)
+            .map_err(|e| e.to_string())?;
+        Ok((s, Self::state_rates(t1d, torque, &r)))
+    }
+
+    /// The state derivatives from the rates at crank speed `t1d`.
+    fn state_rates(t1d: f64, torque: Option<f64>, r: &Rates) -> VehicleStates {
+        match torque {
+            Some(u) => [t1d, r.crank_acceleration, u * t1d, r.aero_power],
+            None => [t1d, 0.0, r.load_torque * t1d, r.aero_power],
+        }
     }
 }
 
@@ -118,7 +122,18 @@ impl Model for VehicleFmu {
     }
 
     fn derivatives(&self, _t: f64, x: &VehicleStates, u: &[f64]) -> Result<VehicleStates, String> {
-        self.evaluate(x, u[0]).map(|(_, d)| d)
+        // The same derivatives as `evaluate`, without the snapshot for the outputs.
+        let [angle, speed, _, _] = *x;
+        Ok(match self.prescribed_speed {
+            Some(w) => Self::state_rates(w, None, &self.vehicle.rates_prescribed(angle, w)),
+            None => {
+                let r = self
+                    .vehicle
+                    .rates_torque_driven(angle, speed, u[0])
+                    .map_err(|e| e.to_string())?;
+                Self::state_rates(speed, Some(u[0]), &r)
+            }
+        })
     }
 
     fn outputs(&self, _t: f64, x: &VehicleStates, u: &[f64]) -> Result<VehicleOutputs, String> {

@@ -13,4 +13,4 @@ pub mod vehicle;
 
 pub use error::{ModelError, ParamError};
 pub use params::Params;
-pub use vehicle::{LoadTorque, Snapshot, Vehicle};
+pub use vehicle::{LoadTorque, Rates, Snapshot, Vehicle};

@@ -1,8 +1,8 @@
 //! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
-use super::aero::{StripModel, WingLoads, WingMotion};
+use super::aero::{StripCoef, StripModel, WingLoads, WingMotion};
 use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
 use super::kinematics::{Linkage, Pose};
@@ -152,6 +152,51 @@ impl Acceleration {
     }
 }
 
+/// Strip coefficients and stall breakpoints of one evaluation, kept per thread so that an
+/// evaluation allocates nothing once the buffers have grown to the strip count.
+#[derive(Default)]
+struct Scratch {
+    strips: Vec<StripCoef>,
+    breaks: Vec<f64>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
+/// Runs `f` with this thread's scratch buffers (fresh ones if they are in use already).
+fn with_scratch<T>(f: impl FnOnce(&mut Scratch) -> T) -> T {
+    SCRATCH.with(|s| match s.try_borrow_mut() {
+        Ok(mut s) => f(&mut s),
+        Err(_) => f(&mut Scratch::default()),
+    })
+}
+
+/// What the state derivatives need at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rates {
+    /// Crank acceleration [rad/s^2] (0 at prescribed speed).
+    pub crank_acceleration: f64,
+    /// Load torque at the crank [N m] (the motor torque when torque-driven).
+    pub load_torque: f64,
+    /// Power delivered to the air [W].
+    pub aero_power: f64,
+}
+
+/// The inputs of the acceleration solve must be finite.
+fn check_finite(t1: f64, t1d: f64, crank_torque: f64) -> Result<(), ModelError> {
+    for (what, value) in [
+        ("crank angle", t1),
+        ("crank speed", t1d),
+        ("crank torque", crank_torque),
+    ] {
+        if !value.is_finite() {
+            return Err(ModelError::NonFinite { what, value });
+        }
+    }
+    Ok(())
+}
+
 /// Most residual evaluations when solving for the crank acceleration.
 const MAX_ACCEL_EVALUATIONS: usize = 200;
 
@@ -255,26 +300,149 @@ impl Vehicle {
         t1d: f64,
         crank_torque: f64,
     ) -> Result<Acceleration, ModelError> {
-        for (what, value) in [
-            ("crank angle", t1),
-            ("crank speed", t1d),
-            ("crank torque", crank_torque),
-        ] {
-            if !value.is_finite() {
-                return Err(ModelError::NonFinite { what, value });
-            }
-        }
+        check_finite(t1, t1d, crank_torque)?;
         let fz = self.frozen(t1);
+        self.solve_full(&fz, t1, t1d, crank_torque)
+    }
+
+    /// [`Self::solve_acceleration`] on the strip coefficients: one strip pass.
+    fn solve_one_pass(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Acceleration, ModelError> {
+        check_finite(t1, t1d, crank_torque)?;
+        let fz = self.frozen(t1);
+        with_scratch(|scratch| self.solve_on(&fz, t1, t1d, crank_torque, scratch))
+    }
+
+    /// The state derivatives' terms of the torque-driven crank at (t1, t1d) under
+    /// `crank_torque` [N m], with one strip pass: the crank acceleration of
+    /// [`Self::crank_acceleration`] and the air power of [`Self::snapshot_torque_driven`]
+    /// (the Filippov blend on a stall jump), to rounding.
+    pub fn rates_torque_driven(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Rates, ModelError> {
+        check_finite(t1, t1d, crank_torque)?;
+        let fz = self.frozen(t1);
+        with_scratch(|scratch| {
+            let acc = self.solve_on(&fz, t1, t1d, crank_torque, scratch)?;
+            let power = |a: f64| self.aero.sums(&scratch.strips, a).power;
+            let aero_power = match acc {
+                Acceleration::Root(a) => power(a),
+                Acceleration::Jump { lo, hi, weight_hi } => {
+                    let p_lo = power(lo);
+                    p_lo + weight_hi * (power(hi) - p_lo)
+                }
+            };
+            Ok(Rates {
+                crank_acceleration: acc.value(),
+                load_torque: crank_torque,
+                aero_power,
+            })
+        })
+    }
+
+    /// The load torque and air power of the crank turning at the constant speed `t1d`
+    /// (what [`Self::snapshot`] gives at t1dd = 0, to rounding), with one strip pass.
+    pub fn rates_prescribed(&self, t1: f64, t1d: f64) -> Rates {
+        let fz = self.frozen(t1);
+        with_scratch(|scratch| {
+            self.fill_coefficients(&fz, t1, t1d, scratch);
+            let sums = self.aero.sums(&scratch.strips, 0.0);
+            let r = &fz.reflected;
+            let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+            Rates {
+                crank_acceleration: 0.0,
+                load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
+                aero_power: sums.power,
+            }
+        })
+    }
+
+    /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
+    fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
+        scratch.strips.clear();
+        let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
+        self.aero.coefficients(&motions, &mut scratch.strips);
+    }
+
+    /// The load-torque residual at crank acceleration `a` from the strip coefficients.
+    fn residual_at(&self, fz: &Frozen, coefs: &[StripCoef], t1d: f64, torque: f64, a: f64) -> f64 {
+        let r = &fz.reflected;
+        let q_aero = self.aero.sums(coefs, a).torque;
+        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        let inertia = (r.d + self.params.drive.inertia) * a + r.c * t1d * t1d;
+        inertia + r.g + -q_aero + -q_spring - torque
+    }
+
+    /// [`Self::solve_acceleration`] on the frozen terms, with the strip buffers of `scratch`.
+    fn solve_on(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+        scratch: &mut Scratch,
+    ) -> Result<Acceleration, ModelError> {
+        self.fill_coefficients(fz, t1, t1d, scratch);
+        let Scratch { strips, breaks } = scratch;
+        let coefs: &[StripCoef] = strips;
+        solve_residual(
+            |a| self.residual_at(fz, coefs, t1d, crank_torque, a),
+            |out| self.aero.coefficient_breakpoints(coefs, out),
+            t1d,
+            crank_torque,
+            breaks,
+        )
+    }
+
+    /// [`Self::solve_acceleration`] with the residual evaluated by the full strip model
+    /// (the reference the coefficient path is tested against).
+    fn solve_full(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Acceleration, ModelError> {
         // Everything but the acceleration-dependent rates is computed once.
         let frames = Self::wing_motions(&fz.pose, t1, t1d, 0.0).map(|m| self.aero.wing_frame(&m));
-        let evaluations = Cell::new(0usize);
         let residual = |a: f64| {
-            evaluations.set(evaluations.get() + 1);
             let wings = [
                 self.aero.wing_loads(&frames[0], a),
                 self.aero.wing_loads(&frames[1], a),
             ];
-            self.load_torque(&fz, &wings, t1d, a).total - crank_torque
+            self.load_torque(fz, &wings, t1d, a).total - crank_torque
+        };
+        let breakpoints = |out: &mut Vec<f64>| {
+            for f in &frames {
+                self.aero.stall_breakpoints(f, out);
+            }
+        };
+        solve_residual(residual, breakpoints, t1d, crank_torque, &mut Vec::new())
+    }
+}
+
+/// Solves r(a) = 0 for the crank acceleration a; see [`Vehicle::crank_acceleration`].
+/// `breakpoints` appends the accelerations at which a strip's stall flag flips; `breaks` is
+/// the buffer they go to.
+fn solve_residual(
+    residual: impl Fn(f64) -> f64,
+    breakpoints: impl FnOnce(&mut Vec<f64>),
+    t1d: f64,
+    crank_torque: f64,
+    breaks: &mut Vec<f64>,
+) -> Result<Acceleration, ModelError> {
+    {
+        let evaluations = Cell::new(0usize);
+        let residual = |a: f64| {
+            evaluations.set(evaluations.get() + 1);
+            residual(a)
         };
         let not_converged = |last_change: f64| ModelError::AccelerationNotConverged {
             iterations: evaluations.get(),
@@ -332,11 +500,10 @@ impl Vehicle {
         // r is smooth between the accelerations at which a strip's stall flag flips. Halve
         // the set of those inside the bracket until none is left, or one holds the sign
         // change as a jump.
-        let mut breaks = Vec::new();
-        for f in &frames {
-            self.aero.stall_breakpoints(f, &mut breaks);
-        }
+        breaks.clear();
+        breakpoints(breaks);
         breaks.sort_unstable_by(f64::total_cmp);
+        let breaks: &[f64] = breaks;
         let jump = |lo: f64, hi: f64| {
             let (r_lo, r_hi) = (residual(lo), residual(hi));
             Acceleration::Jump {
@@ -396,7 +563,9 @@ impl Vehicle {
         // A jump the breakpoints missed by rounding: still the Filippov solution.
         Ok(jump(lo, hi))
     }
+}
 
+impl Vehicle {
     /// Everything at (t1, t1d, t1dd). For the prescribed-speed crank pass t1dd = 0; the
     /// load torque is then what the motor must supply.
     pub fn snapshot(&self, t1: f64, t1d: f64, t1dd: f64) -> Snapshot {
@@ -438,12 +607,48 @@ impl Vehicle {
         t1d: f64,
         crank_torque: f64,
     ) -> Result<Snapshot, ModelError> {
-        Ok(match self.solve_acceleration(t1, t1d, crank_torque)? {
+        Ok(self.snapshot_solved(t1, t1d, self.solve_acceleration(t1, t1d, crank_torque)?))
+    }
+
+    /// What the FMU reports: the snapshot with the crank acceleration solved on the strip
+    /// coefficients, torque-driven under `Some(crank_torque)` or at the prescribed speed
+    /// t1d under `None`, and the rates of [`Self::rates_torque_driven`] /
+    /// [`Self::rates_prescribed`]. The snapshot's air power, load torque and crank power are
+    /// the rates' (equal to the full strip model's to rounding, tests/fast_path.rs), so that
+    /// the outputs equal the state derivatives bit for bit.
+    pub fn snapshot_one_pass(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: Option<f64>,
+    ) -> Result<(Snapshot, Rates), ModelError> {
+        Ok(match crank_torque {
+            Some(torque) => {
+                let mut s = self.snapshot_solved(t1, t1d, self.solve_one_pass(t1, t1d, torque)?);
+                let r = self.rates_torque_driven(t1, t1d, torque)?;
+                s.aero_power = r.aero_power;
+                (s, r)
+            }
+            None => {
+                let mut s = self.snapshot(t1, t1d, 0.0);
+                let r = self.rates_prescribed(t1, t1d);
+                let l = &mut s.load;
+                l.aero = r.load_torque - l.inertia - l.gravity - l.spring;
+                l.total = r.load_torque;
+                s.crank_power = r.load_torque * t1d;
+                s.aero_power = r.aero_power;
+                (s, r)
+            }
+        })
+    }
+
+    fn snapshot_solved(&self, t1: f64, t1d: f64, acc: Acceleration) -> Snapshot {
+        match acc {
             Acceleration::Root(a) => self.snapshot(t1, t1d, a),
             Acceleration::Jump { lo, hi, weight_hi } => self
                 .snapshot(t1, t1d, lo)
                 .blend(&self.snapshot(t1, t1d, hi), weight_hi),
-        })
+        }
     }
 
     /// Kinematics, reflected inertia and springs at t1, for analyses and tests.

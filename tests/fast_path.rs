@@ -1,0 +1,130 @@
+//! The one-pass evaluation of the state derivatives (strip coefficients affine in the crank
+//! acceleration) agrees with the full strip model: loads, stall breakpoints, the solved
+//! acceleration with its Filippov blend, and the prescribed-speed load torque.
+
+use flapping_wing::model::aero::WingMotion;
+use flapping_wing::model::{Params, Vehicle};
+use std::f64::consts::PI;
+
+fn motions(v: &Vehicle, t1: f64, t1d: f64) -> [WingMotion; 2] {
+    let p = v.linkage().pose(t1);
+    [p.flap_right, p.flap_left].map(|phi| WingMotion {
+        flap: phi.value,
+        flap_rate: phi.d1 * t1d,
+        flap_acceleration: phi.d2 * t1d * t1d,
+        crank_angle: t1,
+        crank_speed: t1d,
+        crank_acceleration: 0.0,
+        flap_gain: phi.d1,
+    })
+}
+
+fn vehicles() -> Vec<Vehicle> {
+    let mut stalls = Params::default();
+    stalls.aero.twist_rate *= 3.0;
+    stalls.aero.strips = 7;
+    let mut paper = Params::default();
+    paper.aero.moment_projection = flapping_wing::model::params::MomentProjection::Paper;
+    [Params::default(), stalls, paper]
+        .into_iter()
+        .map(|p| Vehicle::new(p).unwrap())
+        .collect()
+}
+
+/// Q_aero and the air power from the coefficients equal the full strip model's sums at any
+/// crank acceleration, stalled strips included.
+#[test]
+fn coefficient_sums_equal_the_strip_model() {
+    for v in vehicles() {
+        let m = v.strip_model();
+        for k in 0..72 {
+            let t1 = 2.0 * PI * k as f64 / 72.0 + 0.01;
+            for t1d in [3.0, 22.0, -15.0] {
+                let mut coefs = Vec::new();
+                m.coefficients(&motions(&v, t1, t1d), &mut coefs);
+                for a in [0.0, 350.0, -2000.0, 1e4] {
+                    let s = m.sums(&coefs, a);
+                    let pose = v.linkage().pose(t1);
+                    let w = v.wings(t1, t1d, a);
+                    let torque = w[0].flap_moment * pose.flap_right.d1
+                        + w[1].flap_moment * pose.flap_left.d1;
+                    let power = w[0].power + w[1].power;
+                    let scale = 1e-12 * (1.0 + torque.abs() + power.abs());
+                    assert!(
+                        (s.torque - torque).abs() <= scale,
+                        "{t1} {t1d} {a}: {} vs {torque}",
+                        s.torque
+                    );
+                    assert!(
+                        (s.power - power).abs() <= scale,
+                        "{t1} {t1d} {a}: {} vs {power}",
+                        s.power
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The breakpoints from the coefficients are the full model's, and the stall count flips
+/// across each.
+#[test]
+fn coefficient_breakpoints_equal_the_strip_model() {
+    for v in vehicles() {
+        let m = v.strip_model();
+        for k in 0..36 {
+            let t1 = 2.0 * PI * k as f64 / 36.0;
+            let ms = motions(&v, t1, 22.0);
+            let mut coefs = Vec::new();
+            m.coefficients(&ms, &mut coefs);
+            let mut fast = Vec::new();
+            m.coefficient_breakpoints(&coefs, &mut fast);
+            let mut full = Vec::new();
+            for mo in &ms {
+                m.stall_breakpoints(&m.wing_frame(mo), &mut full);
+            }
+            fast.sort_unstable_by(f64::total_cmp);
+            full.sort_unstable_by(f64::total_cmp);
+            assert_eq!(fast.len(), full.len());
+            for (a, b) in fast.iter().zip(&full) {
+                assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "{a} vs {b}");
+            }
+        }
+    }
+}
+
+/// The one-pass derivatives equal the snapshot's: the crank acceleration (root or Filippov
+/// jump) and the air power of the torque-driven crank, the load torque at prescribed speed.
+#[test]
+fn rates_equal_the_snapshot() {
+    let mut jumps = 0;
+    for v in vehicles() {
+        for k in 0..360 {
+            let t1 = 2.0 * PI * k as f64 / 360.0;
+            for (t1d, torque) in [(22.0, 0.0627), (5.0, 0.01), (30.0, -0.05), (0.0, 0.2)] {
+                let r = v.rates_torque_driven(t1, t1d, torque).unwrap();
+                let s = v.snapshot_torque_driven(t1, t1d, torque).unwrap();
+                let (o, _) = v.snapshot_one_pass(t1, t1d, Some(torque)).unwrap();
+                assert_eq!(o.crank_acceleration, r.crank_acceleration);
+                assert!((o.aero_power - r.aero_power).abs() <= 1e-11 * (1.0 + r.aero_power.abs()));
+                let a_scale = 1e-9 * (1.0 + s.crank_acceleration.abs());
+                assert!(
+                    (r.crank_acceleration - s.crank_acceleration).abs() <= a_scale,
+                    "{t1} {t1d}: {} vs {}",
+                    r.crank_acceleration,
+                    s.crank_acceleration
+                );
+                assert!((r.aero_power - s.aero_power).abs() <= 1e-9 * (1.0 + s.aero_power.abs()));
+                // On a jump the blended load torque is the motor torque.
+                assert!((s.load.total - torque).abs() <= 1e-9);
+                let stalled = v.wings(t1, t1d, s.crank_acceleration);
+                jumps += usize::from(stalled[0].stalled_strips + stalled[1].stalled_strips > 0);
+            }
+            let p = v.rates_prescribed(t1, 22.0);
+            let s = v.snapshot(t1, 22.0, 0.0);
+            assert!((p.load_torque - s.load.total).abs() <= 1e-12 * (1.0 + s.load.total.abs()));
+            assert!((p.aero_power - s.aero_power).abs() <= 1e-12 * (1.0 + s.aero_power.abs()));
+        }
+    }
+    assert!(jumps > 0, "no stalled sample exercised");
+}
