@@ -61,7 +61,18 @@ impl Settings {
 /// cycle at the default parameters (spec section 8), rounded to 0.1 mN m so that the
 /// generated modelDescription.xml does not depend on the last bit of libm. With it the
 /// default torque-driven run keeps flapping near `flappingFrequency` instead of stopping.
+/// A constant, so that fmi2Instantiate and fmi2Reset compute no cycle; the test
+/// `crank_torque_start_is_the_rounded_mean_load_of_the_default_cycle` recomputes it.
+pub const CRANK_TORQUE_START: f64 = 0.0627;
+
+/// [`CRANK_TORQUE_START`], as the variable table's start-value function.
 pub fn crank_torque_start() -> f64 {
+    CRANK_TORQUE_START
+}
+
+/// The mean load torque of the default constant-speed cycle, rounded to 0.1 mN m (what
+/// [`CRANK_TORQUE_START`] must be).
+pub fn cycle_mean_load_rounded() -> f64 {
     let mean = Vehicle::new(Params::default())
         .map(|v| {
             cycle::constant_speed_cycle(&v, cycle::DEFAULT_SAMPLES)
@@ -70,4 +81,20 @@ pub fn crank_torque_start() -> f64 {
         })
         .unwrap_or(0.0);
     (mean * 1e4).round() / 1e4
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crank_torque_start_is_the_rounded_mean_load_of_the_default_cycle() {
+        assert_eq!(CRANK_TORQUE_START, cycle_mean_load_rounded());
+        // Not on a rounding edge: the unrounded mean is more than 1e-6 N m from a tie.
+        let v = Vehicle::new(Params::default()).unwrap();
+        let mean = cycle::constant_speed_cycle(&v, cycle::DEFAULT_SAMPLES)
+            .summary
+            .mean_load;
+        assert!(((mean * 1e4).fract().abs() - 0.5).abs() > 1e-2, "{mean}");
+    }
 }
