@@ -305,18 +305,6 @@ impl Vehicle {
         self.solve_full(&fz, t1, t1d, crank_torque)
     }
 
-    /// [`Self::solve_acceleration`] on the strip coefficients: one strip pass.
-    fn solve_one_pass(
-        &self,
-        t1: f64,
-        t1d: f64,
-        crank_torque: f64,
-    ) -> Result<Acceleration, ModelError> {
-        check_finite(t1, t1d, crank_torque)?;
-        let fz = self.frozen(t1);
-        with_scratch(|scratch| self.solve_on(&fz, t1, t1d, crank_torque, scratch))
-    }
-
     /// The state derivatives' terms of the torque-driven crank at (t1, t1d) under
     /// `crank_torque` [N m], with one strip pass: the crank acceleration of
     /// [`Self::crank_acceleration`] and the air power of [`Self::snapshot_torque_driven`]
@@ -327,6 +315,17 @@ impl Vehicle {
         t1d: f64,
         crank_torque: f64,
     ) -> Result<Rates, ModelError> {
+        self.rates_torque_driven_with(t1, t1d, crank_torque)
+            .map(|(r, _)| r)
+    }
+
+    /// [`Self::rates_torque_driven`] with the solved acceleration.
+    fn rates_torque_driven_with(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<(Rates, Acceleration), ModelError> {
         check_finite(t1, t1d, crank_torque)?;
         let fz = self.frozen(t1);
         with_scratch(|scratch| {
@@ -339,11 +338,12 @@ impl Vehicle {
                     p_lo + weight_hi * (power(hi) - p_lo)
                 }
             };
-            Ok(Rates {
+            let rates = Rates {
                 crank_acceleration: acc.value(),
                 load_torque: crank_torque,
                 aero_power,
-            })
+            };
+            Ok((rates, acc))
         })
     }
 
@@ -624,10 +624,10 @@ impl Vehicle {
     ) -> Result<(Snapshot, Rates), ModelError> {
         Ok(match crank_torque {
             Some(torque) => {
-                let mut s = self.snapshot_solved(t1, t1d, self.solve_one_pass(t1, t1d, torque)?);
-                let r = self.rates_torque_driven(t1, t1d, torque)?;
-                s.aero_power = r.aero_power;
-                (s, r)
+                let r = self.rates_torque_driven_with(t1, t1d, torque)?;
+                let mut s = self.snapshot_solved(t1, t1d, r.1);
+                s.aero_power = r.0.aero_power;
+                (s, r.0)
             }
             None => {
                 let mut s = self.snapshot(t1, t1d, 0.0);

@@ -1,0 +1,65 @@
+//! The accuracy of the default co-simulation configuration (host tolerance unset: rtol 1e-8,
+//! atol 1e-10): crankAngle and crankWork after the 2 s default experiment at 1 ms steps,
+//! torque-driven at the defaults, against the same run at tolerance 1e-12.
+
+use flapping_wing::fmi2::VehicleFmu;
+use fmi2_slave::instance::{Instance, Logger};
+use fmi2_slave::types::Fmi2Status;
+
+struct Quiet;
+impl Logger for Quiet {
+    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
+}
+
+/// crankAngle [rad] and crankWork [J] after 2 s of 1 ms steps.
+fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {
+    let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
+    i.setup_experiment(tolerance, 0.0, Some(2.0)).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    for k in 0..2000 {
+        i.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let mut out = [0.0; 2];
+    i.get_real(&[50, 74], &mut out).unwrap();
+    (out[0], out[1])
+}
+
+/// Measured (crankAngle 46.06 rad, crankWork 2.888 J after 2 s): default 1.09e-4 rad and
+/// 6.8e-6 J from the tight run; tolerance 1e-10 gives 5.5e-7 rad, 1e-6 gives 5.5e-4 rad, and
+/// 1e-12 and 1e-13 agree to 1.3e-8 rad (the stall flips are not located, so the error
+/// shrinks about in proportion to the tolerance, not faster). The bounds leave a factor ~3.
+#[test]
+fn default_tolerance_is_within_3e_4_rad_and_2e_5_j_of_a_tight_run() {
+    let (angle, work) = default_experiment(None);
+    let (angle_ref, work_ref) = default_experiment(Some(1e-12));
+    eprintln!(
+        "crankAngle {angle} vs {angle_ref} ({:e} rad), crankWork {work} vs {work_ref} ({:e} J)",
+        angle - angle_ref,
+        work - work_ref
+    );
+    assert!(
+        angle > 40.0 && work > 2.0,
+        "the default run flaps: {angle} rad, {work} J"
+    );
+    assert!((angle - angle_ref).abs() < 3e-4, "{angle} vs {angle_ref}");
+    assert!((work - work_ref).abs() < 2e-5, "{work} vs {work_ref}");
+}
+
+/// The tolerances' convergence table of the doc comment above:
+/// `cargo test --release --test accuracy -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_convergence() {
+    for tol in [
+        Some(1e-6),
+        None,
+        Some(1e-10),
+        Some(1e-11),
+        Some(1e-12),
+        Some(1e-13),
+    ] {
+        let (a, w) = default_experiment(tol);
+        eprintln!("{tol:?}: {a:.15} {w:.15}");
+    }
+}
