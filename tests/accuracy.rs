@@ -63,3 +63,34 @@ fn print_convergence() {
         eprintln!("{tol:?}: {a:.15} {w:.15}");
     }
 }
+
+/// Right-hand-side evaluations and steps per 1 ms doStep of the default experiment, with and
+/// without the first stage carried across communication points (docs/performance.md):
+/// `cargo test --release --test accuracy -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_evaluations_per_do_step() {
+    use flapping_wing::fmi2::settings::{crank_torque_start, Settings};
+    use fmi2_slave::Model;
+    let m = VehicleFmu::build(&Settings::default()).unwrap();
+    let u = [crank_torque_start()];
+    let opts = fmi2_slave::ode_solver::Options::default();
+    for carry in [false, true] {
+        let mut x = VehicleFmu::initial_states(&Settings::default());
+        let (mut h, mut f_end, mut evals, mut acc, mut rej) = (0.0, None, 0, 0, 0);
+        for k in 0..2000 {
+            let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+            let f0 = if carry { f_end } else { None };
+            let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
+            let o = fmi2_slave::ode_solver::integrate_from(rhs, t0, x, f0, t1, h, &opts).unwrap();
+            (x, h, f_end) = (o.y, o.h_next, o.f_end);
+            (evals, acc, rej) = (evals + o.evaluations, acc + o.accepted, rej + o.rejected);
+        }
+        eprintln!(
+            "carry first stage {carry}: {:.2} evaluations, {:.2} accepted, {:.2} rejected steps per doStep",
+            evals as f64 / 2000.0,
+            acc as f64 / 2000.0,
+            rej as f64 / 2000.0
+        );
+    }
+}
