@@ -107,6 +107,12 @@ fn rates_equal_the_snapshot() {
                 let (o, _) = v.snapshot_one_pass(t1, t1d, Some(torque)).unwrap();
                 assert_eq!(o.crank_acceleration, r.crank_acceleration);
                 assert!((o.aero_power - r.aero_power).abs() <= 1e-11 * (1.0 + r.aero_power.abs()));
+                // The FMU's load torque balances the motor torque, on stall jumps too.
+                assert!(
+                    (o.load.total - torque).abs() <= 1e-12,
+                    "{t1} {t1d}: {}",
+                    o.load.total
+                );
                 let a_scale = 1e-9 * (1.0 + s.crank_acceleration.abs());
                 assert!(
                     (r.crank_acceleration - s.crank_acceleration).abs() <= a_scale,

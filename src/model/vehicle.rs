@@ -2,7 +2,7 @@
 
 use std::cell::{Cell, RefCell};
 
-use super::aero::{StripCoef, StripModel, WingLoads, WingMotion};
+use super::aero::{StripCoef, StripModel, StripSums, WingLoads, WingMotion};
 use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
 use super::kinematics::{Linkage, Pose};
@@ -181,6 +181,9 @@ pub struct Rates {
     pub load_torque: f64,
     /// Power delivered to the air [W].
     pub aero_power: f64,
+    /// The aerodynamic flap moments reflected to the crank, Q_aero [N m] (the Filippov
+    /// blend on a stall jump).
+    pub aero_torque: f64,
 }
 
 /// The inputs of the acceleration solve must be finite.
@@ -330,18 +333,23 @@ impl Vehicle {
         let fz = self.frozen(t1);
         with_scratch(|scratch| {
             let acc = self.solve_on(&fz, t1, t1d, crank_torque, scratch)?;
-            let power = |a: f64| self.aero.sums(&scratch.strips, a).power;
-            let aero_power = match acc {
-                Acceleration::Root(a) => power(a),
+            let sums = |a: f64| self.aero.sums(&scratch.strips, a);
+            let at = match acc {
+                Acceleration::Root(a) => sums(a),
                 Acceleration::Jump { lo, hi, weight_hi } => {
-                    let p_lo = power(lo);
-                    p_lo + weight_hi * (power(hi) - p_lo)
+                    let (s_lo, s_hi) = (sums(lo), sums(hi));
+                    let l = |x: f64, y: f64| x + weight_hi * (y - x);
+                    StripSums {
+                        torque: l(s_lo.torque, s_hi.torque),
+                        power: l(s_lo.power, s_hi.power),
+                    }
                 }
             };
             let rates = Rates {
                 crank_acceleration: acc.value(),
                 load_torque: crank_torque,
-                aero_power,
+                aero_power: at.power,
+                aero_torque: at.torque,
             };
             Ok((rates, acc))
         })
@@ -360,6 +368,7 @@ impl Vehicle {
                 crank_acceleration: 0.0,
                 load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
                 aero_power: sums.power,
+                aero_torque: sums.torque,
             }
         })
     }
@@ -627,13 +636,19 @@ impl Vehicle {
                 let r = self.rates_torque_driven_with(t1, t1d, torque)?;
                 let mut s = self.snapshot_solved(t1, t1d, r.1);
                 s.aero_power = r.0.aero_power;
+                // The load torque from the same coefficients the acceleration was solved on:
+                // it balances `torque` also on a stall jump.
+                let l = &mut s.load;
+                l.aero = -r.0.aero_torque;
+                l.total = l.inertia + l.gravity + l.aero + l.spring;
+                s.crank_power = l.total * t1d;
                 (s, r.0)
             }
             None => {
                 let mut s = self.snapshot(t1, t1d, 0.0);
                 let r = self.rates_prescribed(t1, t1d);
                 let l = &mut s.load;
-                l.aero = r.load_torque - l.inertia - l.gravity - l.spring;
+                l.aero = -r.aero_torque;
                 l.total = r.load_torque;
                 s.crank_power = r.load_torque * t1d;
                 s.aero_power = r.aero_power;
