@@ -230,21 +230,40 @@ fn wrong_calls_return_error_with_a_message() {
     // SAFETY: live instance; the bad arguments are what is being tested.
     unsafe {
         let mut x = 0.0;
+        // Every fmi2Error puts the instance in the error state (FMI 2.0.4, 2.1.3): the next
+        // call must be one the state table allows there; fmi2Reset leaves it.
+        assert_eq!(
+            fmi2EnterInitializationMode(f.c),
+            Fmi2Status::Error,
+            "refused in state Error"
+        );
+        assert!(f.messages().contains(
+            "fmi2EnterInitializationMode: not allowed in state Error; allowed in: Instantiated"
+        ));
+        assert_eq!(fmi2Reset(f.c), Fmi2Status::Ok);
         assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
         assert_eq!(fmi2GetReal(f.c, &99, 1, &mut x), Fmi2Status::Error);
         assert!(f.messages().contains("fmi2GetReal: value reference 99 is not a Real variable; valid references are 0..=31, 40, 50..=75, 80..=83"), "{}", f.messages());
         assert_eq!(fmi2GetReal(f.c, null(), 1, &mut x), Fmi2Status::Error);
         assert!(f.messages().contains("vr[] is NULL"));
+        let reenter = || {
+            assert_eq!(fmi2Reset(f.c), Fmi2Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
+        };
+        reenter();
         assert_eq!(
             fmi2Terminate(f.c),
             Fmi2Status::Error,
             "terminate is refused, not crashing, in InitializationMode"
         );
+        reenter();
         assert_eq!(fmi2EnterEventMode(f.c), Fmi2Status::Error);
         assert!(f
             .messages()
             .contains("fmi2EnterEventMode: a model-exchange function; this instance was instantiated for co-simulation"));
+        reenter();
         assert_eq!(fmi2CancelStep(f.c), Fmi2Status::Error);
+        reenter();
         let cat = CString::new("logBogus").unwrap();
         assert_eq!(
             fmi2SetDebugLogging(f.c, FMI2_TRUE, 1, &cat.as_ptr()),
@@ -270,7 +289,7 @@ fn invalid_parameter_is_refused_at_exit_initialization_mode() {
     }
     assert!(
         f.messages()
-            .contains("fmi2ExitInitializationMode: invalid parameter `geometry"),
+            .contains("fmi2ExitInitializationMode: invalid parameter `crankLength` (model field geometry.crank_length)"),
         "{}",
         f.messages()
     );
@@ -404,11 +423,25 @@ fn last_successful_time_after_a_failed_step() {
             f.messages()
         );
         assert_eq!(
+            fmi2Terminate(f.c),
+            Fmi2Status::Ok,
+            "StepFailed allows fmi2Terminate"
+        );
+        assert_eq!(fmi2Reset(f.c), Fmi2Status::Ok);
+        f.init(&[], false);
+        assert_eq!(fmi2SetReal(f.c, &vr("crankTorque"), 1, &x), Fmi2Status::Ok);
+        assert_eq!(fmi2DoStep(f.c, 0.0, 10.0, FMI2_TRUE), Fmi2Status::Discard);
+        assert_eq!(
             fmi2DoStep(f.c, t, 1e-3, FMI2_TRUE),
             Fmi2Status::Error,
             "no step after a discard"
         );
-        assert_eq!(fmi2Terminate(f.c), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2Terminate(f.c),
+            Fmi2Status::Error,
+            "the refused step put the instance in the error state"
+        );
+        assert_eq!(fmi2Reset(f.c), Fmi2Status::Ok);
     }
 }
 
@@ -447,6 +480,18 @@ impl Fmu {
     }
 }
 
+/// The FMU state now, to go back to after a refused call.
+unsafe fn save(c: Fmi2Component) -> Fmi2FmuState {
+    let mut s: Fmi2FmuState = null_mut();
+    assert_eq!(fmi2GetFMUstate(c, &mut s), Fmi2Status::Ok);
+    s
+}
+
+/// Leaves the error state to the saved state `s` (FMI 2.0.4 section 2.1.3).
+unsafe fn back(c: Fmi2Component, s: Fmi2FmuState) {
+    assert_eq!(fmi2SetFMUstate(c, s), Fmi2Status::Ok);
+}
+
 /// Model exchange: the host integrates the four continuous states itself (here explicit
 /// Euler with a small step against the FMU's own co-simulation, which is not the point);
 /// every call answers in the right state and refuses in the wrong one with a message.
@@ -467,6 +512,9 @@ fn model_exchange_calls_and_their_state_machine() {
         assert!(f.messages().contains(
             "fmi2SetTime: not allowed in state Instantiated; allowed in: EventMode, ContinuousTimeMode"
         ), "{}", f.messages());
+        // The refused call left the instance in the error state; fmi2Reset leaves it.
+        assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Error);
+        assert_eq!(fmi2Reset(f.c), Fmi2Status::Ok);
         assert_eq!(
             fmi2SetupExperiment(f.c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0),
             Fmi2Status::Ok
@@ -479,15 +527,25 @@ fn model_exchange_calls_and_their_state_machine() {
         assert_eq!(x, [0.0, std::f64::consts::TAU * 3.5, 0.0, 0.0]);
         assert_eq!(fmi2ExitInitializationMode(f.c), Fmi2Status::Ok);
 
+        // After each refused call, fmi2SetFMUstate goes back to the state saved before it.
+        let event_mode = save(f.c);
         assert_eq!(fmi2DoStep(f.c, 0.0, 1e-3, FMI2_TRUE), Fmi2Status::Error);
         assert!(f.messages().contains(
             "fmi2DoStep: a co-simulation function; this instance was instantiated for model exchange"
         ), "{}", f.messages());
+        back(f.c, event_mode);
         assert_eq!(
             fmi2SetContinuousStates(f.c, x.as_ptr(), 4),
             Fmi2Status::Error,
             "only in ContinuousTimeMode"
         );
+        assert!(
+            f.messages()
+                .contains("fmi2SetContinuousStates: not allowed in state EventMode"),
+            "{}",
+            f.messages()
+        );
+        back(f.c, event_mode);
         let mut info = Fmi2EventInfo {
             new_discrete_states_needed: FMI2_TRUE,
             terminate_simulation: FMI2_TRUE,
@@ -508,17 +566,20 @@ fn model_exchange_calls_and_their_state_machine() {
             [FMI2_FALSE; 5]
         );
         assert_eq!(fmi2EnterContinuousTimeMode(f.c), Fmi2Status::Ok);
+        let continuous = save(f.c);
         assert_eq!(
             fmi2NewDiscreteStates(f.c, &mut info),
             Fmi2Status::Error,
             "only in EventMode"
         );
+        back(f.c, continuous);
         assert_eq!(fmi2GetEventIndicators(f.c, null_mut(), 0), Fmi2Status::Ok);
         let mut z = [0.0];
         assert_eq!(
             fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 1),
             Fmi2Status::Error
         );
+        back(f.c, continuous);
         assert!(
             f.messages()
                 .contains("ni is 1; this FMU has 0 event indicators"),
@@ -535,6 +596,7 @@ fn model_exchange_calls_and_their_state_machine() {
             "{}",
             f.messages()
         );
+        back(f.c, continuous);
 
         // Explicit Euler from the initial state; the derivative variables read the same.
         let h = 1e-5;
@@ -573,6 +635,7 @@ fn model_exchange_calls_and_their_state_machine() {
         assert_eq!(v, x);
         assert!(x[0] > 0.1 && x[1] > 0.0, "the crank turns: {x:?}");
         assert!(x[2] > 0.0 && x[3] > 0.0, "{x:?}");
+        let before_nan = save(f.c);
         let nan = [f64::NAN, 0.0, 0.0, 0.0];
         assert_eq!(
             fmi2SetContinuousStates(f.c, nan.as_ptr(), 4),
@@ -584,6 +647,10 @@ fn model_exchange_calls_and_their_state_machine() {
             "{}",
             f.messages()
         );
+        back(f.c, before_nan);
+        for mut state in [event_mode, continuous, before_nan] {
+            assert_eq!(fmi2FreeFMUstate(f.c, &mut state), Fmi2Status::Ok);
+        }
 
         assert_eq!(fmi2EnterEventMode(f.c), Fmi2Status::Ok);
         assert_eq!(fmi2Terminate(f.c), Fmi2Status::Ok);

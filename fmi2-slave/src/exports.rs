@@ -120,6 +120,7 @@ pub(crate) fn with_instance<M: Model>(
     match result {
         Ok((Ok(()), _)) => Fmi2Status::Ok,
         Ok((Err(Failure { status, message }), _)) => {
+            inst.after_status(status);
             inst.log(
                 status,
                 &format!("{name}: {message} (instance `{}`)", inst.name()),
@@ -746,7 +747,8 @@ pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     _value: *mut Fmi2Integer,
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetIntegerStatus", Call::GetStatus, |_| {
-        Err(Failure::error(format!(
+        status_kind(kind)?;
+        Err(Failure::discard(format!(
             "no Integer status is defined in FMI 2.0, asked for kind {kind}"
         )))
     })
@@ -777,7 +779,8 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
     _value: *mut Fmi2String,
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetStringStatus", Call::GetStatus, |_| {
-        Err(Failure::error(format!("fmi2GetStringStatus: no step is ever pending (steps are synchronous), asked for kind {kind}")))
+        status_kind(kind)?;
+        Err(Failure::discard(format!("fmi2GetStringStatus: no step is ever pending (steps are synchronous), asked for kind {kind}")))
     })
 }
 

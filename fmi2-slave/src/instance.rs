@@ -26,6 +26,10 @@ pub enum Phase {
     EventMode = 64,
     /// Model exchange: after fmi2EnterContinuousTimeMode.
     ContinuousTimeMode = 128,
+    /// A call returned fmi2Error (FMI 2.0.4 sections 2.1.3, 3.2.3, 4.2.4): only the get
+    /// functions, the FMU-state functions, fmi2SetDebugLogging, fmi2Reset and
+    /// fmi2FreeInstance are allowed; fmi2SetFMUstate or fmi2Reset leave it.
+    Error = 256,
 }
 
 /// The states an instance of each interface can be in, in the order messages list them.
@@ -37,6 +41,7 @@ fn phases_of(kind: Fmi2Type) -> &'static [Phase] {
             Phase::StepComplete,
             Phase::StepFailed,
             Phase::Terminated,
+            Phase::Error,
         ],
         Fmi2Type::ModelExchange => &[
             Phase::Instantiated,
@@ -44,6 +49,7 @@ fn phases_of(kind: Fmi2Type) -> &'static [Phase] {
             Phase::EventMode,
             Phase::ContinuousTimeMode,
             Phase::Terminated,
+            Phase::Error,
         ],
     }
 }
@@ -60,12 +66,16 @@ impl Phase {
             Phase::Fatal => "Fatal",
             Phase::EventMode => "EventMode",
             Phase::ContinuousTimeMode => "ContinuousTimeMode",
+            Phase::Error => "Error",
         }
     }
 
-    /// The state as a byte (for serialized FMU states).
+    /// The state as a byte (for serialized FMU states); Error, stored as 0.
     pub fn to_byte(self) -> u8 {
-        self as u8
+        match self {
+            Phase::Error => 0,
+            p => p as u8,
+        }
     }
 
     /// The state of a byte; `None` for Fatal, which is never saved, and unknown bytes.
@@ -78,9 +88,10 @@ impl Phase {
             Phase::Terminated,
             Phase::EventMode,
             Phase::ContinuousTimeMode,
+            Phase::Error,
         ]
         .into_iter()
-        .find(|p| *p as u8 == b)
+        .find(|p| p.to_byte() == b)
     }
 }
 
@@ -91,7 +102,8 @@ const FAIL: u32 = Phase::StepFailed as u32;
 const TERM: u32 = Phase::Terminated as u32;
 const EVNT: u32 = Phase::EventMode as u32;
 const CONT: u32 = Phase::ContinuousTimeMode as u32;
-const ANY_ALIVE: u32 = INST | INIT | DONE | FAIL | TERM | EVNT | CONT;
+const ERR: u32 = Phase::Error as u32;
+const ANY_ALIVE: u32 = INST | INIT | DONE | FAIL | TERM | EVNT | CONT | ERR;
 
 /// Which interface a function belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -105,8 +117,11 @@ pub enum Interface {
 }
 
 /// Every FMI 2.0 function that takes an instance, with the states it is allowed in (the
-/// masks of the Reference FMUs' `fmi2Functions.c`; the two interfaces' states are distinct
-/// bits, so one mask serves both).
+/// state tables of FMI 2.0.4 sections 3.2.3 and 4.2.4, as the `MASK_fmi2*` of the
+/// Modelica Association's Reference FMUs write them; the two interfaces' states are
+/// distinct bits, so one mask serves both). In state Error the table allows the get
+/// functions (for diagnosis), the FMU-state functions, fmi2SetDebugLogging, fmi2Reset and
+/// fmi2FreeInstance; in state Fatal only fmi2FreeInstance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
     /// fmi2SetDebugLogging.
@@ -193,7 +208,7 @@ impl Call {
             Call::Terminate => DONE | FAIL | EVNT | CONT,
             Call::Reset => ANY_ALIVE,
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => {
-                INIT | DONE | FAIL | TERM | EVNT | CONT
+                INIT | DONE | FAIL | TERM | EVNT | CONT | ERR
             }
             Call::SetReal => INST | INIT | DONE | EVNT | CONT,
             Call::SetInteger | Call::SetBoolean | Call::SetString => INST | INIT | DONE | EVNT,
@@ -203,9 +218,9 @@ impl Call {
             | Call::SerializedFmuStateSize
             | Call::SerializeFmuState
             | Call::DeSerializeFmuState => ANY_ALIVE,
-            Call::GetDirectionalDerivative => INIT | DONE | FAIL | TERM | EVNT | CONT,
+            Call::GetDirectionalDerivative => INIT | DONE | FAIL | TERM | EVNT | CONT | ERR,
             Call::SetRealInputDerivatives => INST | INIT | DONE,
-            Call::GetRealOutputDerivatives => DONE | FAIL | TERM,
+            Call::GetRealOutputDerivatives => DONE | FAIL | TERM | ERR,
             Call::DoStep => DONE,
             Call::CancelStep => 0,
             Call::GetStatus => DONE | FAIL | TERM,
@@ -215,10 +230,9 @@ impl Call {
             Call::CompletedIntegratorStep => CONT,
             Call::SetTime => EVNT | CONT,
             Call::SetContinuousStates => CONT,
-            Call::GetDerivatives | Call::GetEventIndicators | Call::GetContinuousStates => {
-                INIT | EVNT | CONT | TERM
-            }
-            Call::GetNominalsOfContinuousStates => INST | EVNT | CONT | TERM,
+            Call::GetEventIndicators | Call::GetContinuousStates => INIT | EVNT | CONT | TERM | ERR,
+            Call::GetDerivatives => INIT | EVNT | CONT | TERM | ERR,
+            Call::GetNominalsOfContinuousStates => INST | EVNT | CONT | TERM | ERR,
         }
     }
 
@@ -275,6 +289,14 @@ impl Failure {
     pub fn error(message: impl Into<String>) -> Self {
         Self {
             status: Fmi2Status::Error,
+            message: message.into(),
+        }
+    }
+
+    /// An fmi2Discard with a message (the call did nothing; the state is unchanged).
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self {
+            status: Fmi2Status::Discard,
             message: message.into(),
         }
     }
@@ -563,6 +585,19 @@ impl<M: Model> Instance<M> {
     /// Moves to the Fatal state (after a caught panic).
     pub fn set_fatal(&mut self) {
         self.core.phase = Phase::Fatal;
+    }
+
+    /// The state after a call returned `status`: fmi2Error moves to Error, fmi2Fatal to
+    /// Fatal (FMI 2.0.4 section 2.1.3); other statuses leave the state as the call set it.
+    pub fn after_status(&mut self, status: Fmi2Status) {
+        match status {
+            Fmi2Status::Fatal => self.core.phase = Phase::Fatal,
+            Fmi2Status::Error if self.core.phase != Phase::Fatal => {
+                self.core.phase = Phase::Error;
+                self.outputs = None;
+            }
+            _ => {}
+        }
     }
 
     /// Checks that `call` is allowed for this instance's interface and in the current state.
@@ -958,13 +993,23 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| Failure::error("no model: the instance was not initialised"))?;
         let (u0, du) = (&self.core.inputs, &self.core.input_derivatives);
         let mut u = u0.clone();
+        // The work budget: a deterministic bound on the evaluations of this call.
+        let budget = model.rhs_budget();
+        let mut evaluations = 0u64;
         let rhs = |t: f64, x: &M::States| {
+            evaluations += 1;
+            if evaluations > budget {
+                return Err(format!("work budget exhausted ({budget} right-hand-side evaluations per fmi2DoStep); retry with a shorter communication step"));
+            }
             for ((ui, u0i), dui) in u.iter_mut().zip(u0).zip(du) {
                 *ui = u0i + dui * (t - now);
             }
             model.derivatives(t, x, &u)
         };
-        let mut opts = ode_solver::Options::default();
+        let mut opts = ode_solver::Options {
+            max_steps: usize::try_from(budget).unwrap_or(usize::MAX),
+            ..ode_solver::Options::default()
+        };
         if let Some(tol) = self.core.tolerance {
             opts.rtol = tol;
             opts.atol = tol * 1e-2;
@@ -1000,8 +1045,8 @@ impl<M: Model> Instance<M> {
     pub fn status(&self, kind: Fmi2StatusKind) -> CallResult<Fmi2Status> {
         match kind {
             Fmi2StatusKind::DoStepStatus => Ok(self.core.last_step_status),
-            _ => Err(Failure::error(format!(
-                "fmi2GetStatus answers fmi2DoStepStatus only, got {kind:?}"
+            _ => Err(Failure::discard(format!(
+                "fmi2GetStatus answers fmi2DoStepStatus only, got {kind:?} (no step is ever pending: fmi2DoStep is synchronous)"
             ))),
         }
     }
@@ -1010,7 +1055,7 @@ impl<M: Model> Instance<M> {
     pub fn real_status(&self, kind: Fmi2StatusKind) -> CallResult<f64> {
         match kind {
             Fmi2StatusKind::LastSuccessfulTime => Ok(self.core.last_successful_time),
-            _ => Err(Failure::error(format!(
+            _ => Err(Failure::discard(format!(
                 "fmi2GetRealStatus answers fmi2LastSuccessfulTime only, got {kind:?}"
             ))),
         }
@@ -1020,7 +1065,7 @@ impl<M: Model> Instance<M> {
     pub fn boolean_status(&self, kind: Fmi2StatusKind) -> CallResult<bool> {
         match kind {
             Fmi2StatusKind::Terminated => Ok(false),
-            _ => Err(Failure::error(format!(
+            _ => Err(Failure::discard(format!(
                 "fmi2GetBooleanStatus answers fmi2Terminated only, got {kind:?}"
             ))),
         }
@@ -1147,6 +1192,8 @@ impl<M: Model> Instance<M> {
         }
         let model = match core.phase {
             Phase::Instantiated | Phase::InitializationMode => None,
+            // A state saved in Error may hold settings that never built.
+            Phase::Error => M::build(&core.settings).ok(),
             _ => Some(M::build(&core.settings).map_err(Failure::error)?),
         };
         self.core = core.clone();

@@ -19,6 +19,7 @@
 //! continuous states with the adaptive Dormand-Prince integrator of [`ode_solver`].
 
 pub mod exports;
+pub mod hostile;
 pub mod instance;
 pub mod model;
 pub mod reference;

@@ -113,11 +113,23 @@ pub trait Model: Sized + 'static {
     /// Every output (and derivative variable) at time `t`, states `x` and inputs `u`.
     fn outputs(&self, t: f64, x: &Self::States, u: &[f64]) -> Result<Self::Outputs, String>;
 
+    /// Most right-hand-side evaluations ([`Model::derivatives`]) one fmi2DoStep may make: the
+    /// work budget that keeps every call bounded in time whatever the step size, inputs or
+    /// stiffness. Deterministic (a count, not a clock); size it from the worst-case cost of
+    /// one evaluation so that a call stays well under a second. A step that would need more
+    /// returns fmi2Discard at the last accepted internal step.
+    fn rhs_budget(&self) -> u64 {
+        DEFAULT_RHS_BUDGET
+    }
+
     /// A short description of the initial state for the log at fmi2ExitInitializationMode.
     fn describe(&self, x: &Self::States) -> String {
         format!("states {:?}", x.as_slice())
     }
 }
+
+/// The default of [`Model::rhs_budget`]: 600 000 evaluations (100 000 Dormand-Prince steps).
+pub const DEFAULT_RHS_BUDGET: u64 = 600_000;
 
 /// The GUID of a model, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
 pub fn guid<M: Model>() -> String {

@@ -149,3 +149,140 @@ fn a_serialized_state_replays_bit_identically_and_a_damaged_one_is_refused() {
     assert!(decode::<Decay>(&damaged).is_err());
     assert!(decode::<Decay>(&blob[..blob.len() - 1]).is_err());
 }
+
+// ---------------------------------------------------------------------------------------
+// The error and fatal states (FMI 2.0.4 section 2.1.3), through the C functions.
+
+use crate::hostile::{allowed, sequence, Op, Session, S};
+use crate::types::Fmi2Type;
+
+/// Every call of the hostile host's repertoire, once.
+fn every_op() -> Vec<Op> {
+    vec![
+        Op::SetupExperiment,
+        Op::EnterInit,
+        Op::ExitInit,
+        Op::DoStep(1e-3),
+        Op::Terminate,
+        Op::Reset,
+        Op::GetReals,
+        Op::GetOthers,
+        Op::SetInputs(0.5),
+        Op::SetParameter,
+        Op::GetState,
+        Op::SetState(0),
+        Op::SerializeRoundTrip(0),
+        Op::FreeState(0),
+        Op::SetDebugLogging,
+        Op::GetStatus(0),
+        Op::CancelStep,
+        Op::EnterEventMode,
+        Op::NewDiscreteStates,
+        Op::EnterContinuousTimeMode,
+        Op::CompletedIntegratorStep,
+        Op::SetTime(0.0),
+        Op::MoveStates(0.0),
+        Op::GetDerivatives,
+    ]
+}
+
+/// Each state reached, then each call in it: the table says what is allowed and where it
+/// leads; in Error only the table's calls succeed, and fmi2Reset or fmi2SetFMUstate leave it.
+#[test]
+fn every_call_in_every_state_follows_the_table() {
+    let paths: &[(Fmi2Type, &[Op])] = &[
+        (Fmi2Type::CoSimulation, &[]),
+        (Fmi2Type::CoSimulation, &[Op::EnterInit]),
+        (Fmi2Type::CoSimulation, &[Op::EnterInit, Op::ExitInit]),
+        (
+            Fmi2Type::CoSimulation,
+            &[
+                Op::EnterInit,
+                Op::ExitInit,
+                Op::SetInputs(1e300),
+                Op::DoStep(1e9),
+            ],
+        ),
+        (
+            Fmi2Type::CoSimulation,
+            &[Op::EnterInit, Op::ExitInit, Op::Terminate],
+        ),
+        (
+            Fmi2Type::CoSimulation,
+            &[Op::EnterInit, Op::ExitInit, Op::GetState, Op::CancelStep],
+        ),
+        (Fmi2Type::ModelExchange, &[Op::EnterInit, Op::ExitInit]),
+        (
+            Fmi2Type::ModelExchange,
+            &[Op::EnterInit, Op::ExitInit, Op::EnterContinuousTimeMode],
+        ),
+        (
+            Fmi2Type::ModelExchange,
+            &[Op::EnterInit, Op::ExitInit, Op::GetState, Op::DoStep(1e-3)],
+        ),
+    ];
+    let mut reached = std::collections::HashSet::new();
+    for (kind, path) in paths {
+        for op in every_op() {
+            let mut s = Session::<Decay>::new(*kind);
+            s.run(path).unwrap();
+            let before = S::of(s.phase());
+            reached.insert(format!("{kind:?} {before:?}"));
+            s.run(&[op])
+                .unwrap_or_else(|v| panic!("{kind:?} after {path:?}: {v:?}"));
+            let after = S::of(s.phase());
+            if !allowed(*kind, before, op) {
+                assert_eq!(after, S::Error, "{op:?} in {before:?}");
+            }
+            if before == S::Error {
+                // Leave the error state: back to a saved state if there is one, else reset.
+                s.run(&[Op::SetState(0)]).unwrap();
+                s.run(&[Op::Reset]).unwrap();
+                assert_eq!(S::of(s.phase()), S::Instantiated);
+            }
+        }
+    }
+    assert!(reached.contains("CoSimulation StepFailed"), "{reached:?}");
+    assert!(reached.contains("CoSimulation Error"), "{reached:?}");
+    assert!(reached.contains("ModelExchange Error"), "{reached:?}");
+}
+
+/// After fmi2Fatal every call but fmi2FreeInstance is refused and the state stays Fatal.
+#[test]
+fn fatal_allows_nothing_but_free() {
+    for kind in [Fmi2Type::CoSimulation, Fmi2Type::ModelExchange] {
+        let mut s = Session::<Decay>::new(kind);
+        s.run(&[Op::EnterInit, Op::ExitInit, Op::GetState]).unwrap();
+        s.make_fatal();
+        for op in every_op() {
+            s.run(&[op]).unwrap();
+            assert_eq!(s.phase(), Phase::Fatal, "{op:?}");
+        }
+        // Dropping the session calls fmi2FreeInstance, which is allowed.
+    }
+}
+
+/// Random sequences of legal and illegal calls agree with the table at every call.
+#[test]
+fn random_call_sequences_follow_the_table() {
+    for seed in 0..400 {
+        for kind in [Fmi2Type::CoSimulation, Fmi2Type::ModelExchange] {
+            let ops = sequence(seed, 60);
+            Session::<Decay>::new(kind)
+                .run(&ops)
+                .unwrap_or_else(|v| panic!("seed {seed} {kind:?}: {v:?}\n{ops:?}"));
+        }
+    }
+}
+
+/// fmi2GetStatus(fmi2PendingStatus) is fmi2Discard (section 4.2.3): no asynchronous step.
+#[test]
+fn pending_status_is_discard() {
+    let mut s = Session::<Decay>::new(Fmi2Type::CoSimulation);
+    s.run(&[Op::EnterInit, Op::ExitInit]).unwrap();
+    // SAFETY: the session's instance is live.
+    let mut st = Fmi2Status::Ok;
+    let got = unsafe { crate::exports::fmi2GetStatus::<Decay>(s.component(), 1, &mut st) };
+    assert_eq!(got, Fmi2Status::Discard);
+    assert_eq!(s.phase(), Phase::StepComplete, "a discard leaves the state");
+}

@@ -15,6 +15,7 @@
 //! as a state but not used).
 
 pub mod exports;
+pub mod names;
 pub mod settings;
 pub mod variables;
 
@@ -27,6 +28,12 @@ use settings::Settings;
 
 /// The continuous states: crank angle [rad], crank speed [rad/s], crank work [J], air work [J].
 pub type VehicleStates = [f64; 4];
+
+/// Work budget of one fmi2DoStep in strip units: the right-hand-side evaluations allowed are
+/// this divided by `strips` (one evaluation costs time linear in the strip count). Sized
+/// from the measured worst case (docs/model.md, "Work budget"): 2e6 gives 100 000
+/// evaluations at the default 20 strips and 2 000 at the maximum 1000.
+pub const VEHICLE_WORK_BUDGET: u64 = 2_000_000;
 
 /// What the outputs are read from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -94,7 +101,7 @@ impl Model for VehicleFmu {
 
     fn build(settings: &Settings) -> Result<Self, String> {
         settings.validate()?;
-        let vehicle = Vehicle::new(settings.params.clone()).map_err(|e| e.to_string())?;
+        let vehicle = Vehicle::new(settings.params.clone()).map_err(|e| names::explain(&e))?;
         Ok(Self {
             vehicle,
             prescribed_speed: settings
@@ -129,6 +136,11 @@ impl Model for VehicleFmu {
             aero_work: x[3],
             derivatives,
         })
+    }
+
+    /// [`VEHICLE_WORK_BUDGET`] strip-evaluations worth of right-hand sides.
+    fn rhs_budget(&self) -> u64 {
+        VEHICLE_WORK_BUDGET / u64::from(self.vehicle.params().aero.strips.max(1))
     }
 
     fn describe(&self, x: &VehicleStates) -> String {

@@ -3,6 +3,11 @@
 
 use crate::model::{cycle, Params, Vehicle};
 
+/// Largest |crankAngleStart| [rad]: 1e6 rad keeps a turn 1e9 times its rounding.
+pub const MAX_CRANK_ANGLE_START: f64 = 1e6;
+/// Largest |crankSpeedStart| [rad/s]: ten times 2 pi x the largest flapping frequency.
+pub const MAX_CRANK_SPEED_START: f64 = 1e5;
+
 /// Everything a host sets before fmi2ExitInitializationMode.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
@@ -45,6 +50,18 @@ impl Settings {
         if !self.crank_speed_start.is_finite() {
             return Err(format!(
                 "crankSpeedStart must be finite, got {}",
+                self.crank_speed_start
+            ));
+        }
+        if self.crank_angle_start.abs() > MAX_CRANK_ANGLE_START {
+            return Err(format!(
+                "invalid parameter `crankAngleStart`: must be in [-{MAX_CRANK_ANGLE_START}, {MAX_CRANK_ANGLE_START}] rad, got {} (beyond it a turn is below the angle's rounding)",
+                self.crank_angle_start
+            ));
+        }
+        if self.crank_speed_start.abs() > MAX_CRANK_SPEED_START {
+            return Err(format!(
+                "invalid parameter `crankSpeedStart`: must be in [-{MAX_CRANK_SPEED_START}, {MAX_CRANK_SPEED_START}] rad/s, got {} (1000 Hz flapping is 6283 rad/s)",
                 self.crank_speed_start
             ));
         }

@@ -7,6 +7,7 @@ pub mod dynamics;
 pub mod error;
 pub mod kinematics;
 pub mod params;
+pub mod ranges;
 pub mod spring;
 pub mod validate;
 pub mod vehicle;

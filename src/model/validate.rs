@@ -118,6 +118,7 @@ impl Params {
         let d = &self.drive;
         finite_positive("drive.frequency", d.frequency)?;
         finite_non_negative("drive.inertia", d.inertia)?;
+        self.validate_ranges()?;
         self.validate_linkage()
     }
 
