@@ -497,6 +497,76 @@ impl<M: Model> Default for Core<M> {
     }
 }
 
+impl<M: Model> Core<M> {
+    /// Checks a restored or deserialised core by content, as set values are checked: finite
+    /// inputs, input derivatives, states and times, a valid tolerance, a step status that
+    /// fits the state, and settings that build the model in every state after
+    /// initialisation. The first violation is returned.
+    pub fn validate_content(&self) -> Result<(), String> {
+        let t = table::<M>();
+        for (v, x) in t.inputs().iter().zip(&self.inputs) {
+            if !x.is_finite() {
+                return Err(format!("input `{}` must be finite, got {x}", v.name));
+            }
+        }
+        for (v, x) in t.inputs().iter().zip(&self.input_derivatives) {
+            if !x.is_finite() {
+                return Err(format!(
+                    "the derivative of input `{}` must be finite, got {x}",
+                    v.name
+                ));
+            }
+        }
+        for (name, x) in t.state_names().iter().zip(self.x.as_slice()) {
+            if !x.is_finite() {
+                return Err(format!("state `{name}` must be finite, got {x}"));
+            }
+        }
+        let c = &self.clock;
+        for (what, x) in [
+            ("start time", c.start),
+            ("clock base", c.base),
+            ("communication step", c.step),
+            ("communication time", c.time()),
+            ("model-exchange time", self.time),
+            ("next step size", self.h_next),
+            ("last successful time", self.last_successful_time),
+        ] {
+            if !x.is_finite() {
+                return Err(format!("{what} must be finite, got {x}"));
+            }
+        }
+        if c.step < 0.0 || self.h_next < 0.0 {
+            return Err(format!(
+                "step sizes must be >= 0, got communication step {} and next step {}",
+                c.step, self.h_next
+            ));
+        }
+        if let Some(tol) = self.tolerance {
+            if !(tol > 0.0 && tol < 1.0) {
+                return Err(format!("tolerance must be in (0, 1), got {tol}"));
+            }
+        }
+        match (self.phase, self.last_step_status) {
+            (Phase::StepFailed, Fmi2Status::Discard) => {}
+            (Phase::StepFailed, s) => {
+                return Err(format!(
+                    "state StepFailed with last step status {s:?}; a failed step is fmi2Discard"
+                ))
+            }
+            (_, Fmi2Status::Ok | Fmi2Status::Discard) => {}
+            (_, s) => return Err(format!("last step status {s:?} is never recorded")),
+        }
+        if !matches!(
+            self.phase,
+            Phase::Instantiated | Phase::InitializationMode | Phase::Error
+        ) {
+            M::build(&self.settings).map(drop)?;
+        }
+        Ok(())
+    }
+}
+
 /// The variable table of a model.
 pub fn table<M: Model>() -> Table<M::Settings, M::Outputs> {
     Table(M::variables())
@@ -1180,6 +1250,8 @@ impl<M: Model> Instance<M> {
 
     /// fmi2SetFMUstate / fmi2DeSerializeFMUstate then fmi2SetFMUstate: restores a saved core.
     pub fn restore(&mut self, core: &Core<M>) -> CallResult {
+        core.validate_content()
+            .map_err(|e| Failure::error(format!("the FMU state is invalid: {e}")))?;
         if !phases_of(self.kind).contains(&core.phase) {
             return Err(Failure::error(format!(
                 "the FMU state is in state {}, which a {} instance cannot be in",

@@ -198,7 +198,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
             p.at
         ));
     }
-    Ok(Core {
+    let core = Core {
         phase,
         settings,
         inputs,
@@ -215,5 +215,8 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
         last_successful_time,
         tolerance: has_tol.then_some(tol),
         last_step_status: status,
-    })
+    };
+    core.validate_content()
+        .map_err(|e| format!("serialized FMU state is invalid: {e}"))?;
+    Ok(core)
 }

@@ -286,3 +286,30 @@ fn pending_status_is_discard() {
     assert_eq!(got, Fmi2Status::Discard);
     assert_eq!(s.phase(), Phase::StepComplete, "a discard leaves the state");
 }
+
+/// A blob with a NaN input, state or time and a recomputed checksum is refused by content,
+/// as fmi2SetReal refuses the value; so is a restored core with one.
+#[test]
+fn blobs_are_validated_by_content() {
+    let mut i = initialised(None);
+    let good = i.core().clone();
+    let damaged: [fn(&mut crate::instance::Core<Decay>); 6] = [
+        |c| c.inputs[0] = f64::NAN,
+        |c| c.input_derivatives[0] = f64::INFINITY,
+        |c| c.x[0] = f64::NAN,
+        |c| c.clock.base = f64::NAN,
+        |c| c.tolerance = Some(2.0),
+        |c| c.phase = Phase::StepFailed,
+    ];
+    for (k, damage) in damaged.iter().enumerate() {
+        let mut c = good.clone();
+        damage(&mut c);
+        // encode recomputes the checksum: only the content is wrong.
+        let e = decode::<Decay>(&encode(&c)).expect_err("refused");
+        assert!(e.contains("is invalid"), "{k}: {e}");
+        let f = i.restore(&c).expect_err("refused");
+        assert!(f.message.contains("is invalid"), "{k}: {}", f.message);
+        assert_eq!(i.core(), &good, "a refused state changes nothing");
+    }
+    assert_eq!(decode::<Decay>(&encode(&good)).unwrap(), good);
+}

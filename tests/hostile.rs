@@ -1,0 +1,139 @@
+//! The hostile host against FlappingWing: random legal and illegal call sequences checked
+//! against the FMI 2.0.4 state tables (fmi2_slave::hostile), and the bad-input table of
+//! issue 9 as tests (each once hung or killed the host).
+
+use flapping_wing::fmi2::VehicleFmu;
+use fmi2_slave::hostile::{Op, Session};
+use fmi2_slave::instance::{Instance, Logger};
+use fmi2_slave::types::{Fmi2Status, Fmi2Type};
+use proptest::prelude::*;
+use std::sync::{Arc, Mutex};
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Every call of a random sequence answers as the state table says, in both interfaces.
+    #[test]
+    fn random_sequences_follow_the_state_table(
+        codes in proptest::collection::vec(any::<u32>(), 1..40),
+        me in any::<bool>(),
+    ) {
+        let ops: Vec<Op> = codes.into_iter().map(Op::from_code).collect();
+        let kind = if me { Fmi2Type::ModelExchange } else { Fmi2Type::CoSimulation };
+        let r = Session::<VehicleFmu>::new(kind).run(&ops);
+        prop_assert!(r.is_ok(), "{:?}\n{:?}", r.err(), ops);
+    }
+}
+
+#[derive(Clone, Default)]
+struct Messages(Arc<Mutex<Vec<String>>>);
+
+impl Logger for Messages {
+    fn log(&self, _: Fmi2Status, _: &str, m: &str) {
+        self.0.lock().unwrap().push(m.to_owned());
+    }
+}
+
+fn instance() -> (Instance<VehicleFmu>, Messages) {
+    let log = Messages::default();
+    let mut i = Instance::<VehicleFmu>::new("bad", Box::new(log.clone()), false);
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    (i, log)
+}
+
+fn vr(name: &str) -> u32 {
+    flapping_wing::fmi2::variables::by_name(name).unwrap().vr
+}
+
+/// Exit initialisation with one parameter set: the message, if refused.
+fn exit_with(name: &str, real: Option<f64>, int: Option<i32>) -> Result<(), String> {
+    let (mut i, _) = instance();
+    if let Some(x) = real {
+        i.set_real(&[vr(name)], &[x]).map_err(|f| f.message)?;
+    }
+    if let Some(n) = int {
+        i.set_integer(&[vr(name)], &[n]).map_err(|f| f.message)?;
+    }
+    i.exit_initialization_mode().map_err(|f| f.message)
+}
+
+#[test]
+fn out_of_range_parameters_are_refused_naming_the_fmu_variable() {
+    for (name, real, int) in [
+        ("strips", None, Some(1_000_000_000)),
+        ("strips", None, Some(i32::MAX)),
+        ("strips", None, Some(1_000_000)),
+        ("strips", None, Some(1001)),
+        ("suctionEfficiency", Some(1e300), None),
+        ("suctionEfficiency", Some(1.01), None),
+        ("frictionCoefficient", Some(1e300), None),
+        ("crossFlowDrag", Some(1e300), None),
+        ("separatedApparentMass", Some(2.0), None),
+        ("wingChord", Some(1e300), None),
+        ("airDensity", Some(1e6), None),
+        ("flightSpeed", Some(1e6), None),
+        ("flappingFrequency", Some(1e9), None),
+        ("springStiffness", Some(1e300), None),
+        ("wingMass", Some(1e300), None),
+        ("driveInertia", Some(1e300), None),
+        ("crankSpeedStart", Some(1e300), None),
+        ("crankAngleStart", Some(1e300), None),
+    ] {
+        let e = exit_with(name, real, int).expect_err(name);
+        assert!(e.contains(&format!("`{name}`")), "{name}: {e}");
+    }
+    // The limits themselves are valid.
+    exit_with("strips", None, Some(1000)).unwrap();
+    exit_with("suctionEfficiency", Some(1.0), None).unwrap();
+    exit_with("frictionCoefficient", Some(1.0), None).unwrap();
+}
+
+#[test]
+fn every_range_field_names_a_variable_that_sets_it() {
+    use flapping_wing::fmi2::names::variable_of;
+    use flapping_wing::fmi2::settings::Settings;
+    use flapping_wing::model::ranges::RANGES;
+    use fmi2_slave::variables::Access;
+    for r in RANGES {
+        let name = variable_of(r.field).unwrap_or_else(|| panic!("{} has no variable", r.field));
+        let v = flapping_wing::fmi2::variables::by_name(name).unwrap();
+        let Access::RealParameter { set, .. } = v.access else {
+            panic!("{name}")
+        };
+        let mut s = Settings::default();
+        set(&mut s, 0.123_456);
+        assert_eq!(
+            (r.get)(&s.params),
+            0.123_456,
+            "{name} does not set {}",
+            r.field
+        );
+    }
+}
+
+/// A step of 1e9 s and a torque of 1e12 N m end in fmi2Discard within the work budget, at
+/// the last accepted time, and the instance can be reset.
+#[test]
+fn calls_that_blocked_now_discard_within_the_budget() {
+    for (torque, h) in [(None, 1e9), (Some(1e12), 10.0), (Some(-1e12), 1.0)] {
+        let (mut i, log) = instance();
+        i.exit_initialization_mode().unwrap();
+        if let Some(u) = torque {
+            i.set_real(&[vr("crankTorque")], &[u]).unwrap();
+        }
+        let f = i.do_step(0.0, h).expect_err("discarded");
+        assert_eq!(f.status, Fmi2Status::Discard, "{}", f.message);
+        let t = i
+            .real_status(fmi2_slave::types::Fmi2StatusKind::LastSuccessfulTime)
+            .unwrap();
+        assert!(t >= 0.0 && t < h, "{t}");
+        assert!(
+            f.message.contains("work budget exhausted") || f.message.contains("failed"),
+            "{}",
+            f.message
+        );
+        drop(log);
+        i.reset().unwrap();
+    }
+}
