@@ -106,6 +106,7 @@ pub static VARIABLES: &[Variable] = &[
     real_param!(7, "gearRatio", NONE, NONE, "Gear ratio N: motorSpeed = N*crankSpeed", gearbox.ratio),
     real_param!(8, "gearEfficiency", NONE, NONE, "Gear efficiency eta, in (0, 1]", gearbox.efficiency),
     real_param!(9, "frictionSmoothingSpeed", RAD_S, RPM, "Speed scale w_s of the smooth Coulomb friction k_t*I0*tanh(motorSpeed/w_s)", motor.friction_smoothing_speed),
+    real_param!(10, "cutoffVoltage", V, NONE, "Discharge cut-off voltage of one cell: the drive opens its bridge (no current, no motor torque) when the loaded battery voltage would fall below batteryCells*cutoffVoltage, or the battery is empty; 0 disables the voltage limit", battery.cutoff_voltage),
     Variable {
         vr: VR_CRANK_SPEED,
         name: "crankSpeed",
@@ -134,7 +135,8 @@ pub static VARIABLES: &[Variable] = &[
     output!(39, "chemicalPower", W, NONE, "Chemical power of the battery V_oc*i_b = der(batteryEnergy)", DRIVE, ALL, |o| o.op.chemical_power),
     output!(40, "shaftPower", W, NONE, "Mechanical power delivered to the crank crankTorque*crankSpeed = der(shaftWork)", DRIVE, ALL, |o| o.op.shaft_power),
     output!(41, "lossPower", W, NONE, "Total loss: battery + copper + friction + gear", DRIVE, ALL, |o| o.op.total_loss()),
-    output!(50, "stateOfCharge", NONE, NONE, "Battery state of charge (0 empty, 1 full; not clamped: the OCV lookup clamps it)", &["stateOfCharge"], InitialDeps::Only(&["socStart"]), |o| o.x[0]),
+    output!(42, "driveCutOff", NONE, NONE, "1 while the battery protection has opened the bridge (battery empty or below the cut-off voltage while discharging, or full while regenerating): no current, no motor torque; else 0", DRIVE, ALL, |o| f64::from(u8::from(o.op.cut_off))),
+    output!(50, "stateOfCharge", NONE, NONE, "Battery state of charge, in [0, 1] (0 empty, 1 full; the battery protection stops discharge at 0 and charge at 1, and the output is clamped against the integrator's overshoot at those ends)", &["stateOfCharge"], InitialDeps::Only(&["socStart"]), |o| o.x[0].clamp(0.0, 1.0)),
     output!(51, "batteryEnergy", J, NONE, "Chemical energy drawn from the battery since the start, integral of V_oc*i_b", &["batteryEnergy"], InitialDeps::Only(&[]), |o| o.x[1]),
     output!(52, "batteryLoss", J, NONE, "Energy lost in the battery resistance, integral of R_b*i_b^2", &["batteryLoss"], InitialDeps::Only(&[]), |o| o.x[2]),
     output!(53, "copperLoss", J, NONE, "Energy lost in the motor winding, integral of R_m*i_m^2", &["copperLoss"], InitialDeps::Only(&[]), |o| o.x[3]),
@@ -165,6 +167,7 @@ const FIELDS: &[(&str, &str)] = &[
     ("motor.friction_smoothing_speed", "frictionSmoothingSpeed"),
     ("gearbox.ratio", "gearRatio"),
     ("gearbox.efficiency", "gearEfficiency"),
+    ("battery.cutoff_voltage", "cutoffVoltage"),
 ];
 
 /// A validation error in the FMU's terms, e.g. "invalid parameter `gearEfficiency`
@@ -316,7 +319,7 @@ mod tests {
         assert_eq!(table().vr_ranges(BaseType::Integer), "100");
         assert_eq!(
             table().vr_ranges(BaseType::Real),
-            "0..=9, 20..=21, 30..=41, 50..=56, 80..=86"
+            "0..=10, 20..=21, 30..=42, 50..=56, 80..=86"
         );
         assert_eq!(table().vr_ranges(BaseType::Boolean), "none");
     }

@@ -158,8 +158,11 @@ fn co_simulation_through_the_c_functions() {
         assert_eq!(fmi2SetReal(c, &vr("crankTorque"), 1, &w), Fmi2Status::Error);
         let bad = 999;
         assert_eq!(fmi2GetReal(c, &bad, 1, v.as_mut_ptr()), Fmi2Status::Error);
-        assert!(messages(&log).contains("value reference 999 is not a Real variable; valid references are 0..=9, 20..=21, 30..=41, 50..=56, 80..=86"), "{}", messages(&log));
-        assert_eq!(fmi2Terminate(c), Fmi2Status::Ok);
+        assert!(messages(&log).contains("value reference 999 is not a Real variable; valid references are 0..=10, 20..=21, 30..=42, 50..=56, 80..=86"), "{}", messages(&log));
+        // Each refused call put the instance in the error state (FMI 2.0.4, 2.1.3), where
+        // fmi2Terminate is not allowed; fmi2Reset leaves it.
+        assert_eq!(fmi2Terminate(c), Fmi2Status::Error);
+        assert_eq!(fmi2Reset(c), Fmi2Status::Ok);
         fmi2FreeInstance(c);
     }
 }

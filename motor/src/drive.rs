@@ -46,6 +46,11 @@ pub struct Operating {
     pub gear_loss: f64,
     /// Mechanical power delivered to the crank, crank torque x crank speed [W].
     pub shaft_power: f64,
+    /// The bridge is open (battery protection): empty battery (state of charge <= 0) or a
+    /// loaded terminal voltage below the cut-off while discharging, or a full battery
+    /// (state of charge >= 1) while regenerating. Then no motor current flows, the
+    /// electromagnetic torque is 0 and only friction acts.
+    pub cut_off: bool,
 }
 
 impl Operating {
@@ -130,7 +135,15 @@ pub fn operating_point(p: &DriveParams, soc: f64, throttle: f64, crank_speed: f6
     let w_m = n * w_c;
 
     // Loop d V_oc - d^2 R_b i_m - R_m i_m - k w_m = 0 (inductance neglected).
-    let i_m = (d * v_oc - k * w_m) / (m.terminal_resistance + d * d * r_b);
+    let i_loop = (d * v_oc - k * w_m) / (m.terminal_resistance + d * d * r_b);
+    // Battery protection: open the bridge rather than discharge an empty battery, pull it
+    // below its cut-off voltage, or charge a full one.
+    let soc_read = if soc.is_nan() { 0.0 } else { soc };
+    let i_b_loop = d * i_loop;
+    let v_cut = f64::from(p.battery.cells) * p.battery.cutoff_voltage;
+    let cut_off = (i_b_loop > 0.0 && (soc_read <= 0.0 || v_oc - r_b * i_b_loop < v_cut))
+        || (i_b_loop < 0.0 && soc_read >= 1.0);
+    let i_m = if cut_off { 0.0 } else { i_loop };
     let i_b = d * i_m;
     let v_b = v_oc - r_b * i_b;
     let v_m = d * v_b;
@@ -164,6 +177,7 @@ pub fn operating_point(p: &DriveParams, soc: f64, throttle: f64, crank_speed: f6
         friction_loss: t_fr * w_m,
         gear_loss,
         shaft_power: crank_torque * w_c,
+        cut_off,
     }
 }
 

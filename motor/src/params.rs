@@ -32,6 +32,19 @@ pub struct BatteryParams {
     pub ocv_table: Vec<OcvPoint>,
     /// State of charge at the start of a simulation [-], in [0, 1]. Default 1 (fresh).
     pub initial_soc: f64,
+    /// Discharge cut-off voltage of ONE cell [V]: the drive disconnects the motor when the
+    /// loaded terminal voltage would fall below `cells` x this (default 3.0 V, the usual
+    /// LiPo discharge cut-off; see README). 0 disables the voltage cut-off (the drive still
+    /// stops at state of charge 0).
+    #[serde(default = "default_cutoff_voltage")]
+    pub cutoff_voltage: f64,
+}
+
+/// Default discharge cut-off voltage of a LiPo cell [V].
+pub const LIPO_CUTOFF_VOLTAGE: f64 = 3.0;
+
+fn default_cutoff_voltage() -> f64 {
+    LIPO_CUTOFF_VOLTAGE
 }
 
 /// Brushed coreless DC motor (FAULHABER 1524 T 003 SR by default).
@@ -103,6 +116,7 @@ impl Default for BatteryParams {
                 .map(|&(soc, voltage)| OcvPoint { soc, voltage })
                 .collect(),
             initial_soc: 1.0,
+            cutoff_voltage: LIPO_CUTOFF_VOLTAGE,
         }
     }
 }
@@ -217,6 +231,80 @@ impl DriveParams {
             "gearbox.efficiency",
             "finite and in (0, 1]",
             g.efficiency,
+        )?;
+        self.validate_ranges()
+    }
+
+    /// The upper bounds (and the cut-off's range) that keep every operating point and its
+    /// integration finite and bounded; motor/README.md ("Parameter ranges") gives the reasons.
+    fn validate_ranges(&self) -> Result<(), DriveError> {
+        let (b, m, g) = (&self.battery, &self.motor, &self.gearbox);
+        let at_most = |field: &str, v: f64, max: f64, condition: &'static str| {
+            check(v <= max, field, condition, v)
+        };
+        at_most(
+            "battery.cells",
+            f64::from(b.cells),
+            100.0,
+            "<= 100 (a 420 V pack)",
+        )?;
+        at_most("battery.capacity_ah", b.capacity_ah, 1000.0, "<= 1000 A h")?;
+        at_most(
+            "battery.internal_resistance",
+            b.internal_resistance,
+            100.0,
+            "<= 100 Ohm",
+        )?;
+        for (i, pt) in b.ocv_table.iter().enumerate() {
+            at_most(
+                &format!("battery.ocv_table[{i}].voltage"),
+                pt.voltage,
+                5.0,
+                "<= 5 V (one lithium cell)",
+            )?;
+        }
+        check(
+            b.cutoff_voltage.is_finite() && (0.0..=5.0).contains(&b.cutoff_voltage),
+            "battery.cutoff_voltage",
+            "finite and in [0, 5] V per cell",
+            b.cutoff_voltage,
+        )?;
+        at_most(
+            "motor.torque_constant",
+            m.torque_constant,
+            10.0,
+            "<= 10 N m/A",
+        )?;
+        at_most(
+            "motor.terminal_resistance",
+            m.terminal_resistance,
+            1000.0,
+            "<= 1000 Ohm",
+        )?;
+        at_most(
+            "motor.no_load_current",
+            m.no_load_current,
+            100.0,
+            "<= 100 A",
+        )?;
+        at_most("motor.rotor_inertia", m.rotor_inertia, 1.0, "<= 1 kg m^2")?;
+        at_most(
+            "motor.nominal_voltage",
+            m.nominal_voltage,
+            1000.0,
+            "<= 1000 V",
+        )?;
+        at_most(
+            "motor.friction_smoothing_speed",
+            m.friction_smoothing_speed,
+            1e5,
+            "<= 1e5 rad/s",
+        )?;
+        at_most(
+            "gearbox.ratio",
+            g.ratio,
+            1e4,
+            "<= 10000 (multi-stage gearheads reach a few thousand)",
         )?;
         Ok(())
     }

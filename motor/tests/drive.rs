@@ -101,7 +101,8 @@ fn drive_stall_torque_and_no_load_speed_match_closed_forms() {
         p.motor.torque_constant,
     );
     let rt = p.motor.terminal_resistance + p.battery.internal_resistance;
-    for &soc in &[0.0, 0.42, 1.0] {
+    // Just above empty: at 0 the battery protection opens the bridge (tested below).
+    for &soc in &[1e-9, 0.42, 1.0] {
         let v = p.open_circuit_voltage(soc);
         let stall = n * eta * k * v / rt;
         assert!((p.stall_torque(soc) - stall).abs() <= 1e-15 * stall);
@@ -135,8 +136,10 @@ fn gear_ratio_gives_margin_above_3_5_hz_at_mean_load() {
     // At full throttle 3.5 Hz holds down to SOC 0.1 (3.55 V); the empty cell (3.5 V) gives
     // 21.5 rad/s: the needed 22 x 45 x 2.67e-3 + 1.18 x 0.7755 = 3.558 V is above it.
     assert!(p.steady_crank_speed(0.1, 1.0, mean_load) > target);
-    let w_empty = p.steady_crank_speed(0.0, 1.0, mean_load);
+    let w_empty = p.steady_crank_speed(1e-9, 1.0, mean_load);
     assert!((w_empty - 21.50).abs() < 0.05, "empty battery: {w_empty}");
+    // At state of charge 0 the battery protection opens the bridge: no torque, no speed.
+    assert_eq!(p.steady_crank_speed(0.0, 1.0, mean_load), 0.0);
 }
 
 #[test]
@@ -205,7 +208,11 @@ fn throttle_and_inputs_are_made_safe() {
         let op = operating_point(&p, bad, bad, bad);
         let json = serde_json::to_value(op).unwrap();
         for (k, v) in json.as_object().unwrap() {
-            assert!(v.as_f64().unwrap().is_finite(), "{k} not finite for {bad}");
+            // Every field is a finite number but the cut-off flag.
+            match v.as_bool() {
+                Some(_) => {}
+                None => assert!(v.as_f64().unwrap().is_finite(), "{k} not finite for {bad}"),
+            }
         }
         assert_eq!(op.crank_speed, 0.0);
         assert!(matches!(
@@ -354,6 +361,10 @@ fn serde_json_round_trip() {
         serde_json::to_value(back).unwrap(),
     );
     for (k, x) in a.as_object().unwrap() {
+        if x.is_boolean() {
+            assert_eq!(x, &b[k], "{k}");
+            continue;
+        }
         let (x, y) = (x.as_f64().unwrap(), b[k].as_f64().unwrap());
         assert!(
             (x - y).abs() <= 4.0 * f64::EPSILON * x.abs(),
@@ -410,4 +421,63 @@ fn design_numbers() {
         p.no_load_crank_speed(1.0),
         p.reflected_inertia()
     );
+}
+
+/// The battery ends: at state of charge 0, or when the loaded voltage would fall below the
+/// cut-off, or full while regenerating, the bridge opens: no current, no motor torque, the
+/// crank feels only the back-driven friction, and the power identity still closes.
+#[test]
+fn battery_protection_opens_the_bridge_and_keeps_the_power_balance() {
+    let p = p();
+    assert_eq!(p.battery.cutoff_voltage, 3.0);
+    let mut low = p.clone();
+    low.battery.cutoff_voltage = 4.1; // above the OCV at half charge (3.9 V)
+    for (params, soc, thr, w) in [
+        (&p, 0.0, 1.0, 10.0),
+        (&p, -0.2, 0.85, 22.0),
+        (&low, 0.5, 1.0, 5.0),
+        (&p, 1.0, 0.1, 60.0), // back-EMF above the duty voltage: would regenerate
+    ] {
+        let op = operating_point(params, soc, thr, w);
+        assert!(op.cut_off, "{soc} {thr} {w}: {op:?}");
+        assert_eq!(
+            (
+                op.motor_current,
+                op.battery_current,
+                op.electromagnetic_torque
+            ),
+            (0.0, 0.0, 0.0)
+        );
+        assert_eq!(op.chemical_power, 0.0);
+        assert!(op.crank_torque <= 0.0, "friction only: {}", op.crank_torque);
+        assert!(op.power_residual().abs() <= 1e-12 * op.power_scale().max(1e-30));
+        assert_eq!(soc_rate(params, &op), 0.0);
+    }
+    // Just above empty, at the default cut-off, the drive still drives.
+    let op = operating_point(&p, 1e-6, 1.0, 10.0);
+    assert!(!op.cut_off && op.crank_torque > 0.0, "{op:?}");
+    // A full battery still drives; it only refuses charge.
+    assert!(!operating_point(&p, 1.0, 1.0, 10.0).cut_off);
+}
+
+#[test]
+fn out_of_range_parameters_are_refused() {
+    let mut big = p();
+    big.gearbox.ratio = 1e300;
+    let e = big.validate().unwrap_err().to_string();
+    assert!(e.contains("gearbox.ratio"), "{e}");
+    let mut cut = p();
+    cut.battery.cutoff_voltage = f64::NAN;
+    assert!(cut
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("battery.cutoff_voltage"));
+    let mut r = p();
+    r.motor.rotor_inertia = 1e300;
+    assert!(r
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("motor.rotor_inertia"));
 }

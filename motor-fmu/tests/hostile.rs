@@ -1,0 +1,117 @@
+//! The hostile host against DcMotorDrive: random legal and illegal call sequences checked
+//! against the FMI 2.0.4 state tables (fmi2_slave::hostile), the bad inputs of issue 9,
+//! and the battery that ends.
+
+use dc_motor_drive_fmu::variables::vr;
+use dc_motor_drive_fmu::DriveFmu;
+use fmi2_slave::hostile::{Op, Session};
+use fmi2_slave::instance::{Instance, Logger};
+use fmi2_slave::types::{Fmi2Status, Fmi2Type};
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// Every call of a random sequence answers as the state table says, in both interfaces.
+    #[test]
+    fn random_sequences_follow_the_state_table(
+        codes in proptest::collection::vec(any::<u32>(), 1..40),
+        me in any::<bool>(),
+    ) {
+        let ops: Vec<Op> = codes.into_iter().map(Op::from_code).collect();
+        let kind = if me { Fmi2Type::ModelExchange } else { Fmi2Type::CoSimulation };
+        let r = Session::<DriveFmu>::new(kind).run(&ops);
+        prop_assert!(r.is_ok(), "{:?}\n{:?}", r.err(), ops);
+    }
+}
+
+struct Quiet;
+
+impl Logger for Quiet {
+    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
+}
+
+fn instance(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
+    let mut i = Instance::<DriveFmu>::new("bad", Box::new(Quiet), false);
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    for (n, x) in reals {
+        i.set_real(&[vr(n)], &[*x]).unwrap();
+    }
+    i
+}
+
+#[test]
+fn out_of_range_parameters_are_refused_naming_the_fmu_variable() {
+    for (name, x) in [
+        ("gearRatio", 1e300),
+        ("rotorInertia", 1e300),
+        ("torqueConstant", 1e300),
+        ("batteryCapacity", 1e300),
+        ("cutoffVoltage", f64::NAN),
+        ("cutoffVoltage", 6.0),
+    ] {
+        let e = instance(&[(name, x)])
+            .exit_initialization_mode()
+            .unwrap_err();
+        assert!(
+            e.message.contains(&format!("`{name}`")),
+            "{name}: {}",
+            e.message
+        );
+    }
+}
+
+fn get(i: &mut Instance<DriveFmu>, names: &[&str]) -> Vec<f64> {
+    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let mut v = vec![0.0; vrs.len()];
+    i.get_real(&vrs, &mut v).unwrap();
+    v
+}
+
+/// An hour stalled at full throttle empties the battery: stateOfCharge stops at 0 (it
+/// reached -8 before), the bridge opens (driveCutOff = 1, no current, no torque), and the
+/// chemical energy still equals the losses plus the shaft work.
+#[test]
+fn an_hour_stalled_empties_the_battery_and_stops_at_zero() {
+    let mut i = instance(&[("crankSpeed", 0.0), ("throttle", 1.0)]);
+    i.exit_initialization_mode().unwrap();
+    let h = 10.0;
+    for k in 0..360 {
+        i.do_step(k as f64 * h, h).unwrap();
+        let soc = get(&mut i, &["stateOfCharge"])[0];
+        assert!(
+            (0.0..=1.0).contains(&soc),
+            "t = {} s: {soc}",
+            (k + 1) as f64 * h
+        );
+    }
+    let v = get(
+        &mut i,
+        &[
+            "stateOfCharge",
+            "driveCutOff",
+            "motorCurrent",
+            "batteryCurrent",
+            "crankTorque",
+        ],
+    );
+    assert_eq!(v[0], 0.0);
+    assert_eq!(v[1..], [1.0, 0.0, 0.0, 0.0]);
+    let e = get(
+        &mut i,
+        &[
+            "batteryEnergy",
+            "batteryLoss",
+            "copperLoss",
+            "frictionLoss",
+            "gearLoss",
+            "shaftWork",
+        ],
+    );
+    let residual = e[0] - e[1..].iter().sum::<f64>();
+    assert!(residual.abs() <= 1e-9 * e[0], "{residual} of {}", e[0]);
+    // The pack held 240 mAh between 4.2 V and 3.5 V: the chemical energy drawn is the
+    // integral of V_oc dq, between 3.5 and 4.2 V x 864 C.
+    assert!(e[0] > 3.5 * 864.0 && e[0] < 4.2 * 864.0, "{}", e[0]);
+}
