@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what the FMU's build and tests need: libclang (bindgen of the FMI headers in the
-# dev-dependencies), nm (binutils) and the Python virtual environment .venv from
+# dev-dependencies), nm (binutils), gcc and valgrind (scripts/memcheck.sh) and the Python virtual environment .venv from
 # requirements.txt. Idempotent; sourced by scripts/test.sh and scripts/run.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -11,6 +11,9 @@ if ! ldconfig -p 2>/dev/null | grep -qE 'libclang(-[0-9.]+)?\.so' && ! ls /usr/l
     need_apt+=(libclang-dev)
 fi
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
+# The memcheck session of scripts/memcheck.sh: a C compiler and valgrind.
+command -v gcc >/dev/null 2>&1 || need_apt+=(gcc)
+command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
 if [ ${#need_apt[@]} -gt 0 ]; then
     SUDO=""
     [ "$(id -u)" -ne 0 ] && SUDO="sudo"

@@ -12,6 +12,8 @@ echo "== cargo clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 echo "== build the FMU"
 cargo run --release -p packaging
+echo "== valgrind memcheck of a C host session (about a minute)"
+bash scripts/memcheck.sh
 echo "== cargo test"
 FMU_REQUIRED=1 cargo test --workspace
 echo "== pytest"

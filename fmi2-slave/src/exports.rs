@@ -12,7 +12,7 @@
 use std::cell::Cell;
 use std::ffi::{c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::Once;
+use std::sync::{Once, OnceLock};
 
 use crate::instance::{Call, CallResult, Core, Failure, Instance, Logger};
 use crate::model::{guid, Model};
@@ -68,12 +68,19 @@ thread_local! {
 /// Installs, once, a panic hook that stays silent for panics inside FMI calls (they are
 /// logged through the host's logger) and defers to the previous hook otherwise.
 fn install_panic_hook() {
+    type Hook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send>;
     static HOOK: Once = Once::new();
+    // The previous hook lives in a static and the new one captures nothing, so installing
+    // allocates nothing that a host's dlclose would leave unreachable (valgrind: "definitely
+    // lost"); the default hook is a zero-sized Box.
+    static PREVIOUS: OnceLock<Hook> = OnceLock::new();
     HOOK.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        let _ = PREVIOUS.set(std::panic::take_hook());
+        std::panic::set_hook(Box::new(|info| {
             if IN_FMI_CALL.with(Cell::get) == 0 {
-                previous(info);
+                if let Some(previous) = PREVIOUS.get() {
+                    previous(info);
+                }
             }
         }));
     });
