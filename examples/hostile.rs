@@ -2,7 +2,7 @@
 //! child processes, a soak, 8 threads against serial. Usage: see `fmi2_slave::hostile`.
 
 use flapping_wing::fmi2::VehicleFmu;
-use fmi2_slave::hostile::{main_for, Profile};
+use fmi2_slave::hostile::{main_for, Profile, Worst};
 
 /// Default inputs (the start crankTorque); work at the crank = air work + kinetic and
 /// potential energy gained.
@@ -15,7 +15,39 @@ static PROFILE: Profile = Profile {
         ("potentialEnergy", -1.0),
     ],
     bounds: &[],
+    worst: &[
+        w("defaults, step 0.5 s (no discard expected)", &[], &[], &[], 0.5, 4),
+        w("strips = 1e9", &[], &[("strips", 1_000_000_000)], &[], 1e-3, 5),
+        w("strips = 2^31-1", &[], &[("strips", i32::MAX)], &[], 1e-3, 5),
+        w("strips = 1e6", &[], &[("strips", 1_000_000)], &[], 1e-3, 5),
+        w("strips = 1000 (the maximum)", &[], &[("strips", 1000)], &[], 1e-3, 5),
+        w("strips = 1000, crankTorque = 1e12, step 10 s", &[], &[("strips", 1000)], &[("crankTorque", 1e12)], 10.0, 1),
+        w("suctionEfficiency = 1e300", &[("suctionEfficiency", 1e300)], &[], &[], 1e-3, 10),
+        w("frictionCoefficient = 1e300", &[("frictionCoefficient", 1e300)], &[], &[], 1e-3, 10),
+        w("step 1e9 s", &[], &[], &[], 1e9, 1),
+        w("crankTorque = 1e12, step 10 s", &[], &[], &[("crankTorque", 1e12)], 10.0, 1),
+        w("crankTorque = -1e12, step 1 s", &[], &[], &[("crankTorque", -1e12)], 1.0, 1),
+        w("suctionEfficiency = 1, crossFlowDrag = 5, airDensity = 10, flightSpeed = 100, step 1 s", &[("suctionEfficiency", 1.0), ("crossFlowDrag", 5.0), ("airDensity", 10.0), ("flightSpeed", 100.0)], &[], &[], 1.0, 1),
+    ],
 };
+
+const fn w(
+    label: &'static str,
+    reals: &'static [(&'static str, f64)],
+    ints: &'static [(&'static str, i32)],
+    inputs: &'static [(&'static str, f64)],
+    step: f64,
+    steps: u32,
+) -> Worst {
+    Worst {
+        label,
+        reals,
+        ints,
+        inputs,
+        step,
+        steps,
+    }
+}
 
 fn main() {
     std::process::exit(main_for::<VehicleFmu>(&PROFILE));

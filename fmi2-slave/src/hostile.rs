@@ -699,6 +699,77 @@ pub struct Profile {
     pub balance: &'static [(&'static str, f64)],
     /// Outputs that must stay in a closed interval: (name, min, max).
     pub bounds: &'static [(&'static str, f64, f64)],
+    /// Bad inputs to time: (label, Reals set before initialisation, Integers set, Reals set
+    /// after it, step size, steps).
+    pub worst: &'static [Worst],
+}
+
+/// One bad-input case of [`Profile::worst`].
+pub struct Worst {
+    /// What the case is.
+    pub label: &'static str,
+    /// Real variables set in initialization mode.
+    pub reals: &'static [(&'static str, f64)],
+    /// Integer variables set in initialization mode.
+    pub ints: &'static [(&'static str, i32)],
+    /// Inputs set after initialisation.
+    pub inputs: &'static [(&'static str, f64)],
+    /// Communication step [s].
+    pub step: f64,
+    /// Steps to try.
+    pub steps: u32,
+}
+
+/// Times every call of each bad case: instantiate, set, exit initialisation, the steps.
+pub fn worst<M: Model>(p: &Profile) -> String {
+    let mut lines = Vec::new();
+    let mut overall = Duration::ZERO;
+    for w in p.worst {
+        let mut slowest = Duration::ZERO;
+        let mut timed = |f: &mut dyn FnMut() -> Fmi2Status| {
+            let t0 = Instant::now();
+            let s = f();
+            slowest = slowest.max(t0.elapsed());
+            s
+        };
+        let s = Session::<M>::new(Fmi2Type::CoSimulation);
+        let c = s.c;
+        let mut statuses = Vec::new();
+        // SAFETY: live instance; one value per value reference.
+        unsafe {
+            timed(&mut || fmi2EnterInitializationMode::<M>(c));
+            for (n, v) in w.reals {
+                timed(&mut || fmi2SetReal::<M>(c, &vr_of::<M>(n), 1, v));
+            }
+            for (n, v) in w.ints {
+                timed(&mut || fmi2SetInteger::<M>(c, &vr_of::<M>(n), 1, v));
+            }
+            statuses.push(timed(&mut || fmi2ExitInitializationMode::<M>(c)));
+            for (n, v) in w.inputs {
+                timed(&mut || fmi2SetReal::<M>(c, &vr_of::<M>(n), 1, v));
+            }
+            for k in 0..w.steps {
+                let st =
+                    timed(&mut || fmi2DoStep::<M>(c, f64::from(k) * w.step, w.step, FMI2_TRUE));
+                statuses.push(st);
+                if st != Fmi2Status::Ok {
+                    break;
+                }
+            }
+        }
+        overall = overall.max(slowest);
+        lines.push(format!(
+            "  {}: statuses {:?}, slowest call {:.1} ms",
+            w.label,
+            statuses,
+            slowest.as_secs_f64() * 1e3
+        ));
+    }
+    format!(
+        "bad-input table, worst call {:.1} ms:\n{}",
+        overall.as_secs_f64() * 1e3,
+        lines.join("\n")
+    )
 }
 
 fn vr_of<M: Model>(name: &str) -> u32 {
@@ -957,7 +1028,7 @@ pub fn parent(exe: &std::path::Path, sequences: u64, batch: u64, len: usize) -> 
 }
 
 /// The command line of the per-FMU runner binaries:
-/// `sequences N [LEN]`, `child FIRST COUNT LEN`, `soak SECONDS H`, `threads N H`.
+/// `sequences N [LEN]`, `child FIRST COUNT LEN`, `soak SECONDS H`, `threads N H`, `worst`.
 pub fn main_for<M: Model>(p: &'static Profile) -> i32 {
     let args: Vec<String> = std::env::args().collect();
     let num = |i: usize, d: f64| args.get(i).and_then(|s| s.parse::<f64>().ok()).unwrap_or(d);
@@ -986,6 +1057,10 @@ pub fn main_for<M: Model>(p: &'static Profile) -> i32 {
                 1
             }
         },
+        Some("worst") => {
+            println!("{name}: {}", worst::<M>(p));
+            0
+        }
         Some("threads") => match threads::<M>(p, num(2, 2000.0) as u64, num(3, 1e-3)) {
             Ok(s) => {
                 println!("{name}: {s}");
@@ -998,7 +1073,7 @@ pub fn main_for<M: Model>(p: &'static Profile) -> i32 {
         },
         _ => {
             eprintln!(
-                "usage: sequences N [LEN] | child FIRST COUNT LEN | soak SECONDS H | threads N H"
+                "usage: sequences N [LEN] | child FIRST COUNT LEN | soak SECONDS H | threads N H | worst"
             );
             2
         }

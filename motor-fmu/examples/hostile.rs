@@ -2,7 +2,7 @@
 //! child processes, a soak, 8 threads against serial. Usage: see `fmi2_slave::hostile`.
 
 use dc_motor_drive_fmu::DriveFmu;
-use fmi2_slave::hostile::{main_for, Profile};
+use fmi2_slave::hostile::{main_for, Profile, Worst};
 
 /// The crank held at 22 rad/s at throttle 0.85: the 240 mAh battery runs empty within the
 /// hour, so the soak crosses the cutoff. Chemical energy = losses + shaft work.
@@ -17,6 +17,32 @@ static PROFILE: Profile = Profile {
         ("shaftWork", -1.0),
     ],
     bounds: &[("stateOfCharge", 0.0, 1.0)],
+    worst: &[
+        Worst {
+            label: "gearRatio = 1e300",
+            reals: &[("gearRatio", 1e300)],
+            ints: &[],
+            inputs: &[],
+            step: 1e-3,
+            steps: 5,
+        },
+        Worst {
+            label: "step 1e9 s stalled at full throttle",
+            reals: &[],
+            ints: &[],
+            inputs: &[("throttle", 1.0)],
+            step: 1e9,
+            steps: 1,
+        },
+        Worst {
+            label: "crankSpeed = 1e12, throttle 1, step 10 s",
+            reals: &[],
+            ints: &[],
+            inputs: &[("crankSpeed", 1e12), ("throttle", 1.0)],
+            step: 10.0,
+            steps: 1,
+        },
+    ],
 };
 
 fn main() {

@@ -30,10 +30,15 @@ use settings::Settings;
 pub type VehicleStates = [f64; 4];
 
 /// Work budget of one fmi2DoStep in strip units: the right-hand-side evaluations allowed are
-/// this divided by `strips` (one evaluation costs time linear in the strip count). Sized
-/// from the measured worst case (docs/model.md, "Work budget"): 2e6 gives 100 000
-/// evaluations at the default 20 strips and 2 000 at the maximum 1000.
-pub const VEHICLE_WORK_BUDGET: u64 = 2_000_000;
+/// this divided by `strips + STRIP_OVERHEAD` (one evaluation costs a fixed part, about 30
+/// strips' worth, plus a part linear in the strip count). Sized from the measured cost, 30
+/// us per evaluation at 20 strips and 0.6 ms at 1000 on the shared CI machine, so that a
+/// discarded step returns within about half a second (docs/model.md, "Work budget"): 10 000
+/// evaluations at the default 20 strips, 485 at the maximum 1000.
+pub const VEHICLE_WORK_BUDGET: u64 = 500_000;
+
+/// The fixed part of one evaluation's cost, in strips.
+pub const STRIP_OVERHEAD: u64 = 30;
 
 /// What the outputs are read from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -138,9 +143,9 @@ impl Model for VehicleFmu {
         })
     }
 
-    /// [`VEHICLE_WORK_BUDGET`] strip-evaluations worth of right-hand sides.
+    /// [`VEHICLE_WORK_BUDGET`] strips' worth of right-hand-side evaluations.
     fn rhs_budget(&self) -> u64 {
-        VEHICLE_WORK_BUDGET / u64::from(self.vehicle.params().aero.strips.max(1))
+        VEHICLE_WORK_BUDGET / (u64::from(self.vehicle.params().aero.strips) + STRIP_OVERHEAD)
     }
 
     fn describe(&self, x: &VehicleStates) -> String {
