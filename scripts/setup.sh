@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the FMU's build and tests need: libclang (bindgen of the FMI headers in the
-# dev-dependencies), nm (binutils), gcc and valgrind (scripts/memcheck.sh) and the Python virtual environment .venv from
-# requirements.txt. Idempotent; sourced by scripts/test.sh and scripts/run.sh.
+# dev-dependencies), nm (binutils), gcc and valgrind (scripts/memcheck.sh) and the Python
+# virtual environment .venv from requirements.txt. Idempotent; sourced by scripts/test.sh and
+# scripts/run.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
