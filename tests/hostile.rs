@@ -137,3 +137,26 @@ fn calls_that_blocked_now_discard_within_the_budget() {
         i.reset().unwrap();
     }
 }
+
+/// A blob carrying a NaN input with a recomputed checksum used to pass
+/// fmi2DeSerializeFMUstate; now it is refused by content, like fmi2SetReal refuses the value.
+#[test]
+fn a_blob_with_a_nan_input_and_a_valid_checksum_is_refused() {
+    use fmi2_slave::serialize::{decode, encode};
+    let (mut i, _) = instance();
+    i.exit_initialization_mode().unwrap();
+    let mut core = i.core().clone();
+    core.inputs[0] = f64::NAN;
+    let e = decode::<VehicleFmu>(&encode(&core)).unwrap_err();
+    assert!(e.contains("input `crankTorque` must be finite"), "{e}");
+    let f = i.restore(&core).unwrap_err();
+    assert!(
+        f.message.contains("input `crankTorque` must be finite"),
+        "{}",
+        f.message
+    );
+    let mut core = i.core().clone();
+    core.settings.params.aero.strips = 1_000_000_000;
+    let e = decode::<VehicleFmu>(&encode(&core)).unwrap_err();
+    assert!(e.contains("`strips`"), "{e}");
+}

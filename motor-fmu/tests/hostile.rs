@@ -115,3 +115,20 @@ fn an_hour_stalled_empties_the_battery_and_stops_at_zero() {
     // integral of V_oc dq, between 3.5 and 4.2 V x 864 C.
     assert!(e[0] > 3.5 * 864.0 && e[0] < 4.2 * 864.0, "{}", e[0]);
 }
+
+/// A blob carrying a NaN crankSpeed with a recomputed checksum used to pass
+/// fmi2DeSerializeFMUstate (and the drive stepped on with it); now it is refused by content.
+#[test]
+fn a_blob_with_a_nan_input_and_a_valid_checksum_is_refused() {
+    use fmi2_slave::serialize::{decode, encode};
+    let mut i = instance(&[]);
+    i.exit_initialization_mode().unwrap();
+    let mut core = i.core().clone();
+    core.inputs[0] = f64::NAN;
+    let e = decode::<DriveFmu>(&encode(&core)).unwrap_err();
+    assert!(e.contains("input `crankSpeed` must be finite"), "{e}");
+    let mut core = i.core().clone();
+    core.settings.gearbox.ratio = 1e300;
+    let e = decode::<DriveFmu>(&encode(&core)).unwrap_err();
+    assert!(e.contains("`gearRatio`"), "{e}");
+}
