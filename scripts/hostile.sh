@@ -13,10 +13,10 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 SEQUENCES=${SEQUENCES:-100000}
 SOAK=${SOAK:-3600}
 cargo run --release -p packaging >/dev/null
-# Cargo names both examples `hostile`; build each on its own so neither overwrites the other.
-cargo build --release --example hostile -p flapping-wing && cp target/release/examples/hostile target/release/examples/hostile-vehicle
-cargo build --release --example hostile -p dc-motor-drive-fmu && cp target/release/examples/hostile target/release/examples/hostile-drive
-for r in hostile-vehicle hostile-drive; do
+# Two binaries: both FMUs export the same C symbols, so one binary cannot link both.
+cargo build --release --example hostile_vehicle -p flapping-wing
+cargo build --release --example hostile_drive -p dc-motor-drive-fmu
+for r in hostile_vehicle hostile_drive; do
     bin=target/release/examples/$r
     "$bin" worst
     "$bin" sequences "$SEQUENCES" 40

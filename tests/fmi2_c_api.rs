@@ -289,7 +289,7 @@ fn invalid_parameter_is_refused_at_exit_initialization_mode() {
     }
     assert!(
         f.messages()
-            .contains("fmi2ExitInitializationMode: invalid parameter `crankLength` (model field geometry.crank_length)"),
+            .contains("fmi2ExitInitializationMode: invalid linkage (crankLength, couplerLength, rockerLength, pivotX, pivotY): the loop cannot close"),
         "{}",
         f.messages()
     );

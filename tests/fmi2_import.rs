@@ -48,5 +48,8 @@ fn packaged_fmu_loads_and_steps_through_the_fmi_crate() {
         inst.get_real(&[999], &mut v[..1]).is_err(),
         "a bad value reference is an error"
     );
-    inst.terminate().unwrap();
+    // The error put the instance in the error state, where fmi2Terminate is not allowed
+    // (FMI 2.0.4, 2.1.3); fmi2Reset leaves it.
+    assert!(inst.terminate().is_err());
+    inst.reset().unwrap();
 }

@@ -46,5 +46,8 @@ fn packaged_fmu_loads_and_steps_through_the_fmi_crate() {
     );
     assert!(v[1] < 1.0 && v[2] > 0.0, "{v:?}");
     assert!(inst.get_real(&[999], &mut v[..1]).is_err());
-    inst.terminate().unwrap();
+    // The error put the instance in the error state, where fmi2Terminate is not allowed
+    // (FMI 2.0.4, 2.1.3); fmi2Reset leaves it.
+    assert!(inst.terminate().is_err());
+    inst.reset().unwrap();
 }

@@ -33,6 +33,7 @@ pub struct Range {
 pub const MAX_STRIPS: u32 = 1000;
 
 const LENGTH: &str = "link and wing lengths of a micro air vehicle are centimetres; 10 m keeps inertias and loads finite";
+const STALL: &str = "only compared with flow angles; beyond a half turn a limit disables stall";
 const MASS: &str = "gram-scale links; 100 kg keeps the inertia finite";
 
 macro_rules! range {
@@ -63,8 +64,8 @@ pub static RANGES: &[Range] = &[
     range!("aero.zero_lift_angle", aero.zero_lift_angle, -1.0, false, 1.0, "a section's zero-lift angle is a few degrees; 1 rad is about 57 deg"),
     range!("aero.mean_pitch", aero.mean_pitch, -std::f64::consts::PI, false, std::f64::consts::PI, "an angle: one turn"),
     range!("aero.cross_flow_drag", aero.cross_flow_drag, 0.0, false, 5.0, "flat-plate normal-force coefficient is about 2 (DeLaurier 1.98)"),
-    range!("aero.stall_angle_min", aero.stall_angle_min, -std::f64::consts::FRAC_PI_2, false, std::f64::consts::FRAC_PI_2, "an angle of attack within a quarter turn"),
-    range!("aero.stall_angle_max", aero.stall_angle_max, -std::f64::consts::FRAC_PI_2, false, std::f64::consts::FRAC_PI_2, "an angle of attack within a quarter turn"),
+    range!("aero.stall_angle_min", aero.stall_angle_min, -1e3, false, 1e3, STALL),
+    range!("aero.stall_angle_max", aero.stall_angle_max, -1e3, false, 1e3, STALL),
     range!("aero.separated_apparent_mass", aero.separated_apparent_mass, 0.0, false, 1.0, "a fraction of the attached-flow apparent mass (DeLaurier 0.5)"),
     range!("spring.stiffness", spring.stiffness, 0.0, false, 1e6, "a tension spring of a micro air vehicle is N/m to kN/m"),
     range!("spring.free_length", spring.free_length, 0.0, true, 10.0, LENGTH),
