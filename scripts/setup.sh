@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the FMU's build and tests need: libclang (bindgen of the FMI headers in the
-# dev-dependencies), nm (binutils) and the Python virtual environment .venv from
-# requirements.txt. Idempotent; sourced by scripts/test.sh and scripts/run.sh.
+# dev-dependencies), nm (binutils), gcc and valgrind (scripts/memcheck.sh) and the Python
+# virtual environment .venv from requirements.txt. Idempotent; sourced by scripts/test.sh and
+# scripts/run.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -13,6 +14,9 @@ fi
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 # ecospy's native library (the SSP host ecos) links libtbb.so.12.
 ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12' || need_apt+=(libtbb12)
+# The memcheck session of scripts/memcheck.sh: a C compiler and valgrind.
+command -v gcc >/dev/null 2>&1 || need_apt+=(gcc)
+command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
 if [ ${#need_apt[@]} -gt 0 ]; then
     SUDO=""
     [ "$(id -u)" -ne 0 ] && SUDO="sudo"

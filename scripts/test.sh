@@ -14,6 +14,8 @@ echo "== build the FMU"
 cargo run --release -p packaging
 echo "== build the design CLI (the co-simulation tests run it; building it inside a test's timeout is fragile)"
 cargo build --release -q -p flapping-design
+echo "== valgrind memcheck of a C host session (about a minute)"
+bash scripts/memcheck.sh
 echo "== cargo test"
 FMU_REQUIRED=1 cargo test --workspace
 echo "== pytest"

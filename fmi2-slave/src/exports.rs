@@ -12,7 +12,7 @@
 use std::cell::Cell;
 use std::ffi::{c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::Once;
+use std::sync::{Once, OnceLock};
 
 use crate::instance::{Call, CallResult, Core, Failure, Instance, Logger};
 use crate::model::{guid, Model};
@@ -68,12 +68,19 @@ thread_local! {
 /// Installs, once, a panic hook that stays silent for panics inside FMI calls (they are
 /// logged through the host's logger) and defers to the previous hook otherwise.
 fn install_panic_hook() {
+    type Hook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send>;
     static HOOK: Once = Once::new();
+    // The previous hook lives in a static and the new one captures nothing, so installing
+    // allocates nothing that a host's dlclose would leave unreachable (valgrind: "definitely
+    // lost"); the default hook is a zero-sized Box.
+    static PREVIOUS: OnceLock<Hook> = OnceLock::new();
     HOOK.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        let _ = PREVIOUS.set(std::panic::take_hook());
+        std::panic::set_hook(Box::new(|info| {
             if IN_FMI_CALL.with(Cell::get) == 0 {
-                previous(info);
+                if let Some(previous) = PREVIOUS.get() {
+                    previous(info);
+                }
             }
         }));
     });
@@ -120,6 +127,7 @@ pub(crate) fn with_instance<M: Model>(
     match result {
         Ok((Ok(()), _)) => Fmi2Status::Ok,
         Ok((Err(Failure { status, message }), _)) => {
+            inst.after_status(status);
             inst.log(
                 status,
                 &format!("{name}: {message} (instance `{}`)", inst.name()),
@@ -746,7 +754,8 @@ pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     _value: *mut Fmi2Integer,
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetIntegerStatus", Call::GetStatus, |_| {
-        Err(Failure::error(format!(
+        status_kind(kind)?;
+        Err(Failure::discard(format!(
             "no Integer status is defined in FMI 2.0, asked for kind {kind}"
         )))
     })
@@ -777,7 +786,8 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
     _value: *mut Fmi2String,
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetStringStatus", Call::GetStatus, |_| {
-        Err(Failure::error(format!("fmi2GetStringStatus: no step is ever pending (steps are synchronous), asked for kind {kind}")))
+        status_kind(kind)?;
+        Err(Failure::discard(format!("fmi2GetStringStatus: no step is ever pending (steps are synchronous), asked for kind {kind}")))
     })
 }
 

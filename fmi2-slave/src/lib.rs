@@ -24,6 +24,10 @@
 // The C boundary: all the unsafe code of the FMU crates, each block with its SAFETY line.
 #[allow(unsafe_code)]
 pub mod exports;
+// The hostile host drives the exported C functions in-process, as a host would: it is the
+// other side of the FFI boundary, with a SAFETY line at each block.
+#[allow(unsafe_code)]
+pub mod hostile;
 pub mod instance;
 pub mod model;
 pub mod reference;
@@ -35,6 +39,7 @@ pub mod xml;
 #[cfg(test)]
 mod testing;
 #[cfg(test)]
+#[allow(unsafe_code)] // the C-API tests call the exports as a host
 mod tests;
 
 pub use model::{guid, Model, States};

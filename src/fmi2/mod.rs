@@ -15,6 +15,7 @@
 //! as a state but not used).
 
 pub mod exports;
+pub mod names;
 pub mod settings;
 pub mod variables;
 
@@ -27,6 +28,17 @@ use settings::Settings;
 
 /// The continuous states: crank angle [rad], crank speed [rad/s], crank work [J], air work [J].
 pub type VehicleStates = [f64; 4];
+
+/// Work budget of one fmi2DoStep in strip units: the right-hand-side evaluations allowed are
+/// this divided by `strips + STRIP_OVERHEAD` (one evaluation costs a fixed part, about 30
+/// strips' worth, plus a part linear in the strip count). Sized from the measured cost, 30
+/// us per evaluation at 20 strips and 0.6 ms at 1000 on the shared CI machine, so that a
+/// discarded step returns within about half a second (docs/model.md, "Work budget"): 10 000
+/// evaluations at the default 20 strips, 485 at the maximum 1000.
+pub const VEHICLE_WORK_BUDGET: u64 = 500_000;
+
+/// The fixed part of one evaluation's cost, in strips.
+pub const STRIP_OVERHEAD: u64 = 30;
 
 /// What the outputs are read from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -98,7 +110,7 @@ impl Model for VehicleFmu {
 
     fn build(settings: &Settings) -> Result<Self, String> {
         settings.validate()?;
-        let vehicle = Vehicle::new(settings.params.clone()).map_err(|e| e.to_string())?;
+        let vehicle = Vehicle::new(settings.params.clone()).map_err(|e| names::explain(&e))?;
         Ok(Self {
             vehicle,
             prescribed_speed: settings
@@ -144,6 +156,11 @@ impl Model for VehicleFmu {
             aero_work: x[3],
             derivatives,
         })
+    }
+
+    /// [`VEHICLE_WORK_BUDGET`] strips' worth of right-hand-side evaluations.
+    fn rhs_budget(&self) -> u64 {
+        VEHICLE_WORK_BUDGET / (u64::from(self.vehicle.params().aero.strips) + STRIP_OVERHEAD)
     }
 
     fn describe(&self, x: &VehicleStates) -> String {
