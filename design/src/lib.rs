@@ -13,4 +13,6 @@ pub mod optim;
 pub mod output;
 pub mod paths;
 pub mod plot;
+pub mod roots;
+pub mod rows;
 pub mod spring;

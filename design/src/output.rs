@@ -1,8 +1,35 @@
 //! CSV and JSON writers.
 
 use anyhow::{Context, Result};
+use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
+
+use crate::rows::{columns, fields};
+
+/// Writes typed rows (see [`crate::rows`]): the header is the row type's field names.
+pub fn write_rows<T: Serialize + Default>(path: &Path, rows: &[T]) -> Result<()> {
+    write_keyed_rows(path, &[], rows.iter().map(|r| (Vec::new(), r)))
+}
+
+/// Writes rows of leading columns named at run time (`keys`, e.g. swept parameters) followed
+/// by the typed columns of `T`.
+pub fn write_keyed_rows<'a, T: Serialize + Default + 'a>(
+    path: &Path,
+    keys: &[String],
+    rows: impl IntoIterator<Item = (Vec<f64>, &'a T)>,
+) -> Result<()> {
+    let mut header: Vec<&str> = keys.iter().map(String::as_str).collect();
+    header.extend(columns::<T>());
+    let values = rows
+        .into_iter()
+        .map(|(mut lead, r)| {
+            lead.extend(fields(r)?.1);
+            Ok(lead)
+        })
+        .collect::<Result<Vec<_>, crate::rows::NotARow>>()?;
+    write_csv(path, &header, &values)
+}
 
 /// Writes a CSV file with a header line and one row of numbers per line (full precision).
 pub fn write_csv(path: &Path, header: &[&str], rows: &[Vec<f64>]) -> Result<()> {

@@ -14,6 +14,8 @@ use crate::output::write_json;
 use crate::spring::{peak_to_mean, Bounds, SpringProblem, PAPER_START};
 
 use super::cycle;
+use super::Common;
+use crate::paths;
 
 /// Options of `optimize`.
 #[derive(Debug, Clone)]
@@ -41,6 +43,88 @@ pub struct Options {
     pub ceiling_knots: Vec<usize>,
     /// Rows of the ceiling programs per cost sample.
     pub ceiling_refine: usize,
+}
+
+/// Command-line arguments of `optimize`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    #[command(flatten)]
+    common: Common,
+    /// Lower bounds "ks,l0,r".
+    #[arg(long, value_delimiter = ',', default_values_t = [0.0, 0.01, 0.025])]
+    lower: Vec<f64>,
+    /// Upper bounds "ks,l0,r".
+    #[arg(long, value_delimiter = ',', default_values_t = [500.0, 0.1, 0.2])]
+    upper: Vec<f64>,
+    /// Number of starts (the paper's (100, 0.04, 0.04) first, then Halton points).
+    #[arg(long, default_value_t = 8)]
+    starts: usize,
+    /// Nelder-Mead iterations per run.
+    #[arg(long, default_value_t = 1000)]
+    max_iters: u64,
+    /// Skip the branch-and-bound lower bound.
+    #[arg(long)]
+    no_bound: bool,
+    /// Gap target of the bound (in F).
+    #[arg(long, default_value_t = 1e-3)]
+    bound_gap: f64,
+    /// Most branch-and-bound cells.
+    #[arg(long, default_value_t = 400_000)]
+    bound_cells: usize,
+    /// Knot counts of the ceiling for any elastic element (each >= 2; the last is reported).
+    #[arg(long, value_delimiter = ',', default_values_t = [31, 61, 121])]
+    ceiling_knots: Vec<usize>,
+    /// Skip the elastic-element ceiling, the torsion spring and the paper readings.
+    #[arg(long)]
+    no_ceiling: bool,
+    /// Rows of the ceiling programs per sample of the cost.
+    #[arg(long, default_value_t = 10)]
+    ceiling_refine: usize,
+}
+
+impl Args {
+    /// Checks the box, loads the parameter file and runs.
+    pub fn run(self) -> Result<Value> {
+        let (lower, upper) = (&self.lower, &self.upper);
+        if lower.len() != 3 || upper.len() != 3 {
+            anyhow::bail!("--lower and --upper need three values ks,l0,r each");
+        }
+        let c = &self.common;
+        let p = paths::load(c.params.as_deref())?;
+        let bounds = Bounds {
+            lower: [lower[0], lower[1], lower[2]],
+            upper: [upper[0], upper[1], upper[2]],
+        };
+        if (0..3).any(|i| {
+            bounds.lower[i]
+                .partial_cmp(&bounds.upper[i])
+                .is_none_or(|o| o == std::cmp::Ordering::Greater)
+        }) || bounds.lower[0] < 0.0
+        {
+            anyhow::bail!("bounds need 0 <= ks_lo and lower <= upper, got {lower:?} .. {upper:?}");
+        }
+        let opts = Options {
+            samples: c.samples,
+            bounds,
+            starts: self.starts.max(1),
+            settings: Settings {
+                max_iters: self.max_iters,
+                ..Settings::default()
+            },
+            bound: !self.no_bound,
+            bound_grid: 8,
+            bound_gap: self.bound_gap,
+            bound_cells: self.bound_cells,
+            plots: !c.no_plots,
+            ceiling_knots: if self.no_ceiling {
+                Vec::new()
+            } else {
+                self.ceiling_knots.clone()
+            },
+            ceiling_refine: self.ceiling_refine,
+        };
+        run(&p, &opts, &c.out)
+    }
 }
 
 fn minmax(m: &[f64]) -> [f64; 3] {

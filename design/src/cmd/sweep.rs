@@ -1,5 +1,6 @@
 //! `sweep`: cycle summaries over one named parameter or a grid of two (Figs. 15 and 16).
 
+use std::io::IsTerminal;
 use std::path::Path;
 
 use anyhow::Result;
@@ -7,10 +8,12 @@ use flapping_wing::model::cycle::CycleSummary;
 use flapping_wing::model::Params;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
+use serde::Serialize;
 use serde_json::{json, Value};
 
+use super::{Common, Weight};
 use crate::analysis::{self, paper};
-use crate::output::{write_csv, write_json};
+use crate::output::{write_json, write_keyed_rows};
 use crate::paths;
 use crate::plot::{save, Mark, Panel, RefLine, Series, PALETTE};
 
@@ -27,6 +30,155 @@ pub struct Axis {
     pub show_label: String,
 }
 
+/// Command-line arguments of `sweep`: which sweep.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    #[command(subcommand)]
+    kind: Kind,
+}
+
+/// The sweeps.
+#[derive(clap::Subcommand, Debug, Clone)]
+enum Kind {
+    /// Twist rate beta0 (paper Fig. 15); range in deg/m.
+    Twist {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        weight: Weight,
+        /// First value [deg/m].
+        #[arg(long, default_value_t = 0.0)]
+        from: f64,
+        /// Last value [deg/m].
+        #[arg(long, default_value_t = 100.0)]
+        to: f64,
+        /// Number of values.
+        #[arg(long, short, default_value_t = 51)]
+        n: usize,
+    },
+    /// Flight speed U (paper Fig. 16); range in m/s.
+    Speed {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        weight: Weight,
+        /// First value [m/s].
+        #[arg(long, default_value_t = 2.0)]
+        from: f64,
+        /// Last value [m/s].
+        #[arg(long, default_value_t = 12.0)]
+        to: f64,
+        /// Number of values.
+        #[arg(long, short, default_value_t = 51)]
+        n: usize,
+    },
+    /// Any named parameter (dotted path, e.g. drive.frequency), or a grid of two.
+    Param {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        weight: Weight,
+        /// Parameter (dotted path into the parameter file).
+        name: String,
+        /// First value (SI, or deg with --deg).
+        #[arg(long)]
+        from: f64,
+        /// Last value.
+        #[arg(long)]
+        to: f64,
+        /// Number of values.
+        #[arg(long, short, default_value_t = 21)]
+        n: usize,
+        /// Second parameter for a grid.
+        #[arg(long, requires_all = ["from2", "to2"])]
+        name2: Option<String>,
+        /// First value of the second parameter.
+        #[arg(long)]
+        from2: Option<f64>,
+        /// Last value of the second parameter.
+        #[arg(long)]
+        to2: Option<f64>,
+        /// Number of values of the second parameter.
+        #[arg(long, default_value_t = 5)]
+        n2: usize,
+        /// Values are in degrees (deg/m for a twist rate): for angle parameters.
+        #[arg(long)]
+        deg: bool,
+    },
+}
+
+/// An axis of `n` values from `from` to `to`, given in degrees when `deg`.
+fn axis(path: &str, from: f64, to: f64, n: usize, deg: bool) -> Axis {
+    let f = if deg { 1f64.to_radians() } else { 1.0 };
+    Axis {
+        path: path.to_string(),
+        values: linspace(from * f, to * f, n),
+        show_factor: 1.0 / f,
+        show_label: if deg { "deg".into() } else { "SI".into() },
+    }
+}
+
+impl Args {
+    /// Builds the axes, loads the parameter file and runs.
+    pub fn run(self) -> Result<Value> {
+        let (common, weight, axes, fig) = match self.kind {
+            Kind::Twist {
+                common,
+                weight,
+                from,
+                to,
+                n,
+            } => {
+                let mut a = axis("aero.twist_rate", from, to, n, true);
+                a.show_label = "deg/m".into();
+                (common, weight, vec![a], Figure::Twist)
+            }
+            Kind::Speed {
+                common,
+                weight,
+                from,
+                to,
+                n,
+            } => {
+                let mut a = axis("flight.speed", from, to, n, false);
+                a.show_label = "m/s".into();
+                (common, weight, vec![a], Figure::Speed)
+            }
+            Kind::Param {
+                common,
+                weight,
+                name,
+                from,
+                to,
+                n,
+                name2,
+                from2,
+                to2,
+                n2,
+                deg,
+            } => {
+                let mut axes = vec![axis(&name, from, to, n, deg)];
+                if let (Some(n2name), Some(f2), Some(t2)) = (name2, from2, to2) {
+                    axes.push(axis(&n2name, f2, t2, n2, deg));
+                }
+                (common, weight, axes, Figure::General)
+            }
+        };
+        let p = paths::load(common.params.as_deref())?;
+        let progress = !common.quiet && std::io::stderr().is_terminal();
+        run(
+            &p,
+            &axes,
+            common.samples,
+            fig,
+            weight.newtons(p.flight.gravity),
+            !common.no_plots,
+            progress,
+            &common.out,
+        )
+    }
+}
+
 /// `n` evenly spaced values from `from` to `to` inclusive.
 pub fn linspace(from: f64, to: f64, n: usize) -> Vec<f64> {
     match n {
@@ -38,33 +190,70 @@ pub fn linspace(from: f64, to: f64, n: usize) -> Vec<f64> {
     }
 }
 
-/// Summary columns written for every point.
-pub const SUMMARY_COLUMNS: [&str; 9] = [
-    "mean_lift_N",
-    "mean_thrust_N",
-    "propulsive_efficiency",
-    "mean_aero_power_W",
-    "mean_crank_power_W",
-    "mean_load_Nm",
-    "max_load_Nm",
-    "min_load_Nm",
-    "F_max_over_mean",
-];
+/// The summary columns of a point in `sweep.csv` (NaN where the point is invalid; the serde
+/// names are the column names).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SummaryRow {
+    /// Mean lift [N].
+    #[serde(rename = "mean_lift_N")]
+    pub mean_lift_n: f64,
+    /// Mean thrust [N].
+    #[serde(rename = "mean_thrust_N")]
+    pub mean_thrust_n: f64,
+    /// Propulsive efficiency [-].
+    pub propulsive_efficiency: f64,
+    /// Mean aerodynamic power [W].
+    #[serde(rename = "mean_aero_power_W")]
+    pub mean_aero_power_w: f64,
+    /// Mean crank power [W].
+    #[serde(rename = "mean_crank_power_W")]
+    pub mean_crank_power_w: f64,
+    /// Mean load torque [N m].
+    #[serde(rename = "mean_load_Nm")]
+    pub mean_load_nm: f64,
+    /// Largest load torque [N m].
+    #[serde(rename = "max_load_Nm")]
+    pub max_load_nm: f64,
+    /// Smallest load torque [N m].
+    #[serde(rename = "min_load_Nm")]
+    pub min_load_nm: f64,
+    /// F = max / mean load torque [-].
+    #[serde(rename = "F_max_over_mean")]
+    pub f_max_over_mean: f64,
+}
 
-fn summary_row(s: &Option<CycleSummary>) -> Vec<f64> {
-    match s {
-        Some(s) => vec![
-            s.mean_lift,
-            s.mean_thrust,
-            s.efficiency,
-            s.mean_aero_power,
-            s.mean_crank_power,
-            s.mean_load,
-            s.max_load,
-            s.min_load,
-            s.peak_to_mean,
-        ],
-        None => vec![f64::NAN; SUMMARY_COLUMNS.len()],
+impl Default for SummaryRow {
+    fn default() -> Self {
+        Self::from(None)
+    }
+}
+
+impl From<Option<&CycleSummary>> for SummaryRow {
+    fn from(s: Option<&CycleSummary>) -> Self {
+        match s {
+            Some(s) => SummaryRow {
+                mean_lift_n: s.mean_lift,
+                mean_thrust_n: s.mean_thrust,
+                propulsive_efficiency: s.efficiency,
+                mean_aero_power_w: s.mean_aero_power,
+                mean_crank_power_w: s.mean_crank_power,
+                mean_load_nm: s.mean_load,
+                max_load_nm: s.max_load,
+                min_load_nm: s.min_load,
+                f_max_over_mean: s.peak_to_mean,
+            },
+            None => SummaryRow {
+                mean_lift_n: f64::NAN,
+                mean_thrust_n: f64::NAN,
+                propulsive_efficiency: f64::NAN,
+                mean_aero_power_w: f64::NAN,
+                mean_crank_power_w: f64::NAN,
+                mean_load_nm: f64::NAN,
+                max_load_nm: f64::NAN,
+                min_load_nm: f64::NAN,
+                f_max_over_mean: f64::NAN,
+            },
+        }
     }
 }
 
@@ -165,26 +354,19 @@ pub fn run(
 ) -> Result<Value> {
     super::ensure_dir(out)?;
     let res = evaluate(params, axes, samples, progress)?;
-    let mut header: Vec<String> = Vec::new();
+    let mut keys: Vec<String> = Vec::new();
     for a in axes {
-        header.push(a.path.clone());
-        header.push(format!("{}_{}", a.path, a.show_label.replace('/', "_per_")));
+        keys.push(a.path.clone());
+        keys.push(format!("{}_{}", a.path, a.show_label.replace('/', "_per_")));
     }
-    header.extend(SUMMARY_COLUMNS.iter().map(|s| s.to_string()));
-    let rows: Vec<Vec<f64>> = res
-        .iter()
-        .map(|(pt, s, _)| {
-            let mut r = Vec::new();
-            for (a, v) in axes.iter().zip(pt) {
-                r.push(*v);
-                r.push(v * a.show_factor);
-            }
-            r.extend(summary_row(s));
-            r
-        })
-        .collect();
-    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
-    write_csv(&out.join("sweep.csv"), &h, &rows)?;
+    let summaries: Vec<SummaryRow> = res.iter().map(|(_, s, _)| s.as_ref().into()).collect();
+    let coordinates = res.iter().map(|(pt, _, _)| {
+        axes.iter()
+            .zip(pt)
+            .flat_map(|(a, v)| [*v, v * a.show_factor])
+            .collect::<Vec<f64>>()
+    });
+    write_keyed_rows(&out.join("sweep.csv"), &keys, coordinates.zip(&summaries))?;
     let errors: Vec<Value> = res
         .iter()
         .filter_map(|(pt, _, e)| e.as_ref().map(|e| json!({"point": pt, "error": e})))
@@ -192,7 +374,7 @@ pub fn run(
     let mut info = json!({
         "axes": axes.iter().map(|a| json!({"parameter": a.path, "values_SI": a.values})).collect::<Vec<_>>(),
         "samples": samples,
-        "points": rows.len(),
+        "points": res.len(),
         "invalid_points": errors,
     });
     if axes.len() == 1 {

@@ -6,14 +6,16 @@ use std::path::Path;
 use anyhow::{bail, Result};
 use flapping_wing::model::cycle::CycleSummary;
 use flapping_wing::model::Params;
+use serde::Serialize;
 use serde_json::{json, Value};
 
 use crate::analysis;
-use crate::output::{write_csv, write_json};
+use crate::output::{write_json, write_keyed_rows};
 use crate::paths;
 use crate::plot::{save, Mark, Panel, RefLine, Series, PALETTE};
 
 use super::sweep::{evaluate, linspace, Axis};
+use super::{Common, Weight};
 
 /// Options of `trim`.
 #[derive(Debug, Clone)]
@@ -34,6 +36,75 @@ pub struct Options {
     pub show: (f64, String),
     /// Write the plot.
     pub plots: bool,
+}
+
+/// Command-line arguments of `trim`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    #[command(flatten)]
+    common: Common,
+    #[command(flatten)]
+    weight: Weight,
+    /// Parameter to solve for (dotted path).
+    #[arg(long, default_value = "flight.speed")]
+    param: String,
+    /// Lower end of the search interval (SI, or deg with --deg).
+    #[arg(long, default_value_t = 1.0)]
+    from: f64,
+    /// Upper end of the search interval.
+    #[arg(long, default_value_t = 15.0)]
+    to: f64,
+    /// Points of the bracketing scan.
+    #[arg(long, default_value_t = 29)]
+    scan: usize,
+    /// The interval is in degrees (deg/m for a twist rate).
+    #[arg(long)]
+    deg: bool,
+}
+
+impl Args {
+    /// Loads the parameter file and runs.
+    pub fn run(self) -> Result<Value> {
+        let c = &self.common;
+        let p = paths::load(c.params.as_deref())?;
+        let f = if self.deg { 1f64.to_radians() } else { 1.0 };
+        let unit = match (self.deg, self.param.as_str()) {
+            (true, _) => "deg",
+            (false, "flight.speed") => "m/s",
+            _ => "SI",
+        };
+        let opts = Options {
+            path: self.param.clone(),
+            from: self.from * f,
+            to: self.to * f,
+            scan: self.scan,
+            weight: self.weight.newtons(p.flight.gravity),
+            samples: c.samples,
+            show: (1.0 / f, unit.into()),
+            plots: !c.no_plots,
+        };
+        run(&p, &opts, &c.out)
+    }
+}
+
+/// The summary columns of a scan point in `trim_scan.csv`, after the parameter and its shown
+/// value (the serde names are the column names).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct ScanRow {
+    /// Mean lift [N].
+    #[serde(rename = "mean_lift_N")]
+    pub mean_lift_n: f64,
+    /// Mean lift minus the weight [N].
+    #[serde(rename = "lift_minus_weight_N")]
+    pub lift_minus_weight_n: f64,
+    /// Mean thrust [N].
+    #[serde(rename = "mean_thrust_N")]
+    pub mean_thrust_n: f64,
+    /// Propulsive efficiency [-].
+    pub propulsive_efficiency: f64,
+    /// Mean aerodynamic power [W].
+    #[serde(rename = "mean_aero_power_W")]
+    pub mean_aero_power_w: f64,
 }
 
 fn margins(x: f64, s: &CycleSummary, weight: f64) -> Value {
@@ -140,32 +211,20 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
         .iter()
         .find(|r| r["cruise"].as_bool() == Some(true))
         .cloned();
-    let rows: Vec<Vec<f64>> = ok
+    let scan: Vec<ScanRow> = ok
         .iter()
-        .map(|(x, s)| {
-            vec![
-                *x,
-                x * opts.show.0,
-                s.mean_lift,
-                s.mean_lift - opts.weight,
-                s.mean_thrust,
-                s.efficiency,
-                s.mean_aero_power,
-            ]
+        .map(|(_, s)| ScanRow {
+            mean_lift_n: s.mean_lift,
+            lift_minus_weight_n: s.mean_lift - opts.weight,
+            mean_thrust_n: s.mean_thrust,
+            propulsive_efficiency: s.efficiency,
+            mean_aero_power_w: s.mean_aero_power,
         })
         .collect();
-    write_csv(
+    write_keyed_rows(
         &out.join("trim_scan.csv"),
-        &[
-            &opts.path,
-            &format!("{}_shown", opts.path),
-            "mean_lift_N",
-            "lift_minus_weight_N",
-            "mean_thrust_N",
-            "propulsive_efficiency",
-            "mean_aero_power_W",
-        ],
-        &rows,
+        &[opts.path.clone(), format!("{}_shown", opts.path)],
+        ok.iter().map(|(x, _)| vec![*x, x * opts.show.0]).zip(&scan),
     )?;
     let result = json!({
         "parameter": opts.path,
