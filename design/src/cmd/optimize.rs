@@ -11,11 +11,10 @@ use serde_json::{json, Value};
 use crate::analysis::{self, paper};
 use crate::optim::{halton_starts, minimize_box, Settings};
 use crate::output::write_json;
+use crate::paths;
 use crate::spring::{peak_to_mean, Bounds, SpringProblem, PAPER_START};
 
-use super::cycle;
-use super::Common;
-use crate::paths;
+use super::{cycle, Common};
 
 /// Options of `optimize`.
 #[derive(Debug, Clone)]

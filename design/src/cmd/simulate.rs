@@ -3,7 +3,6 @@
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use crate::grid::integrate_on_grid;
 use anyhow::{anyhow, bail, Result};
 use flapping_wing::model::{Params, Vehicle};
 use flapping_wing::solver::Options as SolverOptions;
@@ -11,6 +10,7 @@ use serde::Serialize;
 use serde_json::{json, Value};
 
 use super::Common;
+use crate::grid::integrate_on_grid;
 use crate::output::{read_csv, write_json, write_rows};
 use crate::paths;
 use crate::plot::{save, Panel, Series, PALETTE};
