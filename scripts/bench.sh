@@ -20,15 +20,16 @@ so="$out/FlappingWing/binaries/linux64/FlappingWing.so"
 guid=$(sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$md" | head -1)
 vr_of() { grep -o "name=\"$1\" valueReference=\"[0-9]*\"" "$md" | head -1 | sed 's/.*valueReference="\([0-9]*\)"/\1/'; }
 gcc -O2 -Wall -Wextra -o "$out/bench_host" tests/c_host/bench_host.c -ldl \
-    -DVR_CRANK_ANGLE="$(vr_of crankAngle)" -DVR_CRANK_WORK="$(vr_of crankWork)"
+    -DVR_CRANK_ANGLE="$(vr_of crankAngle)" -DVR_CRANK_WORK="$(vr_of crankWork)" \
+    -DVR_LIFT="$(vr_of lift)"
 host="$out/bench_host"
 
-ir() { # total Ir of one run: ir <steps> <prescribed> [strips]
-    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" 2>&1 \
+ir() { # total Ir of one run: ir <steps> <prescribed> [strips] [read_lift]
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" 2>&1 \
         | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
 allocs() { # heap allocations of one run
-    valgrind --tool=memcheck "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" 2>&1 \
+    valgrind --tool=memcheck "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" 2>&1 \
         | sed -n 's/.*total heap usage: \([0-9,]*\) allocs.*/\1/p' | tr -d ,
 }
 per_step() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", (a - b) / 1000 }'; }
@@ -41,6 +42,14 @@ for p in 0 1; do
     us=$(echo "$wall" | sed -n 's/.*us_per_step \([0-9.]*\).*/\1/p')
     rtf=$(echo "$wall" | sed -n 's/.*realtime_factor \([0-9.]*\).*/\1/p')
     echo "$mode: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep, $us us/doStep, ${rtf}x real time (20000 steps of 1 ms)"
+done
+
+# As a host that reads the outputs after every doStep (fmpy simulate_fmu records each step).
+for p in 0 1; do
+    mode=$([ "$p" = 1 ] && echo "prescribed speed" || echo "torque-driven")
+    i_hi=$(ir 1200 "$p" 0 1); i_lo=$(ir 200 "$p" 0 1)
+    a_hi=$(allocs 1200 "$p" 0 1); a_lo=$(allocs 200 "$p" 0 1)
+    echo "$mode, lift read after every doStep: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep"
 done
 
 for n in ${STRIPS:-}; do

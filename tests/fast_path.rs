@@ -3,7 +3,7 @@
 //! acceleration with its Filippov blend, and the prescribed-speed load torque.
 
 use flapping_wing::model::aero::WingMotion;
-use flapping_wing::model::{Params, Vehicle};
+use flapping_wing::model::{Params, Snapshot, Vehicle};
 use std::f64::consts::PI;
 
 fn motions(v: &Vehicle, t1: f64, t1d: f64) -> [WingMotion; 2] {
@@ -123,14 +123,59 @@ fn rates_equal_the_snapshot() {
                 assert!((r.aero_power - s.aero_power).abs() <= 1e-9 * (1.0 + s.aero_power.abs()));
                 // On a jump the blended load torque is the motor torque.
                 assert!((s.load.total - torque).abs() <= 1e-9);
+                // The outputs from the coefficients are the full strip model's.
+                assert_outputs_close(&o, &s, 1e-9);
                 let stalled = v.wings(t1, t1d, s.crank_acceleration);
                 jumps += usize::from(stalled[0].stalled_strips + stalled[1].stalled_strips > 0);
             }
             let p = v.rates_prescribed(t1, 22.0);
             let s = v.snapshot(t1, 22.0, 0.0);
+            let (o, _) = v.snapshot_one_pass(t1, 22.0, None).unwrap();
+            assert_outputs_close(&o, &s, 1e-12);
             assert!((p.load_torque - s.load.total).abs() <= 1e-12 * (1.0 + s.load.total.abs()));
             assert!((p.aero_power - s.aero_power).abs() <= 1e-12 * (1.0 + s.aero_power.abs()));
         }
     }
     assert!(jumps > 0, "no stalled sample exercised");
+}
+
+/// Every field of the snapshot `o` (from the strip coefficients) equals the full strip
+/// model's `s` to `rel` relative to 1 + |field|.
+fn assert_outputs_close(o: &Snapshot, s: &Snapshot, rel: f64) {
+    let fields = |x: &Snapshot| {
+        [
+            x.crank_angle,
+            x.crank_speed,
+            x.crank_acceleration,
+            x.coupler_angle_right,
+            x.rocker_angle_right,
+            x.coupler_angle_left,
+            x.rocker_angle_left,
+            x.flap_angle_right,
+            x.flap_angle_left,
+            x.lift,
+            x.thrust,
+            x.lift_right,
+            x.lift_left,
+            x.thrust_right,
+            x.thrust_left,
+            x.load.inertia,
+            x.load.gravity,
+            x.load.aero,
+            x.load.spring,
+            x.load.total,
+            x.crank_power,
+            x.aero_power,
+            x.kinetic_energy,
+            x.potential_energy,
+        ]
+    };
+    for (k, (a, b)) in fields(o).into_iter().zip(fields(s)).enumerate() {
+        assert!(
+            (a - b).abs() <= rel * (1.0 + b.abs()),
+            "field {k}: {a} vs {b} at t1 {} t1d {}",
+            s.crank_angle,
+            s.crank_speed
+        );
+    }
 }

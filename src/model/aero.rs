@@ -135,6 +135,9 @@ pub struct StripCoef {
     moment: (f64, f64),
     /// Weights of (dN, dFx) in the power delivered to the air [m/s].
     power: (f64, f64),
+    /// sin and cos of the pitch theta: section lift dN cos + dFx sin, thrust dFx cos - dN sin.
+    sin_t: f64,
+    cos_t: f64,
 }
 
 /// Moment and power of the strips of [`StripCoef`] at one crank acceleration.
@@ -435,38 +438,77 @@ impl StripModel {
                     friction: self.friction * rho * vx * vx / 2.0 * c * dy,
                     moment: (gain * y * pn, gain * y * pc),
                     power: (hdot * cos_rel, hdot * sin_rel),
+                    sin_t,
+                    cos_t,
                 });
                 (sin_t, cos_t) = (sin_t * cos_d + cos_t * sin_d, cos_t * cos_d - sin_t * sin_d);
             }
         }
     }
 
+    /// A strip's normal and chordwise forces (dN, dFx) [N] at crank acceleration `a`.
+    #[inline(always)]
+    fn coef_forces(&self, k: &StripCoef, a: f64) -> (f64, f64) {
+        let (u, tb) = (self.speed, self.theta_bar);
+        let two_pi = 2.0 * PI;
+        let le = k.le0 + k.le1 * a;
+        let dn_apparent = k.n0 + k.n1 * a;
+        if le >= self.stall_min && le <= self.stall_max {
+            let ap = k.ap0 + k.ap1 * a;
+            let flow = ap + tb;
+            let g = u * flow - k.k_v;
+            let q = k.q_per_v * (k.vx2 + g * g).sqrt();
+            let s = flow - k.k_s;
+            (
+                two_pi * (ap + self.alpha0 + tb) * q + dn_apparent,
+                two_pi * (self.eta_s * s * s + self.alpha0 * flow) * q - k.friction,
+            )
+        } else {
+            (k.sep + self.separated_apparent_mass * dn_apparent, 0.0)
+        }
+    }
+
     /// Q_aero and the air power of the strips `coefs` at crank acceleration `a`.
     pub fn sums(&self, coefs: &[StripCoef], a: f64) -> StripSums {
-        let (u, tb) = (self.speed, self.theta_bar);
-        let (lo, hi) = (self.stall_min, self.stall_max);
-        let two_pi = 2.0 * PI;
         let mut out = StripSums::default();
         for k in coefs {
-            let le = k.le0 + k.le1 * a;
-            let dn_apparent = k.n0 + k.n1 * a;
-            let (normal, chordwise) = if le >= lo && le <= hi {
-                let ap = k.ap0 + k.ap1 * a;
-                let flow = ap + tb;
-                let g = u * flow - k.k_v;
-                let q = k.q_per_v * (k.vx2 + g * g).sqrt();
-                let s = flow - k.k_s;
-                (
-                    two_pi * (ap + self.alpha0 + tb) * q + dn_apparent,
-                    two_pi * (self.eta_s * s * s + self.alpha0 * flow) * q - k.friction,
-                )
-            } else {
-                (k.sep + self.separated_apparent_mass * dn_apparent, 0.0)
-            };
+            let (normal, chordwise) = self.coef_forces(k, a);
             out.torque += k.moment.0 * normal + k.moment.1 * chordwise;
             out.power += k.power.0 * normal + k.power.1 * chordwise;
         }
         out
+    }
+
+    /// Q_aero of [`StripModel::sums`] alone (the residual of the acceleration solve).
+    pub fn torque(&self, coefs: &[StripCoef], a: f64) -> f64 {
+        let mut torque = 0.0;
+        for k in coefs {
+            let (normal, chordwise) = self.coef_forces(k, a);
+            torque += k.moment.0 * normal + k.moment.1 * chordwise;
+        }
+        torque
+    }
+
+    /// Lift and thrust [N] of each wing of `coefs` (the strips of [`StripModel::coefficients`],
+    /// right wing first) at crank acceleration `a`, the flap angles' cosines `cos_phi`: what
+    /// [`StripModel::wing_loads`] gives, to rounding.
+    pub fn coefficient_forces(
+        &self,
+        coefs: &[StripCoef],
+        a: f64,
+        cos_phi: [f64; 2],
+    ) -> [(f64, f64); 2] {
+        let (right, left) = coefs.split_at(coefs.len() / 2);
+        let wing = |strips: &[StripCoef], cos_phi: f64| {
+            let (mut lift, mut thrust) = (0.0, 0.0);
+            for k in strips {
+                let (normal, chordwise) = self.coef_forces(k, a);
+                lift += normal * k.cos_t + chordwise * k.sin_t;
+                thrust += chordwise * k.cos_t - normal * k.sin_t;
+            }
+            (cos_phi * lift, thrust)
+        };
+        [wing(right, cos_phi[0]), wing(left, cos_phi[1])]
     }
 
     /// Crank accelerations at which a strip of `coefs` changes its stall state (appended to

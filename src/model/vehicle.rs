@@ -327,8 +327,21 @@ impl Vehicle {
     ) -> Result<(Rates, Acceleration), ModelError> {
         check_finite(t1, t1d, crank_torque)?;
         let fz = self.frozen(t1);
-        with_scratch(|scratch| {
-            let acc = self.solve_on(&fz, t1, t1d, crank_torque, scratch)?;
+        with_scratch(|scratch| self.rates_on(&fz, t1, t1d, crank_torque, scratch))
+    }
+
+    /// [`Self::rates_torque_driven_with`] on the frozen terms; leaves the strip coefficients
+    /// in `scratch.strips`.
+    fn rates_on(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+        scratch: &mut Scratch,
+    ) -> Result<(Rates, Acceleration), ModelError> {
+        {
+            let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
             let sums = |a: f64| self.aero.sums(&scratch.strips, a);
             let at = match acc {
                 Acceleration::Root(a) => sums(a),
@@ -348,25 +361,29 @@ impl Vehicle {
                 aero_torque: at.torque,
             };
             Ok((rates, acc))
-        })
+        }
     }
 
     /// The load torque and air power of the crank turning at the constant speed `t1d`
     /// (what [`Self::snapshot`] gives at t1dd = 0, to rounding), with one strip pass.
     pub fn rates_prescribed(&self, t1: f64, t1d: f64) -> Rates {
         let fz = self.frozen(t1);
-        with_scratch(|scratch| {
-            self.fill_coefficients(&fz, t1, t1d, scratch);
-            let sums = self.aero.sums(&scratch.strips, 0.0);
-            let r = &fz.reflected;
-            let q_spring = fz.springs[0].torque + fz.springs[1].torque;
-            Rates {
-                crank_acceleration: 0.0,
-                load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
-                aero_power: sums.power,
-                aero_torque: sums.torque,
-            }
-        })
+        with_scratch(|scratch| self.prescribed_on(&fz, t1, t1d, scratch))
+    }
+
+    /// [`Self::rates_prescribed`] on the frozen terms; leaves the strip coefficients in
+    /// `scratch.strips`.
+    fn prescribed_on(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) -> Rates {
+        self.fill_coefficients(fz, t1, t1d, scratch);
+        let sums = self.aero.sums(&scratch.strips, 0.0);
+        let r = &fz.reflected;
+        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        Rates {
+            crank_acceleration: 0.0,
+            load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
+            aero_power: sums.power,
+            aero_torque: sums.torque,
+        }
     }
 
     /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
@@ -379,7 +396,7 @@ impl Vehicle {
     /// The load-torque residual at crank acceleration `a` from the strip coefficients.
     fn residual_at(&self, fz: &Frozen, coefs: &[StripCoef], t1d: f64, torque: f64, a: f64) -> f64 {
         let r = &fz.reflected;
-        let q_aero = self.aero.sums(coefs, a).torque;
+        let q_aero = self.aero.torque(coefs, a);
         let q_spring = fz.springs[0].torque + fz.springs[1].torque;
         let inertia = (r.d + self.params.drive.inertia) * a + r.c * t1d * t1d;
         inertia + r.g + -q_aero + -q_spring - torque
@@ -505,8 +522,10 @@ fn solve_residual(
         // r is smooth between the accelerations at which a strip's stall flag flips. Halve
         // the set of those inside the bracket until none is left, or one holds the sign
         // change as a jump.
+        // Only those inside the bracket matter (it only shrinks): drop the rest before sorting.
         breaks.clear();
         breakpoints(breaks);
+        breaks.retain(|&b| b > lo && b < hi);
         breaks.sort_unstable_by(f64::total_cmp);
         let breaks: &[f64] = breaks;
         let jump = |lo: f64, hi: f64| {
@@ -627,30 +646,85 @@ impl Vehicle {
         t1d: f64,
         crank_torque: Option<f64>,
     ) -> Result<(Snapshot, Rates), ModelError> {
-        Ok(match crank_torque {
-            Some(torque) => {
-                let r = self.rates_torque_driven_with(t1, t1d, torque)?;
-                let mut s = self.snapshot_solved(t1, t1d, r.1);
-                s.aero_power = r.0.aero_power;
-                // The load torque from the same coefficients the acceleration was solved on:
-                // it balances `torque` also on a stall jump.
-                let l = &mut s.load;
-                l.aero = -r.0.aero_torque;
-                l.total = l.inertia + l.gravity + l.aero + l.spring;
-                s.crank_power = l.total * t1d;
-                (s, r.0)
-            }
-            None => {
-                let mut s = self.snapshot(t1, t1d, 0.0);
-                let r = self.rates_prescribed(t1, t1d);
-                let l = &mut s.load;
-                l.aero = -r.aero_torque;
-                l.total = r.load_torque;
-                s.crank_power = r.load_torque * t1d;
-                s.aero_power = r.aero_power;
-                (s, r)
-            }
+        if let Some(torque) = crank_torque {
+            check_finite(t1, t1d, torque)?;
+        }
+        let fz = self.frozen(t1);
+        let cos_phi = [fz.pose.flap_right.value.cos(), fz.pose.flap_left.value.cos()];
+        with_scratch(|scratch| {
+            let (rates, forces) = match crank_torque {
+                Some(torque) => {
+                    let (r, acc) = self.rates_on(&fz, t1, t1d, torque, scratch)?;
+                    let forces = |a: f64| self.aero.coefficient_forces(&scratch.strips, a, cos_phi);
+                    let f = match acc {
+                        Acceleration::Root(a) => forces(a),
+                        Acceleration::Jump { lo, hi, weight_hi } => {
+                            let (f_lo, f_hi) = (forces(lo), forces(hi));
+                            let l = |x: f64, y: f64| x + weight_hi * (y - x);
+                            [0, 1].map(|w| {
+                                (l(f_lo[w].0, f_hi[w].0), l(f_lo[w].1, f_hi[w].1))
+                            })
+                        }
+                    };
+                    (r, f)
+                }
+                None => {
+                    let r = self.prescribed_on(&fz, t1, t1d, scratch);
+                    (r, self.aero.coefficient_forces(&scratch.strips, 0.0, cos_phi))
+                }
+            };
+            Ok((self.snapshot_from(&fz, t1, t1d, &rates, forces), rates))
         })
+    }
+
+    /// The snapshot at (t1, t1d) from the rates and both wings' (lift, thrust) [N]; the load
+    /// torque's aerodynamic part is -Q_aero of the rates, so that it balances the motor torque
+    /// also on a stall jump.
+    fn snapshot_from(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        r: &Rates,
+        forces: [(f64, f64); 2],
+    ) -> Snapshot {
+        let a = r.crank_acceleration;
+        let p = &fz.pose;
+        let rf = &fz.reflected;
+        let d_total = rf.d + self.params.drive.inertia;
+        let inertia = d_total * a + rf.c * t1d * t1d;
+        let (gravity, aero) = (rf.g, -r.aero_torque);
+        let spring = -(fz.springs[0].torque + fz.springs[1].torque);
+        let total = inertia + gravity + aero + spring;
+        let [(lift_right, thrust_right), (lift_left, thrust_left)] = forces;
+        Snapshot {
+            crank_angle: t1,
+            crank_speed: t1d,
+            crank_acceleration: a,
+            coupler_angle_right: p.right.coupler.value,
+            rocker_angle_right: p.right.rocker.value,
+            coupler_angle_left: p.left.coupler.value,
+            rocker_angle_left: p.left.rocker.value,
+            flap_angle_right: p.flap_right.value,
+            flap_angle_left: p.flap_left.value,
+            lift: lift_right + lift_left,
+            thrust: thrust_right + thrust_left,
+            lift_right,
+            lift_left,
+            thrust_right,
+            thrust_left,
+            load: LoadTorque {
+                inertia,
+                gravity,
+                aero,
+                spring,
+                total,
+            },
+            crank_power: total * t1d,
+            aero_power: r.aero_power,
+            kinetic_energy: 0.5 * d_total * t1d * t1d,
+            potential_energy: rf.potential + fz.springs[0].energy + fz.springs[1].energy,
+        }
     }
 
     fn snapshot_solved(&self, t1: f64, t1d: f64, acc: Acceleration) -> Snapshot {

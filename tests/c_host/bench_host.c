@@ -68,7 +68,7 @@ static double now_s(void) {
 
 int main(int argc, char **argv) {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s <library.so> <guid> <steps> [step_size] [prescribed] [strips]\n",
+        fprintf(stderr, "usage: %s <library.so> <guid> <steps> [step_size] [prescribed] [strips] [read_lift]\n",
                 argv[0]);
         return 1;
     }
@@ -78,6 +78,9 @@ int main(int argc, char **argv) {
     double h = argc > 4 ? atof(argv[4]) : 1e-3;
     int prescribed = argc > 5 ? atoi(argv[5]) : 0;
     int strips = argc > 6 ? atoi(argv[6]) : 0;
+    /* read_lift != 0: fmi2GetReal of lift after every doStep, as a host that records
+     * outputs each step (fmpy simulate_fmu) does; it makes the FMU compute its outputs. */
+    int read_lift = argc > 7 ? atoi(argv[7]) : 0;
 
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
@@ -130,6 +133,11 @@ int main(int argc, char **argv) {
     for (long k = 0; k < steps; k++) {
         CHECK(fmi2DoStep(c, t, h, 1));
         t = (k + 1) * h;
+        if (read_lift) {
+            const fmi2ValueReference vr_lift = VR_LIFT;
+            fmi2Real lift;
+            CHECK(fmi2GetReal(c, &vr_lift, 1, &lift));
+        }
     }
     double wall = now_s() - t0;
 
