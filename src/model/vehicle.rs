@@ -528,14 +528,12 @@ fn solve_residual(
         breaks.retain(|&b| b > lo && b < hi);
         breaks.sort_unstable_by(f64::total_cmp);
         let breaks: &[f64] = breaks;
-        let jump = |lo: f64, hi: f64| {
-            let (r_lo, r_hi) = (residual(lo), residual(hi));
-            Acceleration::Jump {
-                lo,
-                hi,
-                weight_hi: (r_lo / (r_lo - r_hi)).clamp(0.0, 1.0),
-            }
+        let jump_at = |lo: f64, hi: f64, r_lo: f64, r_hi: f64| Acceleration::Jump {
+            lo,
+            hi,
+            weight_hi: (r_lo / (r_lo - r_hi)).clamp(0.0, 1.0),
         };
+        let jump = |lo: f64, hi: f64| jump_at(lo, hi, residual(lo), residual(hi));
         loop {
             if evaluations.get() > MAX_ACCEL_EVALUATIONS {
                 return Err(not_converged(hi - lo));
@@ -549,7 +547,8 @@ fn solve_residual(
             let (bl, bh) = ((b - 0.5 * tol(b)).max(lo), (b + 0.5 * tol(b)).min(hi));
             let (rl, rh) = (residual(bl), residual(bh));
             if rl < 0.0 && rh > 0.0 {
-                return Ok(jump(bl, bh));
+                // The residuals at both sides were just evaluated.
+                return Ok(jump_at(bl, bh, rl, rh));
             } else if rh <= 0.0 {
                 (lo, r_lo) = (bh, rh);
             } else {
@@ -650,7 +649,10 @@ impl Vehicle {
             check_finite(t1, t1d, torque)?;
         }
         let fz = self.frozen(t1);
-        let cos_phi = [fz.pose.flap_right.value.cos(), fz.pose.flap_left.value.cos()];
+        let cos_phi = [
+            fz.pose.flap_right.value.cos(),
+            fz.pose.flap_left.value.cos(),
+        ];
         with_scratch(|scratch| {
             let (rates, forces) = match crank_torque {
                 Some(torque) => {
@@ -661,16 +663,17 @@ impl Vehicle {
                         Acceleration::Jump { lo, hi, weight_hi } => {
                             let (f_lo, f_hi) = (forces(lo), forces(hi));
                             let l = |x: f64, y: f64| x + weight_hi * (y - x);
-                            [0, 1].map(|w| {
-                                (l(f_lo[w].0, f_hi[w].0), l(f_lo[w].1, f_hi[w].1))
-                            })
+                            [0, 1].map(|w| (l(f_lo[w].0, f_hi[w].0), l(f_lo[w].1, f_hi[w].1)))
                         }
                     };
                     (r, f)
                 }
                 None => {
                     let r = self.prescribed_on(&fz, t1, t1d, scratch);
-                    (r, self.aero.coefficient_forces(&scratch.strips, 0.0, cos_phi))
+                    (
+                        r,
+                        self.aero.coefficient_forces(&scratch.strips, 0.0, cos_phi),
+                    )
                 }
             };
             Ok((self.snapshot_from(&fz, t1, t1d, &rates, forces), rates))
