@@ -17,7 +17,7 @@ SPEC.toml (cosim/examples/campaign.toml is the documented example):
     step = 1e-3              # [s]; default: the package's fixed step
     scheme = "jacobi"        # or "gauss-seidel"
     window = 1.0             # [s] final window for the settled values (whole revolutions)
-    cutoff_output = "motor.cutoff"   # optional: output that turns non-zero at the drive's cutoff
+    cutoff_output = "motor.driveCutOff"   # optional: output that turns non-zero at the drive's cutoff
 
     [parameters]             # "component.variable" (a Real parameter or input of the FMU)
     "motor.throttle" = { values = [0.75, 0.85, 0.95] }      # a list
@@ -277,7 +277,7 @@ def parse_spec(text: str) -> Spec:
             raise SpecError(f"[sampling] seed must be a non-negative integer (results must be reproducible), got {seed!r}")
     elif samp is not None:
         raise SpecError("[sampling] is given but no parameter is uniform")
-    cutoff = exp.get("cutoff_output", "motor.cutoff" if "motor" in system.components else None)
+    cutoff = exp.get("cutoff_output", "motor.driveCutOff" if "motor" in system.components else None)
     return Spec(text, kind, path, component, stop, step, scheme, window, cutoff, params, method, samples, seed)
 
 

@@ -85,11 +85,25 @@ def test_serial_campaign_rows_metrics_and_failures(serial):
             assert r["mean_lift_N"] > 0 and r["mean_battery_power_W"] > 0
             # The coupled run's energy balance closes to the Jacobi coupling error.
             assert abs(r["energy_residual_relative"]) < 5e-3
-            # This drive has no cutoff output: the column is there and null.
+            # The 240 mAh battery does not reach its cutoff in 0.7 s: the column is there and null.
             assert r["time_to_cutoff_s"] is None
     ok = [r for r in rows if r["status"] == "ok"]
     assert ok[1]["frequency_Hz"] > ok[0]["frequency_Hz"]  # more throttle, faster
     assert (out / "report.md").exists() and (out / "metrics.png").exists()
+
+
+def test_time_to_cutoff_of_a_battery_that_empties(tmp_path):
+    # 5e-5 A.h = 0.18 A.s: at the spin-up current (~1 A) the drive's battery protection
+    # (driveCutOff) opens within the 0.7 s run; the battery then delivers nothing more.
+    spec = tmp_path / "empty.toml"
+    spec.write_text(SPEC.replace(
+        '"vehicle.driveInertia" = { values = [1.0732499999999999e-4, -1.0] }',
+        '"motor.batteryCapacity" = { values = [5e-5] }').replace("[0.8, 0.9]", "[0.9]"))
+    campaign.run_campaign(spec, tmp_path / "out", serial=True, progress=False)
+    (r,) = rows_of(tmp_path / "out" / "results.parquet")
+    assert r["status"] in ("ok", "unsettled"), r["error"]
+    assert r["time_to_cutoff_s"] is not None and 0.0 < r["time_to_cutoff_s"] < 0.7
+    assert r["final_state_of_charge"] == 0.0
 
 
 def test_parquet_metadata_has_the_spec_and_versions(serial):
