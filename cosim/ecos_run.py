@@ -12,15 +12,12 @@ Debian package libtbb12 (scripts/setup.sh installs it).
 
 from __future__ import annotations
 
-import argparse
-import importlib.metadata
-import json
 import time
 from pathlib import Path
 
 import numpy as np
 
-from . import common, ssp
+from . import host_cli, ssp
 from .fmpy_master import default_record
 
 #: The name of the parameter sets in the package (packaging/src/ssp.rs, PARAMETER_SET).
@@ -59,37 +56,12 @@ def run(path: Path | str = ssp.SSP, t_end: float | None = None, record=None) -> 
     table = {"time": np.arange(n + 1) * h}
     for j, (c, x, _) in enumerate(ids):
         table[f"{c}.{x}"] = data[:, j]
-    info = {
-        "master": "ecos (ecospy " + importlib.metadata.version("ecospy") + ")",
-        "scheme": "fixed step (Jacobi: step all, then transfer)",
-        "system": str(path),
-        "step_s": h,
-        "t_end_s": t_end,
-        "start_values": {f"{a}.{b}": v for (a, b), v in system.parameters().items()},
-        "wall_time_loop_s": loop_wall,
-        "wall_time_total_s": time.perf_counter() - wall0,
-    }
+    info = host_cli.run_info("ecos", "ecospy", "fixed step (Jacobi: step all, then transfer)", path, h, t_end, system, loop_wall, wall0)
     return table, info
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--ssp", type=Path, default=ssp.SSP)
-    ap.add_argument("--t-end", type=float, help="default: the package's stop time")
-    ap.add_argument("--window", type=float, default=common.WINDOW)
-    ap.add_argument("--steady-json", type=Path, help="`flapping-design drive` JSON for the plot's f*")
-    ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "cosim")
-    a = ap.parse_args(argv)
-    table, info = run(a.ssp, a.t_end)
-    result = {"run": info, **common.analyse(table, min(a.window, info["t_end_s"]))}
-    a.out.mkdir(parents=True, exist_ok=True)
-    common.write_csv(a.out / "ecos.csv", table)
-    (a.out / "ecos.json").write_text(json.dumps(result, indent=2) + "\n")
-    f_star = None
-    if a.steady_json and a.steady_json.exists():
-        f_star = json.loads(a.steady_json.read_text())["steady_state"]["frequency_Hz"]
-    common.plot(table, a.out / "ecos.png", f"ecos fixed step (h = {info['step_s']} s): spin-up from rest", f_star)
-    print(json.dumps(result, indent=2))
+    host_cli.main(argv, __doc__, run, "ecos", "ecos fixed step (h = {h} s): spin-up from rest")
 
 
 if __name__ == "__main__":

@@ -13,15 +13,12 @@ simulators at every step; the script writes `<out>/libcosim.csv`, `.json` (commo
 
 from __future__ import annotations
 
-import argparse
-import importlib.metadata
-import json
 import time
 from pathlib import Path
 
 import numpy as np
 
-from . import common, ssp
+from . import host_cli, ssp
 from .fmpy_master import default_record
 
 NANO = 1_000_000_000
@@ -78,37 +75,12 @@ def run(path: Path | str = ssp.SSP, t_end: float | None = None, record=None) -> 
     if len(times) != n + 1:
         raise RuntimeError(f"expected {n + 1} samples, got {len(times)}")
     table = {"time": times / NANO, **table}
-    info = {
-        "master": "libcosim (libcosimpy " + importlib.metadata.version("libcosimpy") + ")",
-        "scheme": "fixedStep (Jacobi: step all, then transfer)",
-        "system": str(path),
-        "step_s": h,
-        "t_end_s": t_end,
-        "start_values": {f"{a}.{b}": v for (a, b), v in system.parameters().items()},
-        "wall_time_loop_s": loop_wall,
-        "wall_time_total_s": time.perf_counter() - wall0,
-    }
+    info = host_cli.run_info("libcosim", "libcosimpy", "fixedStep (Jacobi: step all, then transfer)", path, h, t_end, system, loop_wall, wall0)
     return table, info
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--ssp", type=Path, default=ssp.SSP)
-    ap.add_argument("--t-end", type=float, help="default: the package's stop time")
-    ap.add_argument("--window", type=float, default=common.WINDOW)
-    ap.add_argument("--steady-json", type=Path, help="`flapping-design drive` JSON for the plot's f*")
-    ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "cosim")
-    a = ap.parse_args(argv)
-    table, info = run(a.ssp, a.t_end)
-    result = {"run": info, **common.analyse(table, min(a.window, info["t_end_s"]))}
-    a.out.mkdir(parents=True, exist_ok=True)
-    common.write_csv(a.out / "libcosim.csv", table)
-    (a.out / "libcosim.json").write_text(json.dumps(result, indent=2) + "\n")
-    f_star = None
-    if a.steady_json and a.steady_json.exists():
-        f_star = json.loads(a.steady_json.read_text())["steady_state"]["frequency_Hz"]
-    common.plot(table, a.out / "libcosim.png", f"libcosim fixedStep (h = {info['step_s']} s): spin-up from rest", f_star)
-    print(json.dumps(result, indent=2))
+    host_cli.main(argv, __doc__, run, "libcosim", "libcosim fixedStep (h = {h} s): spin-up from rest")
 
 
 if __name__ == "__main__":
