@@ -14,7 +14,7 @@ SEQUENCES=${SEQUENCES:-100000}
 SOAK=${SOAK:-3600}
 cargo run --release -p packaging >/dev/null
 # Two binaries: both FMUs export the same C symbols, so one binary cannot link both.
-cargo build --release --example hostile_vehicle -p flapping-wing
+cargo build --release --example hostile_vehicle -p flapping-wing-fmu
 cargo build --release --example hostile_drive -p dc-motor-drive-fmu
 for r in hostile_vehicle hostile_drive; do
     bin=target/release/examples/$r

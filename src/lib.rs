@@ -4,12 +4,12 @@
 //!
 //! - [`model`]: the physics (no FMI).
 //! - [`solver`]: the adaptive Runge-Kutta integrator (the `ode-solver` crate, re-exported).
-//! - [`fmi2`]: the FlappingWing FMU: the vehicle's variable table and its binding to the
-//!   generic FMI 2.0 layer of `fmi2-slave` (no aerodynamics).
+//!
+//! No FMI here: the FlappingWing FMU (the variable table and the binding to `fmi2-slave`) is
+//! the crate `flapping-wing-fmu` in `wing-fmu/`.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod fmi2;
 pub mod model;
 pub use ode_solver as solver;

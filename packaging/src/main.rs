@@ -23,8 +23,8 @@
 
 use std::process::{Command, ExitCode};
 
-use flapping_wing::fmi2::VehicleFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
+use flapping_wing_fmu::VehicleFmu;
 use fmi2_slave::{xml, Model};
 use packaging::{cargo, common_mode, html_escape, package, target_dir, workspace_root};
 
@@ -95,7 +95,8 @@ fn run() -> Result<(), String> {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     match args.as_slice() {
         [] => {
-            let out = package::<VehicleFmu>("flapping-wing", "flapping_wing", &documentation())?;
+            let out =
+                package::<VehicleFmu>("flapping-wing-fmu", "flapping_wing_fmu", &documentation())?;
             println!("wrote {}", out.display());
             run_motor(&[])?;
             let fmu_dir = out.parent().ok_or("the FMU has no directory")?;

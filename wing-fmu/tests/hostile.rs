@@ -2,7 +2,7 @@
 //! against the FMI 2.0.4 state tables (fmi2_slave::hostile), and the bad-input table of
 //! issue 9 as tests (each once hung or killed the host).
 
-use flapping_wing::fmi2::VehicleFmu;
+use flapping_wing_fmu::VehicleFmu;
 use fmi2_slave::hostile::{Op, Session};
 use fmi2_slave::instance::{Instance, Logger};
 use fmi2_slave::types::{Fmi2Status, Fmi2Type};
@@ -43,7 +43,7 @@ fn instance() -> (Instance<VehicleFmu>, Messages) {
 }
 
 fn vr(name: &str) -> u32 {
-    flapping_wing::fmi2::variables::by_name(name).unwrap().vr
+    flapping_wing_fmu::variables::by_name(name).unwrap().vr
 }
 
 /// Exit initialisation with one parameter set: the message, if refused.
@@ -91,13 +91,13 @@ fn out_of_range_parameters_are_refused_naming_the_fmu_variable() {
 
 #[test]
 fn every_range_field_names_a_variable_that_sets_it() {
-    use flapping_wing::fmi2::names::variable_of;
-    use flapping_wing::fmi2::settings::Settings;
     use flapping_wing::model::ranges::RANGES;
+    use flapping_wing_fmu::names::variable_of;
+    use flapping_wing_fmu::settings::Settings;
     use fmi2_slave::variables::Access;
     for r in RANGES {
         let name = variable_of(r.field).unwrap_or_else(|| panic!("{} has no variable", r.field));
-        let v = flapping_wing::fmi2::variables::by_name(name).unwrap();
+        let v = flapping_wing_fmu::variables::by_name(name).unwrap();
         let Access::RealParameter { set, .. } = v.access else {
             panic!("{name}")
         };

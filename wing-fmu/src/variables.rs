@@ -247,7 +247,7 @@ mod tests {
 
     #[test]
     fn starts_come_from_the_defaults() {
-        let p = crate::model::Params::default();
+        let p = flapping_wing::model::Params::default();
         assert_eq!(
             by_name("wingChord").unwrap().start_text(),
             Some(fmi2_slave::variables::format_real(p.aero.chord))

@@ -1,7 +1,7 @@
 //! FMU-level settings: the model's [`Params`] plus what only the co-simulation layer knows
 //! (which drive, and the initial crank state).
 
-use crate::model::{cycle, Params, Vehicle};
+use flapping_wing::model::{cycle, Params, Vehicle};
 
 /// Largest |crankAngleStart| [rad]: 1e6 rad keeps a turn 1e9 times its rounding.
 pub const MAX_CRANK_ANGLE_START: f64 = 1e6;
@@ -39,7 +39,7 @@ impl Default for Settings {
 
 impl Settings {
     /// Checks the FMU-level settings; the model's parameters are checked by
-    /// [`crate::model::Vehicle::new`].
+    /// [`flapping_wing::model::Vehicle::new`].
     pub fn validate(&self) -> Result<(), String> {
         if !self.crank_angle_start.is_finite() {
             return Err(format!(

@@ -2,7 +2,7 @@
 //! atol 1e-10): crankAngle and crankWork after the 2 s default experiment at 1 ms steps,
 //! torque-driven at the defaults, against the same run at tolerance 1e-12.
 
-use flapping_wing::fmi2::VehicleFmu;
+use flapping_wing_fmu::VehicleFmu;
 use fmi2_slave::instance::{Instance, Logger};
 use fmi2_slave::types::Fmi2Status;
 
@@ -47,7 +47,7 @@ fn default_tolerance_is_within_3e_4_rad_and_2e_5_j_of_a_tight_run() {
 }
 
 /// The tolerances' convergence table of the doc comment above:
-/// `cargo test --release --test accuracy -- --ignored --nocapture`.
+/// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn print_convergence() {
@@ -66,11 +66,11 @@ fn print_convergence() {
 
 /// Right-hand-side evaluations and steps per 1 ms doStep of the default experiment, with and
 /// without the first stage carried across communication points (docs/performance.md):
-/// `cargo test --release --test accuracy -- --ignored --nocapture`.
+/// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn print_evaluations_per_do_step() {
-    use flapping_wing::fmi2::settings::{crank_torque_start, Settings};
+    use flapping_wing_fmu::settings::{crank_torque_start, Settings};
     use fmi2_slave::Model;
     let m = VehicleFmu::build(&Settings::default()).unwrap();
     let u = [crank_torque_start()];

@@ -1,7 +1,7 @@
 //! The FMU variable behind each model parameter, so that a refused parameter set names the
 //! variable the host set (`wingChord`), not the model's field (`aero.chord`).
 
-use crate::model::ParamError;
+use flapping_wing::model::ParamError;
 
 /// (model field, FMU variable). A test checks each pair against the variable table.
 pub static FIELD_TO_VARIABLE: &[(&str, &str)] = &[

@@ -1,13 +1,13 @@
 //! Criterion benches of the FlappingWing model (issue 8): the constant-speed cycle, one
 //! evaluation of the state derivatives, and one 1 ms co-simulation step through the FMI
-//! layer (torque-driven and prescribed speed). `cargo bench --bench model`.
+//! layer (torque-driven and prescribed speed). `cargo bench -p flapping-wing-fmu --bench model`.
 //! Per-call instruction counts of the packaged binary: scripts/bench.sh.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use flapping_wing::fmi2::settings::crank_torque_start;
-use flapping_wing::fmi2::VehicleFmu;
 use flapping_wing::model::cycle::{constant_speed_cycle, DEFAULT_SAMPLES};
 use flapping_wing::model::{Params, Vehicle};
+use flapping_wing_fmu::settings::crank_torque_start;
+use flapping_wing_fmu::VehicleFmu;
 use fmi2_slave::instance::{Instance, Logger};
 use fmi2_slave::types::Fmi2Status;
 use std::hint::black_box;

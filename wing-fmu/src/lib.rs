@@ -1,6 +1,6 @@
 //! The FlappingWing FMU: the vehicle's binding to the generic FMI 2.0 layer of `fmi2-slave`.
-//! It knows the model only through [`crate::model::Params`], [`crate::model::Vehicle`] and
-//! [`crate::model::Snapshot`]; no aerodynamics and no FMI machinery here.
+//! It knows the model only through [`flapping_wing::model::Params`],
+//! [`flapping_wing::model::Vehicle`] and [`flapping_wing::model::Snapshot`]; no aerodynamics and no FMI machinery here.
 //!
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`settings`]: what a host sets before initialisation.
@@ -14,6 +14,9 @@
 //! evaluates everything at the speed w (a crankSpeed set by a model-exchange host is kept
 //! as a state but not used).
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod exports;
 pub mod names;
 pub mod settings;
@@ -21,7 +24,7 @@ pub mod variables;
 
 pub use fmi2_slave::types;
 
-use crate::model::{Rates, Snapshot, Vehicle};
+use flapping_wing::model::{Rates, Snapshot, Vehicle};
 use fmi2_slave::variables::{Unit, Variable};
 use fmi2_slave::Model;
 use settings::Settings;

@@ -1,7 +1,7 @@
 //! The hand-written C types of `fmi2::types` against the bindgen-generated ones of the
 //! standard's headers (`fmi-sys`).
 
-use flapping_wing::fmi2::types::*;
+use flapping_wing_fmu::types::*;
 use fmi_sys::fmi2 as off;
 use std::mem::{align_of, offset_of, size_of};
 
@@ -112,7 +112,7 @@ fn structs_have_the_headers_layout() {
 /// values are checked above.
 #[test]
 fn exported_functions_have_the_headers_signatures() {
-    use flapping_wing::fmi2::exports as e;
+    use flapping_wing_fmu::exports as e;
     let _: unsafe extern "C" fn() -> *const std::ffi::c_char = e::fmi2GetVersion;
     let _: unsafe extern "C" fn() -> *const std::ffi::c_char = e::fmi2GetTypesPlatform;
     let _: off::fmi2FreeInstanceTYPE = Some(e::fmi2FreeInstance);

@@ -2,7 +2,7 @@
 //! Needs `target/fmu/FlappingWing.fmu` (`cargo run --release -p packaging`); without it the
 //! test is skipped, unless FMU_REQUIRED=1 (as scripts/test.sh sets) makes it fail.
 
-use flapping_wing::fmi2::variables;
+use flapping_wing_fmu::variables;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
@@ -13,7 +13,8 @@ fn vr(name: &str) -> u32 {
 
 #[test]
 fn packaged_fmu_loads_and_steps_through_the_fmi_crate() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/FlappingWing.fmu");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/FlappingWing.fmu");
     if !path.is_file() {
         assert!(
             std::env::var("FMU_REQUIRED").as_deref() != Ok("1"),

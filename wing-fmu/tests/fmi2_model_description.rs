@@ -3,14 +3,14 @@
 //! `cargo run --release -p packaging -- --write-model-description modelDescription/modelDescription.xml`
 //! and `--print-variables`.
 
-use flapping_wing::fmi2::{variables, VehicleFmu};
+use flapping_wing_fmu::{variables, VehicleFmu};
 use fmi2_slave::xml;
 
 #[test]
 fn checked_in_model_description_is_up_to_date() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
+        "/../modelDescription/modelDescription.xml"
     );
     let checked_in =
         std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml exists");
@@ -24,7 +24,7 @@ fn checked_in_model_description_is_up_to_date() {
 
 #[test]
 fn readme_variable_table_is_up_to_date() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md"))
         .expect("README.md exists");
     let table = xml::variables_markdown::<VehicleFmu>();
     assert!(

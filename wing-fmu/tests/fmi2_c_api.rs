@@ -4,9 +4,9 @@ use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
-use flapping_wing::fmi2::exports::*;
-use flapping_wing::fmi2::types::*;
-use flapping_wing::fmi2::variables::{self, guid};
+use flapping_wing_fmu::exports::*;
+use flapping_wing_fmu::types::*;
+use flapping_wing_fmu::variables::{self, guid};
 
 /// What the logger received: (status, category, message).
 type Log = Mutex<Vec<(Fmi2Status, String, String)>>;
@@ -447,10 +447,12 @@ fn last_successful_time_after_a_failed_step() {
 
 #[test]
 fn exported_symbols_are_exactly_the_fmi2_functions() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target");
+    let dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
     let candidates = [
-        dir.join("release/libflapping_wing.so"),
-        dir.join("debug/libflapping_wing.so"),
+        dir.join("release/libflapping_wing_fmu.so"),
+        dir.join("debug/libflapping_wing_fmu.so"),
     ];
     let Some(so) = candidates.iter().find(|p| p.is_file()) else {
         eprintln!("no cdylib found under target/; skipped");
