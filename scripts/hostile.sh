@@ -13,7 +13,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 SEQUENCES=${SEQUENCES:-100000}
 SOAK=${SOAK:-3600}
 cargo run --release -p packaging >/dev/null
-# Two binaries: both FMUs export the same C symbols, so one binary cannot link both.
+# One example binary per FMU, each in its binding crate.
 cargo build --release --example hostile_vehicle -p flapping-wing-fmu
 cargo build --release --example hostile_drive -p dc-motor-drive-fmu
 for r in hostile_vehicle hostile_drive; do

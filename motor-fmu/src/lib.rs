@@ -3,7 +3,9 @@
 //!
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`DriveFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
-//! - [`exports`]: the `extern "C"` functions, emitted by [`fmi2_slave::export_fmi2!`].
+//!
+//! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
+//! crate `dc-motor-drive-cdylib` (`motor-cdylib/`): this rlib exports no symbol.
 //!
 //! The parameters are [`DriveParams`] (the OCV table stays at its sourced default). Inputs:
 //! `crankSpeed` [rad/s] and `throttle` [1] (clamped to [0, 1] by the physics). Continuous
@@ -16,7 +18,6 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod exports;
 pub mod variables;
 
 pub use fmi2_slave::types;

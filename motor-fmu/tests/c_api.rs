@@ -5,7 +5,13 @@ use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::null;
 use std::sync::Mutex;
 
-use dc_motor_drive_fmu::exports::*;
+use exports::*;
+
+/// The 44 C functions, emitted into this test executable as the cdylib emits them.
+mod exports {
+    pub use fmi2_slave::exports::EXPORTED;
+    fmi2_slave::export_fmi2!(dc_motor_drive_fmu::DriveFmu);
+}
 use dc_motor_drive_fmu::types::*;
 use dc_motor_drive_fmu::variables::{guid, vr};
 
@@ -246,13 +252,13 @@ fn exported_symbols_are_exactly_the_fmi2_functions() {
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
     let candidates = [
-        target.join("release/libdc_motor_drive_fmu.so"),
-        target.join("debug/libdc_motor_drive_fmu.so"),
+        target.join("release/libdc_motor_drive_cdylib.so"),
+        target.join("debug/libdc_motor_drive_cdylib.so"),
     ];
     let Some(so) = candidates.iter().find(|p| p.is_file()) else {
         assert!(
             std::env::var("FMU_REQUIRED").as_deref() != Ok("1"),
-            "no libdc_motor_drive_fmu.so under {}; run `cargo run --release -p packaging`",
+            "no libdc_motor_drive_cdylib.so under {}; run `cargo run --release -p packaging`",
             target.display()
         );
         eprintln!("no cdylib found under target/; skipped");

@@ -2,8 +2,9 @@
 //! with the same cargo, and the zip (modelDescription.xml from the table, the binary, the
 //! documentation and the default experiment's reference result).
 //!
-//! Each FMU is packaged by its own binary, which links only its own model crate: the two
-//! model crates both export the 44 `fmi2*` symbols, so one executable cannot link both.
+//! The bindings (`flapping-wing-fmu`, `dc-motor-drive-fmu`) are rlibs without exported
+//! symbols, so the one `packaging` executable links both; the `fmi2*` symbols are only in the
+//! cdylib-only crates it builds (`flapping-wing-cdylib`, `dc-motor-drive-cdylib`).
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

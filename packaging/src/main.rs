@@ -1,8 +1,9 @@
 //! `cargo run --release -p packaging` builds both FMUs, `target/fmu/FlappingWing.fmu` and
-//! `target/fmu/DcMotorDrive.fmu` (the latter by the binary `package-dc-motor-drive`, which
-//! links only the drive's FMU crate: both model crates export the fmi2* symbols). Each is:
+//! `target/fmu/DcMotorDrive.fmu`. This one executable links both bindings (`flapping-wing-fmu`,
+//! `dc-motor-drive-fmu`): they are rlibs without exported symbols. Each FMU is:
 //!
-//! 1. `cargo build --release --lib -p <model crate>` (the cdylib) with the same cargo;
+//! 1. `cargo build --release --lib -p <cdylib crate>` (`flapping-wing-cdylib`,
+//!    `dc-motor-drive-cdylib`) with the same cargo;
 //! 2. modelDescription.xml from the variable table;
 //! 3. the default experiment simulated in-process through the same `Instance` code, as the
 //!    reference result `documentation/<ID>_ref.csv`;
@@ -21,40 +22,15 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
+use dc_motor_drive_fmu::DriveFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
 use fmi2_slave::{xml, Model};
-use packaging::{cargo, common_mode, html_escape, package, target_dir, workspace_root};
+use packaging::{common_mode, html_escape, package, target_dir};
 
-/// The binary that packages the DcMotorDrive FMU (it must not link the vehicle's crate).
-const MOTOR_BIN: &str = "package-dc-motor-drive";
-
-/// Runs the DcMotorDrive packaging binary with `args`.
-fn run_motor(args: &[&str]) -> Result<(), String> {
-    let status = Command::new(cargo())
-        .args([
-            "run",
-            "-q",
-            "--release",
-            "-p",
-            "packaging",
-            "--bin",
-            MOTOR_BIN,
-            "--",
-        ])
-        .args(args)
-        .current_dir(workspace_root())
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{MOTOR_BIN} {args:?} failed: {status}"))
-    }
-}
-
+/// documentation/index.html of FlappingWing.fmu.
 fn documentation() -> String {
     let (t0, t1, h) = VehicleFmu::DEFAULT_EXPERIMENT;
     format!(
@@ -70,6 +46,32 @@ fn documentation() -> String {
          <h2>Variables</h2>\n<pre>\n{}</pre>\n</body></html>\n",
         env!("CARGO_PKG_VERSION"),
         html_escape(&xml::variables_markdown::<VehicleFmu>())
+    )
+}
+
+/// documentation/index.html of DcMotorDrive.fmu.
+fn drive_documentation() -> String {
+    let (t0, t1, h) = DriveFmu::DEFAULT_EXPERIMENT;
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>DcMotorDrive</title></head><body>\n\
+         <h1>DcMotorDrive FMU</h1>\n\
+         <p>Battery-fed coreless DC motor with gearbox, the drive of the flapping-wing vehicle: FAULHABER 1524 T 003 SR, \
+         45:1 gearbox at 70 % efficiency, 1S 240 mAh LiPo (sources in the workspace's motor/README.md). Average-value PWM \
+         (duty = throttle clamped to [0, 1]), inductance neglected, smooth Coulomb friction, lossy gearbox. The open-circuit \
+         voltage table of the cell stays at its sourced default (it is not a parameter). FMI 2.0 model exchange and \
+         co-simulation, linux64, version {}.</p>\n\
+         <p>Inputs <code>crankSpeed</code> and <code>throttle</code>, held over a communication step (or extrapolated \
+         linearly after fmi2SetRealInputDerivatives). Continuous states: <code>stateOfCharge</code> and the energies \
+         <code>batteryEnergy</code> = <code>batteryLoss</code> + <code>copperLoss</code> + <code>frictionLoss</code> + \
+         <code>gearLoss</code> + <code>shaftWork</code>, integrated with an adaptive Dormand-Prince 5(4) method across \
+         each communication step. Connect <code>crankTorque</code> to the vehicle's <code>crankTorque</code>, the \
+         vehicle's <code>crankSpeed</code> to <code>crankSpeed</code>, and set the vehicle's <code>driveInertia</code> to \
+         <code>reflectedInertia</code>.</p>\n\
+         <p>Default experiment: {t0} s to {t1} s, step {h} s, inputs at their start values (crankSpeed 0: a stalled crank \
+         at throttle 0.843); its result is <code>DcMotorDrive_ref.csv</code>.</p>\n\
+         <h2>Variables</h2>\n<pre>\n{}</pre>\n</body></html>\n",
+        env!("CARGO_PKG_VERSION"),
+        html_escape(&xml::variables_markdown::<DriveFmu>())
     )
 }
 
@@ -95,17 +97,30 @@ fn run() -> Result<(), String> {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     match args.as_slice() {
         [] => {
-            let out =
-                package::<VehicleFmu>("flapping-wing-fmu", "flapping_wing_fmu", &documentation())?;
+            let out = package::<VehicleFmu>(
+                "flapping-wing-cdylib",
+                "flapping_wing_cdylib",
+                &documentation(),
+            )?;
             println!("wrote {}", out.display());
-            run_motor(&[])?;
+            let drive = package::<DriveFmu>(
+                "dc-motor-drive-cdylib",
+                "dc_motor_drive_cdylib",
+                &drive_documentation(),
+            )?;
+            println!("wrote {}", drive.display());
             let fmu_dir = out.parent().ok_or("the FMU has no directory")?;
             let ssp = packaging::ssp::write_package(fmu_dir, &target_dir().join("ssp"))?;
             println!("wrote {}", ssp.display());
             Ok(())
         }
         ["--model", "FlappingWing", rest @ ..] => vehicle_mode(rest),
-        ["--model", "DcMotorDrive", rest @ ..] => run_motor(rest),
+        ["--model", "DcMotorDrive", rest @ ..] => common_mode::<DriveFmu>(rest).unwrap_or_else(|| {
+            Err(format!(
+                "unknown arguments {rest:?} for DcMotorDrive; expected --write-model-description PATH, \
+                 --write-reference PATH or --print-variables"
+            ))
+        }),
         ["--model", other, ..] => Err(format!(
             "unknown model {other}; expected FlappingWing or DcMotorDrive"
         )),

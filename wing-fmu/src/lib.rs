@@ -5,7 +5,9 @@
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`settings`]: what a host sets before initialisation.
 //! - [`VehicleFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
-//! - [`exports`]: the `extern "C"` functions, emitted by [`fmi2_slave::export_fmi2!`].
+//!
+//! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
+//! crate `flapping-wing-cdylib` (`wing-cdylib/`): this rlib exports no symbol.
 //!
 //! Continuous states: `crankAngle` [rad], `crankSpeed` [rad/s], `crankWork` [J] and
 //! `aeroWork` [J]. Torque-driven, their derivatives are crankSpeed, the crank acceleration
@@ -17,7 +19,6 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod exports;
 pub mod names;
 pub mod settings;
 pub mod variables;

@@ -4,7 +4,13 @@ use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
-use flapping_wing_fmu::exports::*;
+use exports::*;
+
+/// The 44 C functions, emitted into this test executable as the cdylib emits them.
+mod exports {
+    pub use fmi2_slave::exports::EXPORTED;
+    fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+}
 use flapping_wing_fmu::types::*;
 use flapping_wing_fmu::variables::{self, guid};
 
@@ -451,8 +457,8 @@ fn exported_symbols_are_exactly_the_fmi2_functions() {
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
     let candidates = [
-        dir.join("release/libflapping_wing_fmu.so"),
-        dir.join("debug/libflapping_wing_fmu.so"),
+        dir.join("release/libflapping_wing_cdylib.so"),
+        dir.join("debug/libflapping_wing_cdylib.so"),
     ];
     let Some(so) = candidates.iter().find(|p| p.is_file()) else {
         eprintln!("no cdylib found under target/; skipped");

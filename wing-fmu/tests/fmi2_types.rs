@@ -112,7 +112,9 @@ fn structs_have_the_headers_layout() {
 /// values are checked above.
 #[test]
 fn exported_functions_have_the_headers_signatures() {
-    use flapping_wing_fmu::exports as e;
+    mod e {
+        fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+    }
     let _: unsafe extern "C" fn() -> *const std::ffi::c_char = e::fmi2GetVersion;
     let _: unsafe extern "C" fn() -> *const std::ffi::c_char = e::fmi2GetTypesPlatform;
     let _: off::fmi2FreeInstanceTYPE = Some(e::fmi2FreeInstance);
