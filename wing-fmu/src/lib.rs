@@ -1,11 +1,13 @@
 //! The FlappingWing FMU: the vehicle's binding to the generic FMI 2.0 layer of `fmi2-slave`.
-//! It knows the model only through [`crate::model::Params`], [`crate::model::Vehicle`] and
-//! [`crate::model::Snapshot`]; no aerodynamics and no FMI machinery here.
+//! It knows the model only through [`flapping_wing::model::Params`],
+//! [`flapping_wing::model::Vehicle`] and [`flapping_wing::model::Snapshot`]; no aerodynamics and no FMI machinery here.
 //!
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`settings`]: what a host sets before initialisation.
 //! - [`VehicleFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
-//! - [`exports`]: the `extern "C"` functions, emitted by [`fmi2_slave::export_fmi2!`].
+//!
+//! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
+//! crate `flapping-wing-cdylib` (`wing-cdylib/`): this rlib exports no symbol.
 //!
 //! Continuous states: `crankAngle` [rad], `crankSpeed` [rad/s], `crankWork` [J] and
 //! `aeroWork` [J]. Torque-driven, their derivatives are crankSpeed, the crank acceleration
@@ -14,14 +16,16 @@
 //! evaluates everything at the speed w (a crankSpeed set by a model-exchange host is kept
 //! as a state but not used).
 
-pub mod exports;
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod names;
 pub mod settings;
 pub mod variables;
 
 pub use fmi2_slave::types;
 
-use crate::model::{Rates, Snapshot, Vehicle};
+use flapping_wing::model::{Rates, Snapshot, Vehicle};
 use fmi2_slave::variables::{Unit, Variable};
 use fmi2_slave::Model;
 use settings::Settings;
