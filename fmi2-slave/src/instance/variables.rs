@@ -1,0 +1,201 @@
+//! Get and set of variables through the model's variable table.
+
+use super::*;
+use crate::model::Model;
+use crate::variables::{Access, BaseType, Variable};
+
+impl<M: Model> Instance<M> {
+    fn lookup(
+        &self,
+        base: BaseType,
+        vr: u32,
+    ) -> CallResult<&'static Variable<M::Settings, M::Outputs>> {
+        let t = table::<M>();
+        t.find(base, vr).ok_or_else(|| {
+            let other = [BaseType::Real, BaseType::Integer, BaseType::Boolean]
+                .into_iter()
+                .filter_map(|b| t.find(b, vr))
+                .next()
+                .map(|v| {
+                    format!(
+                        " (it is the {} variable `{}`)",
+                        v.base_type().name(),
+                        v.name
+                    )
+                })
+                .unwrap_or_default();
+            Failure::error(format!(
+                "value reference {vr} is not a {} variable{other}; valid references are {}",
+                base.name(),
+                t.vr_ranges(base)
+            ))
+        })
+    }
+
+    /// The model and the states to evaluate: in initialization mode a model built from the
+    /// current settings and the initial states, else the built model and the current states.
+    pub(super) fn with_model<T>(
+        &self,
+        what: &str,
+        f: impl FnOnce(&M, &M::States) -> Result<T, String>,
+    ) -> CallResult<T> {
+        let t = self.time();
+        let r = match (&self.model, self.core.phase) {
+            (Some(m), p) if p != Phase::InitializationMode => f(m, &self.core.x),
+            _ => {
+                let m = M::build(&self.core.settings)
+                    .map_err(|e| Failure::error(format!("cannot compute the {what}: {e}")))?;
+                f(&m, &M::initial_states(&self.core.settings))
+            }
+        };
+        r.map_err(|e| Failure::error(format!("cannot compute the {what} at t = {t} s: {e}")))
+    }
+
+    /// The outputs at the current time, state and input, computed on first use.
+    fn outputs(&mut self) -> CallResult<M::Outputs> {
+        if let Some(s) = &self.outputs {
+            return Ok(s.clone());
+        }
+        let (t, u) = (self.time(), self.core.inputs.clone());
+        let out = self.with_model("outputs", |m, x| m.outputs(t, x, &u))?;
+        self.outputs = Some(out.clone());
+        Ok(out)
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        let vars = vrs
+            .iter()
+            .map(|&vr| self.lookup(BaseType::Real, vr))
+            .collect::<CallResult<Vec<_>>>()?;
+        let t = table::<M>();
+        for (var, out) in vars.into_iter().zip(values.iter_mut()) {
+            *out = match var.access {
+                Access::RealParameter { get, .. } => get(&self.core.settings),
+                Access::RealInput { .. } => {
+                    let i = t.input_position(var.vr).expect("an input of the table");
+                    self.core.inputs[i]
+                }
+                Access::RealOutput { get, .. } | Access::RealDerivative { get, .. } => {
+                    get(&self.outputs()?)
+                }
+                _ => unreachable!("lookup returned a Real variable"),
+            };
+        }
+        Ok(())
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        let vars = vrs
+            .iter()
+            .map(|&vr| self.lookup(BaseType::Integer, vr))
+            .collect::<CallResult<Vec<_>>>()?;
+        for (var, out) in vars.into_iter().zip(values.iter_mut()) {
+            if let Access::IntegerParameter { get, .. } = var.access {
+                *out = get(&self.core.settings);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
+        let vars = vrs
+            .iter()
+            .map(|&vr| self.lookup(BaseType::Boolean, vr))
+            .collect::<CallResult<Vec<_>>>()?;
+        for (var, out) in vars.into_iter().zip(values.iter_mut()) {
+            if let Access::BooleanParameter { get, .. } = var.access {
+                *out = get(&self.core.settings);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetString / fmi2SetString: there are no String variables.
+    pub fn no_strings(&self, vrs: &[u32]) -> CallResult {
+        match vrs.first() {
+            None => Ok(()),
+            Some(vr) => Err(Failure::error(format!(
+                "value reference {vr} is not a String variable; this FMU has no String variables"
+            ))),
+        }
+    }
+
+    fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {
+        match var.access {
+            Access::RealOutput { .. } | Access::RealDerivative { .. } => Err(Failure::error(format!(
+                "`{}` (value reference {}) is {}; only inputs and parameters can be set",
+                var.name, var.vr,
+                if matches!(var.access, Access::RealOutput { .. }) { "an output" } else { "a calculated local" }
+            ))),
+            Access::RealInput { .. } => Ok(()),
+            _ if matches!(self.core.phase, Phase::Instantiated | Phase::InitializationMode) => Ok(()),
+            _ => Err(Failure::error(format!(
+                "parameter `{}` has variability fixed and cannot be set in state {}; set it before fmi2ExitInitializationMode",
+                var.name,
+                self.core.phase.name()
+            ))),
+        }
+    }
+
+    /// fmi2SetReal: all value references are checked before any value is set.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        let mut vars = Vec::with_capacity(vrs.len());
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Real, vr)?;
+            self.check_settable(var)?;
+            if matches!(var.access, Access::RealInput { .. }) && !x.is_finite() {
+                return Err(Failure::error(format!(
+                    "input `{}` must be finite, got {x}",
+                    var.name
+                )));
+            }
+            vars.push(var);
+        }
+        let t = table::<M>();
+        for (var, &x) in vars.into_iter().zip(values) {
+            match var.access {
+                Access::RealParameter { set, .. } => set(&mut self.core.settings, x),
+                Access::RealInput { .. } => {
+                    let i = t.input_position(var.vr).expect("an input of the table");
+                    self.core.inputs[i] = x;
+                }
+                _ => unreachable!("checked settable"),
+            }
+        }
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        let mut next = self.core.settings.clone();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Integer, vr)?;
+            self.check_settable(var)?;
+            if let Access::IntegerParameter { set, .. } = var.access {
+                set(&mut next, x).map_err(Failure::error)?;
+            }
+        }
+        self.core.settings = next;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2SetBoolean.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
+        let mut next = self.core.settings.clone();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Boolean, vr)?;
+            self.check_settable(var)?;
+            if let Access::BooleanParameter { set, .. } = var.access {
+                set(&mut next, x);
+            }
+        }
+        self.core.settings = next;
+        self.outputs = None;
+        Ok(())
+    }
+}
