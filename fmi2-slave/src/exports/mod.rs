@@ -3,13 +3,14 @@
 //! `Result` to an `fmi2Status` and logs through the host's logger callback (never stderr).
 //! A caught panic becomes fmi2Fatal with the panic message logged.
 //!
-//! Extern "C" functions cannot be generic: an FMU crate invokes [`export_fmi2!`] once with
-//! its model type, which emits the 44 `#[no_mangle]` functions, each forwarding to the
-//! generic function of the same name here. This crate never invokes the macro, so it
-//! exports nothing by itself. The 44 signatures are written once, in [`fmi2_functions!`];
-//! the macro and [`EXPORTED`] are both generated from that list.
+//! Extern "C" functions cannot be generic: an FMU crate invokes
+//! [`export_fmi2!`](crate::export_fmi2) once with its model type, which emits the 44
+//! `#[no_mangle]` functions, each forwarding to the generic function of the same name here.
+//! This crate never invokes the macro, so it exports nothing by itself. The 44 signatures
+//! are written once, in [`fmi2_functions!`](crate::fmi2_functions); the macro and
+//! [`EXPORTED`] are both generated from that list.
 //!
-//! - [`ffi`]: the host's logger, panic guarding, pointers to slices.
+//! - `ffi`: the host's logger, panic guarding, pointers to slices.
 //! - [`common`]: instantiation, lifecycle, get/set (both interfaces).
 //! - [`fmu_state`]: saved, serialized and restored FMU states.
 //! - [`co_simulation`] and [`model_exchange`]: the functions of each interface.
@@ -83,7 +84,8 @@ macro_rules! fmi2_functions {
     };
 }
 
-/// The `#[no_mangle]` shims of [`export_fmi2!`], generated from [`fmi2_functions!`].
+/// The `#[no_mangle]` shims of [`export_fmi2!`](crate::export_fmi2), generated from
+/// [`fmi2_functions!`](crate::fmi2_functions).
 #[doc(hidden)]
 #[macro_export]
 macro_rules! fmi2_shims {
@@ -106,12 +108,12 @@ macro_rules! fmi2_shims {
     };
 }
 
-/// The names in [`fmi2_functions!`], as [`EXPORTED`].
+/// The names in [`fmi2_functions!`](crate::fmi2_functions), as [`EXPORTED`].
 #[doc(hidden)]
 #[macro_export]
 macro_rules! fmi2_names {
     ({} $($kind:ident fn $name:ident($($arg:ident: $t:ty),*) -> $ret:ty;)*) => {
-        /// Every function [`export_fmi2!`] exports: the complete FMI 2.0 list.
+        /// Every function [`export_fmi2!`](crate::export_fmi2) exports: the complete FMI 2.0 list.
         pub const EXPORTED: &[&str] = &[$(stringify!($name)),*];
     };
 }
