@@ -127,6 +127,13 @@ struct Frozen {
     springs: [SpringState; 2],
 }
 
+impl Frozen {
+    /// Q_spring: the generalised torque of both wings' springs on t1 [N m].
+    fn spring_torque(&self) -> f64 {
+        self.springs[0].torque + self.springs[1].torque
+    }
+}
+
 /// A solved crank acceleration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Acceleration {
@@ -262,7 +269,7 @@ impl Vehicle {
         let r = &fz.reflected;
         let q_aero = wings[0].flap_moment * fz.pose.flap_right.d1
             + wings[1].flap_moment * fz.pose.flap_left.d1;
-        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        let q_spring = fz.spring_torque();
         let inertia = (r.d + self.params.drive.inertia) * t1dd + r.c * t1d * t1d;
         let (gravity, aero, spring) = (r.g, -q_aero, -q_spring);
         LoadTorque {
@@ -314,24 +321,13 @@ impl Vehicle {
         t1d: f64,
         crank_torque: f64,
     ) -> Result<Rates, ModelError> {
-        self.rates_torque_driven_with(t1, t1d, crank_torque)
-            .map(|(r, _)| r)
-    }
-
-    /// [`Self::rates_torque_driven`] with the solved acceleration.
-    fn rates_torque_driven_with(
-        &self,
-        t1: f64,
-        t1d: f64,
-        crank_torque: f64,
-    ) -> Result<(Rates, Acceleration), ModelError> {
         check_finite(t1, t1d, crank_torque)?;
         let fz = self.frozen(t1);
-        with_scratch(|scratch| self.rates_on(&fz, t1, t1d, crank_torque, scratch))
+        with_scratch(|scratch| self.rates_on(&fz, t1, t1d, crank_torque, scratch)).map(|(r, _)| r)
     }
 
-    /// [`Self::rates_torque_driven_with`] on the frozen terms; leaves the strip coefficients
-    /// in `scratch.strips`.
+    /// [`Self::rates_torque_driven`] on the frozen terms, with the solved acceleration; leaves
+    /// the strip coefficients in `scratch.strips`.
     fn rates_on(
         &self,
         fz: &Frozen,
@@ -340,28 +336,26 @@ impl Vehicle {
         crank_torque: f64,
         scratch: &mut Scratch,
     ) -> Result<(Rates, Acceleration), ModelError> {
-        {
-            let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
-            let sums = |a: f64| self.aero.sums(&scratch.strips, a);
-            let at = match acc {
-                Acceleration::Root(a) => sums(a),
-                Acceleration::Jump { lo, hi, weight_hi } => {
-                    let (s_lo, s_hi) = (sums(lo), sums(hi));
-                    let l = |x: f64, y: f64| x + weight_hi * (y - x);
-                    StripSums {
-                        torque: l(s_lo.torque, s_hi.torque),
-                        power: l(s_lo.power, s_hi.power),
-                    }
+        let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
+        let sums = |a: f64| self.aero.sums(&scratch.strips, a);
+        let at = match acc {
+            Acceleration::Root(a) => sums(a),
+            Acceleration::Jump { lo, hi, weight_hi } => {
+                let (s_lo, s_hi) = (sums(lo), sums(hi));
+                let l = |x: f64, y: f64| x + weight_hi * (y - x);
+                StripSums {
+                    torque: l(s_lo.torque, s_hi.torque),
+                    power: l(s_lo.power, s_hi.power),
                 }
-            };
-            let rates = Rates {
-                crank_acceleration: acc.value(),
-                load_torque: crank_torque,
-                aero_power: at.power,
-                aero_torque: at.torque,
-            };
-            Ok((rates, acc))
-        }
+            }
+        };
+        let rates = Rates {
+            crank_acceleration: acc.value(),
+            load_torque: crank_torque,
+            aero_power: at.power,
+            aero_torque: at.torque,
+        };
+        Ok((rates, acc))
     }
 
     /// The load torque and air power of the crank turning at the constant speed `t1d`
@@ -377,7 +371,7 @@ impl Vehicle {
         self.fill_coefficients(fz, t1, t1d, scratch);
         let sums = self.aero.sums(&scratch.strips, 0.0);
         let r = &fz.reflected;
-        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        let q_spring = fz.spring_torque();
         Rates {
             crank_acceleration: 0.0,
             load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
@@ -397,7 +391,7 @@ impl Vehicle {
     fn residual_at(&self, fz: &Frozen, coefs: &[StripCoef], t1d: f64, torque: f64, a: f64) -> f64 {
         let r = &fz.reflected;
         let q_aero = self.aero.torque(coefs, a);
-        let q_spring = fz.springs[0].torque + fz.springs[1].torque;
+        let q_spring = fz.spring_torque();
         let inertia = (r.d + self.params.drive.inertia) * a + r.c * t1d * t1d;
         inertia + r.g + -q_aero + -q_spring - torque
     }
@@ -697,7 +691,7 @@ impl Vehicle {
         let d_total = rf.d + self.params.drive.inertia;
         let inertia = d_total * a + rf.c * t1d * t1d;
         let (gravity, aero) = (rf.g, -r.aero_torque);
-        let spring = -(fz.springs[0].torque + fz.springs[1].torque);
+        let spring = -fz.spring_torque();
         let total = inertia + gravity + aero + spring;
         let [(lift_right, thrust_right), (lift_left, thrust_left)] = forces;
         Snapshot {
