@@ -179,3 +179,51 @@ fn assert_outputs_close(o: &Snapshot, s: &Snapshot, rel: f64) {
         );
     }
 }
+
+/// The outputs read right after an evaluation reuse its solve (per-thread cache keyed by the
+/// vehicle and the inputs bit for bit): they are bit-identical to the outputs computed with
+/// nothing cached, and a different vehicle or input never picks up another's solve.
+#[test]
+fn outputs_after_an_evaluation_equal_a_fresh_evaluation() {
+    let vs = vehicles();
+    let other = Vehicle::new(Params::default()).unwrap();
+    for v in &vs {
+        for &(t1, t1d, torque) in &[
+            (0.3, 25.0, 0.06),
+            (2.1, 18.0, -0.02),
+            (4.0, 40.0, 0.2),
+            (0.611, 30.0, -0.05),
+        ] {
+            for prescribed in [false, true] {
+                let tq = (!prescribed).then_some(torque);
+                // Fresh: the other vehicle evaluated last, at other inputs.
+                other.rates_torque_driven(t1 + 1.0, t1d, torque).unwrap();
+                let fresh = v.snapshot_one_pass(t1, t1d, tq).unwrap();
+                // Right after this vehicle's evaluation at the same inputs.
+                if prescribed {
+                    v.rates_prescribed(t1, t1d);
+                } else {
+                    v.rates_torque_driven(t1, t1d, torque).unwrap();
+                }
+                let reused = v.snapshot_one_pass(t1, t1d, tq).unwrap();
+                assert_eq!(fresh, reused, "{t1} {t1d} {tq:?}");
+                // Another vehicle at the same inputs must not reuse v's solve.
+                let o_fresh = {
+                    other.rates_torque_driven(t1 + 1.0, t1d, torque).unwrap();
+                    other.snapshot_one_pass(t1, t1d, tq).unwrap()
+                };
+                if prescribed {
+                    v.rates_prescribed(t1, t1d);
+                } else {
+                    v.rates_torque_driven(t1, t1d, torque).unwrap();
+                }
+                assert_eq!(other.snapshot_one_pass(t1, t1d, tq).unwrap(), o_fresh);
+                // The torque is part of the key.
+                if !prescribed {
+                    v.rates_torque_driven(t1, t1d, torque + 0.01).unwrap();
+                    assert_eq!(v.snapshot_one_pass(t1, t1d, tq).unwrap(), fresh);
+                }
+            }
+        }
+    }
+}

@@ -1,6 +1,7 @@
 //! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
 
 use std::cell::{Cell, RefCell};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::aero::{StripCoef, StripModel, StripSums, WingLoads, WingMotion};
 use super::dynamics::{LinkInertia, Reflected};
@@ -114,6 +115,9 @@ impl Snapshot {
 /// The vehicle with its parameters validated and the derived constants precomputed.
 #[derive(Debug, Clone)]
 pub struct Vehicle {
+    /// Tells this vehicle's last solve in the per-thread scratch from another's (a clone
+    /// shares it: same parameters, same results).
+    id: u64,
     params: Params,
     linkage: Linkage,
     inertia: LinkInertia,
@@ -165,7 +169,41 @@ impl Acceleration {
 struct Scratch {
     strips: Vec<StripCoef>,
     breaks: Vec<f64>,
+    /// Where `strips` were computed and what was solved on them: the outputs read right
+    /// after a step are at the state of its last evaluation, and reuse it.
+    solved: Option<(SolveKey, Solved)>,
 }
+
+/// The inputs of one evaluation, bit for bit: vehicle, t1, t1d and the crank torque (`None`
+/// at prescribed speed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct SolveKey {
+    vehicle: u64,
+    t1: u64,
+    t1d: u64,
+    torque: Option<u64>,
+}
+
+impl SolveKey {
+    fn new(vehicle: u64, t1: f64, t1d: f64, torque: Option<f64>) -> Self {
+        Self {
+            vehicle,
+            t1: t1.to_bits(),
+            t1d: t1d.to_bits(),
+            torque: torque.map(f64::to_bits),
+        }
+    }
+}
+
+/// The result of one evaluation on the strips of [`Scratch`].
+#[derive(Debug, Clone, Copy)]
+struct Solved {
+    rates: Rates,
+    acceleration: Acceleration,
+}
+
+/// Source of [`Vehicle`] ids.
+static NEXT_VEHICLE_ID: AtomicU64 = AtomicU64::new(0);
 
 thread_local! {
     static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
@@ -215,6 +253,7 @@ impl Vehicle {
     pub fn new(params: Params) -> Result<Self, ParamError> {
         params.validate()?;
         Ok(Self {
+            id: NEXT_VEHICLE_ID.fetch_add(1, Ordering::Relaxed),
             linkage: Linkage::new(&params.geometry),
             inertia: LinkInertia::new(&params),
             aero: StripModel::new(&params),
@@ -355,7 +394,24 @@ impl Vehicle {
             aero_power: at.power,
             aero_torque: at.torque,
         };
+        scratch.solved = Some((
+            SolveKey::new(self.id, t1, t1d, Some(crank_torque)),
+            Solved {
+                rates,
+                acceleration: acc,
+            },
+        ));
         Ok((rates, acc))
+    }
+
+    /// The rates and acceleration of the last evaluation on `scratch` if it was at exactly
+    /// these inputs (its strip coefficients are still in `scratch.strips`).
+    fn reuse(&self, scratch: &Scratch, t1: f64, t1d: f64, torque: Option<f64>) -> Option<Solved> {
+        let key = SolveKey::new(self.id, t1, t1d, torque);
+        match scratch.solved {
+            Some((k, solved)) if k == key => Some(solved),
+            _ => None,
+        }
     }
 
     /// The load torque and air power of the crank turning at the constant speed `t1d`
@@ -372,16 +428,25 @@ impl Vehicle {
         let sums = self.aero.sums(&scratch.strips, 0.0);
         let r = &fz.reflected;
         let q_spring = fz.spring_torque();
-        Rates {
+        let rates = Rates {
             crank_acceleration: 0.0,
             load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
             aero_power: sums.power,
             aero_torque: sums.torque,
-        }
+        };
+        scratch.solved = Some((
+            SolveKey::new(self.id, t1, t1d, None),
+            Solved {
+                rates,
+                acceleration: Acceleration::Root(0.0),
+            },
+        ));
+        rates
     }
 
     /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
     fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
+        scratch.solved = None;
         scratch.strips.clear();
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
         self.aero.coefficients(&motions, &mut scratch.strips);
@@ -406,7 +471,7 @@ impl Vehicle {
         scratch: &mut Scratch,
     ) -> Result<Acceleration, ModelError> {
         self.fill_coefficients(fz, t1, t1d, scratch);
-        let Scratch { strips, breaks } = scratch;
+        let Scratch { strips, breaks, .. } = scratch;
         let coefs: &[StripCoef] = strips;
         solve_residual(
             |a| self.residual_at(fz, coefs, t1d, crank_torque, a),
@@ -648,9 +713,13 @@ impl Vehicle {
             fz.pose.flap_left.value.cos(),
         ];
         with_scratch(|scratch| {
+            let reused = self.reuse(scratch, t1, t1d, crank_torque);
             let (rates, forces) = match crank_torque {
                 Some(torque) => {
-                    let (r, acc) = self.rates_on(&fz, t1, t1d, torque, scratch)?;
+                    let (r, acc) = match reused {
+                        Some(s) => (s.rates, s.acceleration),
+                        None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
+                    };
                     let forces = |a: f64| self.aero.coefficient_forces(&scratch.strips, a, cos_phi);
                     let f = match acc {
                         Acceleration::Root(a) => forces(a),
@@ -663,7 +732,10 @@ impl Vehicle {
                     (r, f)
                 }
                 None => {
-                    let r = self.prescribed_on(&fz, t1, t1d, scratch);
+                    let r = match reused {
+                        Some(s) => s.rates,
+                        None => self.prescribed_on(&fz, t1, t1d, scratch),
+                    };
                     (
                         r,
                         self.aero.coefficient_forces(&scratch.strips, 0.0, cos_phi),

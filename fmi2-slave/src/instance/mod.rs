@@ -42,6 +42,73 @@ pub struct Instance<M: Model> {
     /// The derivative at the end of the last fmi2DoStep, reused as the first stage of the next
     /// when time, states and inputs are bit-for-bit those it was evaluated at.
     fsal: Fsal<M::States>,
+    /// Table positions by base type and value reference (fmi2Get/Set without a search).
+    index: VrIndex,
+}
+
+/// Where each variable of a table sits, by base type (Real, Integer, Boolean) and value
+/// reference: `slots[base][vr]` is its position in the table.
+struct VrIndex {
+    slots: [Vec<Option<u16>>; 3],
+    /// A reference above [`VrIndex::MAX_VR`] exists: those are searched for.
+    sparse: bool,
+    /// Value references of the Real inputs in the order the model receives them.
+    inputs: Vec<u32>,
+}
+
+impl VrIndex {
+    fn new<S: Default, O>(t: &Table<S, O>) -> Self {
+        let mut slots: [Vec<Option<u16>>; 3] = Default::default();
+        let mut sparse = false;
+        for (i, v) in t.0.iter().enumerate() {
+            let s = &mut slots[Self::slot(v.base_type())];
+            let vr = v.vr as usize;
+            if vr > Self::MAX_VR || i > usize::from(u16::MAX) {
+                sparse = true;
+                continue;
+            }
+            if s.len() <= vr {
+                s.resize(vr + 1, None);
+            }
+            // The first of a duplicated reference wins, as in `Table::find`.
+            if s[vr].is_none() {
+                s[vr] = u16::try_from(i).ok();
+            }
+        }
+        let inputs = t.inputs().iter().map(|v| v.vr).collect();
+        Self {
+            slots,
+            sparse,
+            inputs,
+        }
+    }
+
+    /// Position of the Real input `vr` among the inputs.
+    fn input_position(&self, vr: u32) -> Option<usize> {
+        self.inputs.iter().position(|&v| v == vr)
+    }
+
+    /// Largest value reference kept in the dense index.
+    const MAX_VR: usize = 1 << 16;
+
+    fn slot(base: crate::variables::BaseType) -> usize {
+        use crate::variables::BaseType;
+        match base {
+            BaseType::Real => 0,
+            BaseType::Integer => 1,
+            BaseType::Boolean => 2,
+        }
+    }
+
+    /// The table position of the variable of `base` with reference `vr`, or `None` when
+    /// there is none (or the table must be searched, see [`VrIndex::sparse`]).
+    fn get(&self, base: crate::variables::BaseType, vr: u32) -> Option<usize> {
+        let s = &self.slots[Self::slot(base)];
+        usize::try_from(vr)
+            .ok()
+            .and_then(|vr| s.get(vr).copied().flatten())
+            .map(usize::from)
+    }
 }
 
 /// The last stage of an integration and where it was evaluated (time, states, inputs).
@@ -106,6 +173,7 @@ impl<M: Model> Instance<M> {
             model: None,
             outputs: None,
             fsal: Fsal::empty(),
+            index: VrIndex::new(&table::<M>()),
         }
     }
 

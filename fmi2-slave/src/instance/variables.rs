@@ -11,7 +11,15 @@ impl<M: Model> Instance<M> {
         vr: u32,
     ) -> CallResult<&'static Variable<M::Settings, M::Outputs>> {
         let t = table::<M>();
-        t.find(base, vr).ok_or_else(|| {
+        if let Some(i) = self.index.get(base, vr) {
+            return Ok(&t.0[i]);
+        }
+        let found = if self.index.sparse {
+            t.find(base, vr)
+        } else {
+            None
+        };
+        found.ok_or_else(|| {
             let other = [BaseType::Real, BaseType::Integer, BaseType::Boolean]
                 .into_iter()
                 .filter_map(|b| t.find(b, vr))
@@ -56,30 +64,44 @@ impl<M: Model> Instance<M> {
         if let Some(s) = &self.outputs {
             return Ok(s.clone());
         }
-        let (t, u) = (self.time(), self.core.inputs.clone());
-        let out = self.with_model("outputs", |m, x| m.outputs(t, x, &u))?;
+        let t = self.time();
+        let u = &self.core.inputs;
+        let out = self.with_model("outputs", |m, x| m.outputs(t, x, u))?;
         self.outputs = Some(out.clone());
         Ok(out)
     }
 
-    /// fmi2GetReal.
+    /// fmi2GetReal: all value references are checked before any value is written (no
+    /// allocation: the references are looked up twice).
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
-        let vars = vrs
-            .iter()
-            .map(|&vr| self.lookup(BaseType::Real, vr))
-            .collect::<CallResult<Vec<_>>>()?;
-        let t = table::<M>();
-        for (var, out) in vars.into_iter().zip(values.iter_mut()) {
-            *out = match var.access {
-                Access::RealParameter { get, .. } => get(&self.core.settings),
-                Access::RealInput { .. } => {
-                    let i = t.input_position(var.vr).expect("an input of the table");
+        let mut needs_outputs = false;
+        for &vr in vrs {
+            let var = self.lookup(BaseType::Real, vr)?;
+            needs_outputs |= matches!(
+                var.access,
+                Access::RealOutput { .. } | Access::RealDerivative { .. }
+            );
+        }
+        let outputs = if needs_outputs {
+            Some(self.outputs()?)
+        } else {
+            None
+        };
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let var = self.lookup(BaseType::Real, vr)?;
+            *out = match (var.access, &outputs) {
+                (Access::RealParameter { get, .. }, _) => get(&self.core.settings),
+                (Access::RealInput { .. }, _) => {
+                    let i = self
+                        .index
+                        .input_position(vr)
+                        .expect("an input of the table");
                     self.core.inputs[i]
                 }
-                Access::RealOutput { get, .. } | Access::RealDerivative { get, .. } => {
-                    get(&self.outputs()?)
+                (Access::RealOutput { get, .. } | Access::RealDerivative { get, .. }, Some(o)) => {
+                    get(o)
                 }
-                _ => unreachable!("lookup returned a Real variable"),
+                _ => unreachable!("lookup returned a Real variable; outputs computed if needed"),
             };
         }
         Ok(())
@@ -87,11 +109,11 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
-        let vars = vrs
-            .iter()
-            .map(|&vr| self.lookup(BaseType::Integer, vr))
-            .collect::<CallResult<Vec<_>>>()?;
-        for (var, out) in vars.into_iter().zip(values.iter_mut()) {
+        for &vr in vrs {
+            self.lookup(BaseType::Integer, vr)?;
+        }
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let var = self.lookup(BaseType::Integer, vr)?;
             if let Access::IntegerParameter { get, .. } = var.access {
                 *out = get(&self.core.settings);
             }
@@ -101,11 +123,11 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetBoolean.
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
-        let vars = vrs
-            .iter()
-            .map(|&vr| self.lookup(BaseType::Boolean, vr))
-            .collect::<CallResult<Vec<_>>>()?;
-        for (var, out) in vars.into_iter().zip(values.iter_mut()) {
+        for &vr in vrs {
+            self.lookup(BaseType::Boolean, vr)?;
+        }
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let var = self.lookup(BaseType::Boolean, vr)?;
             if let Access::BooleanParameter { get, .. } = var.access {
                 *out = get(&self.core.settings);
             }
@@ -140,9 +162,9 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi2SetReal: all value references are checked before any value is set.
+    /// fmi2SetReal: all value references are checked before any value is set (no
+    /// allocation: the references are looked up twice).
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        let mut vars = Vec::with_capacity(vrs.len());
         for (&vr, &x) in vrs.iter().zip(values) {
             let var = self.lookup(BaseType::Real, vr)?;
             self.check_settable(var)?;
@@ -152,14 +174,16 @@ impl<M: Model> Instance<M> {
                     var.name
                 )));
             }
-            vars.push(var);
         }
-        let t = table::<M>();
-        for (var, &x) in vars.into_iter().zip(values) {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Real, vr)?;
             match var.access {
                 Access::RealParameter { set, .. } => set(&mut self.core.settings, x),
                 Access::RealInput { .. } => {
-                    let i = t.input_position(var.vr).expect("an input of the table");
+                    let i = self
+                        .index
+                        .input_position(vr)
+                        .expect("an input of the table");
                     self.core.inputs[i] = x;
                 }
                 _ => unreachable!("checked settable"),
