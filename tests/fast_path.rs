@@ -2,7 +2,7 @@
 //! acceleration) agrees with the full strip model: loads, stall breakpoints, the solved
 //! acceleration with its Filippov blend, and the prescribed-speed load torque.
 
-use flapping_wing::model::aero::WingMotion;
+use flapping_wing::model::aero::{StripBlocks, WingMotion};
 use flapping_wing::model::{Params, Snapshot, Vehicle};
 use std::f64::consts::PI;
 
@@ -40,10 +40,10 @@ fn coefficient_sums_equal_the_strip_model() {
         for k in 0..72 {
             let t1 = 2.0 * PI * k as f64 / 72.0 + 0.01;
             for t1d in [3.0, 22.0, -15.0] {
-                let mut coefs = Vec::new();
-                m.coefficients(&motions(&v, t1, t1d), &mut coefs);
+                let mut blocks = StripBlocks::default();
+                blocks.build(m, &motions(&v, t1, t1d));
                 for a in [0.0, 350.0, -2000.0, 1e4] {
-                    let s = m.sums(&coefs, a);
+                    let s = blocks.sums(a);
                     let pose = v.linkage().pose(t1);
                     let w = v.wings(t1, t1d, a);
                     let torque = w[0].flap_moment * pose.flap_right.d1
@@ -75,10 +75,10 @@ fn coefficient_breakpoints_equal_the_strip_model() {
         for k in 0..36 {
             let t1 = 2.0 * PI * k as f64 / 36.0;
             let ms = motions(&v, t1, 22.0);
-            let mut coefs = Vec::new();
-            m.coefficients(&ms, &mut coefs);
+            let mut blocks = StripBlocks::default();
+            blocks.build(m, &ms);
             let mut fast = Vec::new();
-            m.coefficient_breakpoints(&coefs, &mut fast);
+            blocks.breakpoints(&mut fast);
             let mut full = Vec::new();
             for mo in &ms {
                 m.stall_breakpoints(&m.wing_frame(mo), &mut full);

@@ -3,7 +3,7 @@
 use std::cell::{Cell, RefCell};
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use super::aero::{StripCoef, StripModel, StripSums, WingLoads, WingMotion};
+use super::aero::{StripBlocks, StripModel, StripSums, WingLoads, WingMotion};
 use super::dynamics::{LinkInertia, Reflected};
 use super::error::{ModelError, ParamError};
 use super::kinematics::{Linkage, Pose};
@@ -167,7 +167,7 @@ impl Acceleration {
 /// evaluation allocates nothing once the buffers have grown to the strip count.
 #[derive(Default)]
 struct Scratch {
-    strips: Vec<StripCoef>,
+    strips: StripBlocks,
     breaks: Vec<f64>,
     /// Where `strips` were computed and what was solved on them: the outputs read right
     /// after a step are at the state of its last evaluation, and reuse it.
@@ -376,7 +376,7 @@ impl Vehicle {
         scratch: &mut Scratch,
     ) -> Result<(Rates, Acceleration), ModelError> {
         let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
-        let sums = |a: f64| self.aero.sums(&scratch.strips, a);
+        let sums = |a: f64| scratch.strips.sums(a);
         let at = match acc {
             Acceleration::Root(a) => sums(a),
             Acceleration::Jump { lo, hi, weight_hi } => {
@@ -425,7 +425,7 @@ impl Vehicle {
     /// `scratch.strips`.
     fn prescribed_on(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) -> Rates {
         self.fill_coefficients(fz, t1, t1d, scratch);
-        let sums = self.aero.sums(&scratch.strips, 0.0);
+        let sums = scratch.strips.sums(0.0);
         let r = &fz.reflected;
         let q_spring = fz.spring_torque();
         let rates = Rates {
@@ -447,15 +447,14 @@ impl Vehicle {
     /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
     fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
         scratch.solved = None;
-        scratch.strips.clear();
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
-        self.aero.coefficients(&motions, &mut scratch.strips);
+        scratch.strips.build(&self.aero, &motions);
     }
 
-    /// The load-torque residual at crank acceleration `a` from the strip coefficients.
-    fn residual_at(&self, fz: &Frozen, coefs: &[StripCoef], t1d: f64, torque: f64, a: f64) -> f64 {
+    /// The load-torque residual at crank acceleration `a` from the folded strip coefficients.
+    fn residual_at(&self, fz: &Frozen, strips: &StripBlocks, t1d: f64, torque: f64, a: f64) -> f64 {
         let r = &fz.reflected;
-        let q_aero = self.aero.torque(coefs, a);
+        let q_aero = strips.torque(a);
         let q_spring = fz.spring_torque();
         let inertia = (r.d + self.params.drive.inertia) * a + r.c * t1d * t1d;
         inertia + r.g + -q_aero + -q_spring - torque
@@ -472,10 +471,10 @@ impl Vehicle {
     ) -> Result<Acceleration, ModelError> {
         self.fill_coefficients(fz, t1, t1d, scratch);
         let Scratch { strips, breaks, .. } = scratch;
-        let coefs: &[StripCoef] = strips;
+        let strips: &StripBlocks = strips;
         solve_residual(
-            |a| self.residual_at(fz, coefs, t1d, crank_torque, a),
-            |out| self.aero.coefficient_breakpoints(coefs, out),
+            |a| self.residual_at(fz, strips, t1d, crank_torque, a),
+            |out| strips.breakpoints(out),
             t1d,
             crank_torque,
             breaks,
@@ -720,7 +719,7 @@ impl Vehicle {
                         Some(s) => (s.rates, s.acceleration),
                         None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
                     };
-                    let forces = |a: f64| self.aero.coefficient_forces(&scratch.strips, a, cos_phi);
+                    let forces = |a: f64| scratch.strips.forces(a, cos_phi);
                     let f = match acc {
                         Acceleration::Root(a) => forces(a),
                         Acceleration::Jump { lo, hi, weight_hi } => {
@@ -736,10 +735,7 @@ impl Vehicle {
                         Some(s) => s.rates,
                         None => self.prescribed_on(&fz, t1, t1d, scratch),
                     };
-                    (
-                        r,
-                        self.aero.coefficient_forces(&scratch.strips, 0.0, cos_phi),
-                    )
+                    (r, scratch.strips.forces(0.0, cos_phi))
                 }
             };
             Ok((self.snapshot_from(&fz, t1, t1d, &rates, forces), rates))

@@ -10,6 +10,9 @@ use std::f64::consts::PI;
 
 use super::params::{MomentProjection, Params};
 
+mod blocks;
+pub use blocks::StripBlocks;
+
 /// The motion of one wing at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WingMotion {
@@ -103,44 +106,7 @@ pub struct WingLoads {
     pub stalled_strips: u32,
 }
 
-/// One strip's loads as functions of the crank acceleration a [rad/s^2], reduced to the
-/// coefficients one evaluation needs: within a fixed stall state the leading-edge angle and
-/// the apparent-mass force are affine in a, and the attached-flow force depends on a through
-/// the flow angle, which is affine too. Built by [`StripModel::coefficients`] (the frame's
-/// reference acceleration is 0, so a is the crank acceleration itself).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct StripCoef {
-    /// Leading-edge angle le0 + le1 a that decides stall [rad].
-    le0: f64,
-    le1: f64,
-    /// Apparent-mass normal force n0 + n1 a [N].
-    n0: f64,
-    n1: f64,
-    /// Separated flow: the cross-flow normal force [N].
-    sep: f64,
-    /// Attached flow: alpha' = ap0 + ap1 a [rad].
-    ap0: f64,
-    ap1: f64,
-    /// 0.5 c thetadot [m/s]: V^2 = vx^2 + (U (alpha' + theta_bar) - k_v)^2.
-    k_v: f64,
-    /// c thetadot / (4 U) [rad]: the suction angle is alpha' + theta_bar - k_s.
-    k_s: f64,
-    /// vx^2 [m^2/s^2].
-    vx2: f64,
-    /// rho U c dy / 2 [kg/m]: q = q_per_v V.
-    q_per_v: f64,
-    /// Skin friction [N].
-    friction: f64,
-    /// Weights of (dN, dFx) in the generalised crank torque of the flap moment [m].
-    moment: (f64, f64),
-    /// Weights of (dN, dFx) in the power delivered to the air [m/s].
-    power: (f64, f64),
-    /// sin and cos of the pitch theta: section lift dN cos + dFx sin, thrust dFx cos - dN sin.
-    sin_t: f64,
-    cos_t: f64,
-}
-
-/// Moment and power of the strips of [`StripCoef`] at one crank acceleration.
+/// Moment and power of the strips of [`StripBlocks`] at one crank acceleration.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StripSums {
     /// Sum over the strips of the flap moments times their gains: the generalised
@@ -157,6 +123,10 @@ pub struct StripModel {
     speed: f64,
     rho: f64,
     theta_a: f64,
+    /// sin and cos of theta_a.
+    sin_cos_theta_a: (f64, f64),
+    /// sin and cos of theta_bar.
+    sin_cos_theta_bar: (f64, f64),
     /// theta_a + theta_w.
     theta_bar: f64,
     alpha0: f64,
@@ -197,6 +167,8 @@ impl StripModel {
             speed: f.speed,
             rho: f.air_density,
             theta_a: f.axis_angle,
+            sin_cos_theta_a: f.axis_angle.sin_cos(),
+            sin_cos_theta_bar: theta_bar.sin_cos(),
             theta_bar,
             alpha0: a.zero_lift_angle,
             twist_rate: a.twist_rate,
@@ -367,159 +339,6 @@ impl StripModel {
                     let da = (limit - le0) / slope;
                     if da.is_finite() {
                         out.push(da);
-                    }
-                }
-            }
-        }
-    }
-
-    /// Appends to `out` the coefficients of every strip of the wings `motions` (each at
-    /// crank acceleration 0, with its gain dphi/dt1 in `flap_gain` by which its flap moment
-    /// enters the crank torque). Both wings share the crank angle and speed, so the pitch of
-    /// each strip is shared; its sine and cosine follow the span by angle addition (the
-    /// feathering twist is affine in y). Same model as [`StripModel::strip`], to rounding.
-    pub fn coefficients(&self, motions: &[WingMotion; 2], out: &mut Vec<StripCoef>) {
-        let (c, u, rho) = (self.chord, self.speed, self.rho);
-        let m0 = &motions[0];
-        let (s1, c1) = m0.crank_angle.sin_cos();
-        let w = m0.crank_speed;
-        let (f_prime, g_over_k) = self.theodorsen(c * w.abs() / (2.0 * u));
-        let ar = self.aspect_ratio;
-        let k_ap = ar / (2.0 + ar);
-        let dy = self.span / f64::from(self.strips);
-        let (sin_ta, cos_ta) = self.theta_a.sin_cos();
-        // theta_j = theta_bar - beta0 y_j cos(t1), y_j = (j + 1/2) dy.
-        let d_theta = -self.twist_rate * dy * c1;
-        let (sin_d, cos_d) = d_theta.sin_cos();
-        let apparent = rho * PI * c * c / 4.0 * dy;
-        let q_per_v = rho * u / 2.0 * c * dy;
-        for m in motions {
-            let (mut sin_t, mut cos_t) = (self.theta_bar + 0.5 * d_theta).sin_cos();
-            let gain = m.flap_gain;
-            for j in 0..self.strips {
-                let y = (f64::from(j) + 0.5) * dy;
-                let theta_d = -self.twist_rate * y * c1;
-                let theta_dot = self.twist_rate * y * s1 * w;
-                let td0 = self.twist_rate * y * c1 * w * w;
-                let td1 = self.twist_rate * y * s1;
-                // sin and cos of theta - theta_a.
-                let sin_rel = sin_t * cos_ta - cos_t * sin_ta;
-                let cos_rel = cos_t * cos_ta + sin_t * sin_ta;
-                let hdot = -y * m.flap_rate;
-                let hddot0 = -y * (m.flap_acceleration - gain * m.crank_acceleration);
-                let hddot1 = -y * gain;
-                let alpha = (hdot * cos_rel + 0.75 * c * theta_dot + u * theta_d) / u;
-                let ad0 = (hddot0 * cos_rel - hdot * sin_rel * theta_dot
-                    + 0.75 * c * td0
-                    + u * theta_dot)
-                    / u;
-                let ad1 = (hddot1 * cos_rel + 0.75 * c * td1) / u;
-                let vx = u * cos_t - hdot * sin_rel;
-                let ap0 =
-                    k_ap * (f_prime * alpha + c / (2.0 * u) * g_over_k * ad0) - self.w0_over_u;
-                let ap1 = k_ap * (c / (2.0 * u) * g_over_k * ad1);
-                let vn = hdot * cos_rel + 0.5 * c * theta_dot + u * sin_t;
-                let (pn, pc) = match self.projection {
-                    MomentProjection::Exact => (cos_rel, sin_rel),
-                    MomentProjection::Paper => (cos_ta, sin_ta),
-                };
-                out.push(StripCoef {
-                    le0: ap0 + self.theta_bar - 0.75 * c * theta_dot / u,
-                    le1: ap1,
-                    n0: apparent * (u * ad0 - 0.25 * c * td0),
-                    n1: apparent * (u * ad1 - 0.25 * c * td1),
-                    sep: self.cdcf * rho * (vx * vx + vn * vn).sqrt() * vn / 2.0 * c * dy,
-                    ap0,
-                    ap1,
-                    k_v: 0.5 * c * theta_dot,
-                    k_s: c * theta_dot / (4.0 * u),
-                    vx2: vx * vx,
-                    q_per_v,
-                    friction: self.friction * rho * vx * vx / 2.0 * c * dy,
-                    moment: (gain * y * pn, gain * y * pc),
-                    power: (hdot * cos_rel, hdot * sin_rel),
-                    sin_t,
-                    cos_t,
-                });
-                (sin_t, cos_t) = (sin_t * cos_d + cos_t * sin_d, cos_t * cos_d - sin_t * sin_d);
-            }
-        }
-    }
-
-    /// A strip's normal and chordwise forces (dN, dFx) [N] at crank acceleration `a`.
-    #[inline(always)]
-    fn coef_forces(&self, k: &StripCoef, a: f64) -> (f64, f64) {
-        let (u, tb) = (self.speed, self.theta_bar);
-        let two_pi = 2.0 * PI;
-        let le = k.le0 + k.le1 * a;
-        let dn_apparent = k.n0 + k.n1 * a;
-        if le >= self.stall_min && le <= self.stall_max {
-            let ap = k.ap0 + k.ap1 * a;
-            let flow = ap + tb;
-            let g = u * flow - k.k_v;
-            let q = k.q_per_v * (k.vx2 + g * g).sqrt();
-            let s = flow - k.k_s;
-            (
-                two_pi * (ap + self.alpha0 + tb) * q + dn_apparent,
-                two_pi * (self.eta_s * s * s + self.alpha0 * flow) * q - k.friction,
-            )
-        } else {
-            (k.sep + self.separated_apparent_mass * dn_apparent, 0.0)
-        }
-    }
-
-    /// Q_aero and the air power of the strips `coefs` at crank acceleration `a`.
-    pub fn sums(&self, coefs: &[StripCoef], a: f64) -> StripSums {
-        let mut out = StripSums::default();
-        for k in coefs {
-            let (normal, chordwise) = self.coef_forces(k, a);
-            out.torque += k.moment.0 * normal + k.moment.1 * chordwise;
-            out.power += k.power.0 * normal + k.power.1 * chordwise;
-        }
-        out
-    }
-
-    /// Q_aero of [`StripModel::sums`] alone (the residual of the acceleration solve).
-    pub fn torque(&self, coefs: &[StripCoef], a: f64) -> f64 {
-        let mut torque = 0.0;
-        for k in coefs {
-            let (normal, chordwise) = self.coef_forces(k, a);
-            torque += k.moment.0 * normal + k.moment.1 * chordwise;
-        }
-        torque
-    }
-
-    /// Lift and thrust [N] of each wing of `coefs` (the strips of [`StripModel::coefficients`],
-    /// right wing first) at crank acceleration `a`, the flap angles' cosines `cos_phi`: what
-    /// [`StripModel::wing_loads`] gives, to rounding.
-    pub fn coefficient_forces(
-        &self,
-        coefs: &[StripCoef],
-        a: f64,
-        cos_phi: [f64; 2],
-    ) -> [(f64, f64); 2] {
-        let (right, left) = coefs.split_at(coefs.len() / 2);
-        let wing = |strips: &[StripCoef], cos_phi: f64| {
-            let (mut lift, mut thrust) = (0.0, 0.0);
-            for k in strips {
-                let (normal, chordwise) = self.coef_forces(k, a);
-                lift += normal * k.cos_t + chordwise * k.sin_t;
-                thrust += chordwise * k.cos_t - normal * k.sin_t;
-            }
-            (cos_phi * lift, thrust)
-        };
-        [wing(right, cos_phi[0]), wing(left, cos_phi[1])]
-    }
-
-    /// Crank accelerations at which a strip of `coefs` changes its stall state (appended to
-    /// `out`).
-    pub fn coefficient_breakpoints(&self, coefs: &[StripCoef], out: &mut Vec<f64>) {
-        for k in coefs {
-            if k.le1 != 0.0 {
-                for limit in [self.stall_min, self.stall_max] {
-                    let a = (limit - k.le0) / k.le1;
-                    if a.is_finite() {
-                        out.push(a);
                     }
                 }
             }

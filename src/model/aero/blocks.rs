@@ -1,0 +1,297 @@
+//! One evaluation's strip loads as functions of the crank acceleration a [rad/s^2], for both
+//! wings, in blocks of [`LANES`] strips computed and summed lane-wise with `f64x4` (the `wide`
+//! crate: portable SIMD in safe Rust; two SSE2 registers on the x86-64 baseline). Each lane
+//! evaluates the scalar IEEE expression (no fused multiply-add), so the lanes are what a
+//! scalar loop would give, bit for bit.
+//!
+//! Within a fixed stall state a strip's leading-edge angle le = le0 + le1 a and apparent-mass
+//! force n0 + n1 a are affine in a; the attached-flow forces depend on a through the flow
+//! angle e = alpha' + theta_bar = e0 + e1 a, with g = U e - k_v = g0 + g1 a and
+//! V = sqrt(vx^2 + g^2), q = q_per_v V:
+//!
+//! - attached: dN = 2 pi (e + alpha0) q + n0 + n1 a, dFx = 2 pi (eta (e - k_s)^2 + alpha0 e) q
+//!   - friction;
+//! - separated (le outside [stall_min, stall_max]): dN = sep + sam (n0 + n1 a), dFx = 0.
+//!
+//! The residual of the acceleration solve needs only Q_aero = sum m0 dN + m1 dFx, so each
+//! strip's share is folded into V (t2 e^2 + t1 e + t0) + l0 + l1 a when attached and
+//! s0 + s1 a when separated (a few flops per strip, no branch). Same model as
+//! [`StripModel::strip`], to rounding (tests/fast_path.rs).
+
+use std::f64::consts::PI;
+
+use wide::f64x4;
+
+use super::{MomentProjection, StripModel, StripSums, WingMotion};
+
+/// Strips per block.
+pub const LANES: usize = 4;
+
+/// One block's coefficients, one lane per strip.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    le0: f64x4,
+    le1: f64x4,
+    e0: f64x4,
+    e1: f64x4,
+    g0: f64x4,
+    g1: f64x4,
+    vx2: f64x4,
+    /// Apparent-mass normal force n0 + n1 a [N].
+    n0: f64x4,
+    n1: f64x4,
+    /// c thetadot / (4 U) [rad].
+    k_s: f64x4,
+    /// Skin friction [N].
+    friction: f64x4,
+    /// Separated flow: the cross-flow normal force [N].
+    sep: f64x4,
+    /// Weights of (dN, dFx) in the power delivered to the air [m/s].
+    p0: f64x4,
+    p1: f64x4,
+    /// sin and cos of the pitch theta: section lift dN cos + dFx sin, thrust dFx cos - dN sin.
+    sin_t: f64x4,
+    cos_t: f64x4,
+    /// Q_aero folded: attached V (t2 e^2 + t1 e + t0) + l0 + l1 a, separated s0 + s1 a [N m].
+    t0: f64x4,
+    t1: f64x4,
+    t2: f64x4,
+    l0: f64x4,
+    l1: f64x4,
+    s0: f64x4,
+    s1: f64x4,
+}
+
+/// Both wings' strips at one (t1, t1d), built by [`StripBlocks::build`]: the right wing's
+/// blocks, then the left wing's, each wing padded to whole blocks with lanes that carry no
+/// load (separated with a NaN leading-edge angle, zero forces). Buffers grow once and are
+/// reused.
+#[derive(Debug, Clone, Default)]
+pub struct StripBlocks {
+    blocks: Vec<Block>,
+    /// Blocks per wing.
+    per_wing: usize,
+    /// sin and cos of the strips' pitch by block (shared by both wings).
+    pitch: Vec<(f64x4, f64x4)>,
+    stall_min: f64,
+    stall_max: f64,
+    /// 2 pi q_per_v, alpha0, eta_s, separated apparent-mass factor.
+    w: f64,
+    alpha0: f64,
+    eta: f64,
+    sam: f64,
+}
+
+/// (dN, dFx) of the strips of block `b` at acceleration `a` (see the module documentation).
+#[inline(always)]
+fn forces(s: &StripBlocks, b: &Block, a: f64x4) -> (f64x4, f64x4) {
+    let le = b.le0 + b.le1 * a;
+    let attached = le.simd_ge(f64x4::splat(s.stall_min)) & le.simd_le(f64x4::splat(s.stall_max));
+    let e = b.e0 + b.e1 * a;
+    let g = b.g0 + b.g1 * a;
+    let q = f64x4::splat(s.w) * (b.vx2 + g * g).sqrt();
+    let dn_apparent = b.n0 + b.n1 * a;
+    let sd = e - b.k_s;
+    let n_att = (e + f64x4::splat(s.alpha0)) * q + dn_apparent;
+    let c_att = (f64x4::splat(s.eta) * sd * sd + f64x4::splat(s.alpha0) * e) * q - b.friction;
+    let n_sep = b.sep + f64x4::splat(s.sam) * dn_apparent;
+    (
+        attached.select(n_att, n_sep),
+        attached.select(c_att, f64x4::ZERO),
+    )
+}
+
+/// The sum of the four lanes, in a fixed order.
+fn lane_sum(v: f64x4) -> f64 {
+    let s = v.to_array();
+    (s[0] + s[1]) + (s[2] + s[3])
+}
+
+impl StripBlocks {
+    /// The coefficients of every strip of the wings `motions` (right, left; each at crank
+    /// acceleration 0, with its gain dphi/dt1 in `flap_gain` by which its flap moment enters
+    /// the crank torque). Both wings share the crank angle and speed, so the pitch of each
+    /// strip is shared; its sine and cosine follow the span by angle addition (the feathering
+    /// twist is affine in y).
+    pub fn build(&mut self, m: &StripModel, motions: &[WingMotion; 2]) {
+        let (c, u, rho) = (m.chord, m.speed, m.rho);
+        let m0 = &motions[0];
+        let (s1, c1) = m0.crank_angle.sin_cos();
+        let w = m0.crank_speed;
+        let (f_prime, g_over_k) = m.theodorsen(c * w.abs() / (2.0 * u));
+        let ar = m.aspect_ratio;
+        let k_ap = ar / (2.0 + ar);
+        let n = m.strips as usize;
+        let dy = m.span / f64::from(m.strips);
+        let (sin_ta, cos_ta) = m.sin_cos_theta_a;
+        let apparent = rho * PI * c * c / 4.0 * dy;
+        let q_per_v = rho * u / 2.0 * c * dy;
+        self.stall_min = m.stall_min;
+        self.stall_max = m.stall_max;
+        self.w = 2.0 * PI * q_per_v;
+        self.alpha0 = m.alpha0;
+        self.eta = m.eta_s;
+        self.sam = m.separated_apparent_mass;
+        self.per_wing = n.div_ceil(LANES);
+        // theta_j = theta_bar - beta0 y_j cos(t1), y_j = (j + 1/2) dy: the first strip's pitch
+        // by angle addition from theta_bar and d_theta / 2 (half-angle formulas), the others
+        // by adding d_theta. Padding lanes get pitch 0 (they carry no load).
+        let d_theta = -m.twist_rate * dy * c1;
+        let (sin_d, cos_d) = d_theta.sin_cos();
+        let cos_h = (0.5 * (1.0 + cos_d)).sqrt();
+        let sin_h = 0.5 * sin_d / cos_h;
+        let (sin_b, cos_b) = m.sin_cos_theta_bar;
+        let (mut sin_t, mut cos_t) = (sin_b * cos_h + cos_b * sin_h, cos_b * cos_h - sin_b * sin_h);
+        self.pitch.clear();
+        for blk in 0..self.per_wing {
+            let (mut st, mut ct) = ([0.0; LANES], [1.0; LANES]);
+            for l in 0..LANES.min(n - blk * LANES) {
+                (st[l], ct[l]) = (sin_t, cos_t);
+                (sin_t, cos_t) = (sin_t * cos_d + cos_t * sin_d, cos_t * cos_d - sin_t * sin_d);
+            }
+            self.pitch.push((f64x4::new(st), f64x4::new(ct)));
+        }
+        self.blocks.clear();
+        let sp = f64x4::splat;
+        let (cv, uv, inv_u) = (sp(c), sp(u), sp(1.0 / u));
+        let lane = f64x4::new([0.5, 1.5, 2.5, 3.5]);
+        for mo in motions {
+            let gain = mo.flap_gain;
+            for (blk, &(sin_t, cos_t)) in self.pitch.iter().enumerate() {
+                let first = (blk * LANES) as f64;
+                // Lanes past the last strip: y = 0 and a NaN leading-edge angle.
+                let real = (sp(first) + lane).simd_lt(sp(n as f64));
+                let y = real.select((sp(first) + lane) * sp(dy), f64x4::ZERO);
+                let pad = real.select(f64x4::ZERO, sp(f64::NAN));
+                let tw_y = sp(m.twist_rate) * y;
+                let theta_d = -(tw_y * sp(c1));
+                let theta_dot = tw_y * sp(s1 * w);
+                let td0 = tw_y * sp(c1 * w * w);
+                let td1 = tw_y * sp(s1);
+                // sin and cos of theta - theta_a.
+                let sin_rel = sin_t * sp(cos_ta) - cos_t * sp(sin_ta);
+                let cos_rel = cos_t * sp(cos_ta) + sin_t * sp(sin_ta);
+                let hdot = -(y * sp(mo.flap_rate));
+                let hddot0 = -(y * sp(mo.flap_acceleration - gain * mo.crank_acceleration));
+                let hddot1 = -(y * sp(gain));
+                let alpha = (hdot * cos_rel + sp(0.75) * cv * theta_dot + uv * theta_d) * inv_u;
+                let ad0 = (hddot0 * cos_rel - hdot * sin_rel * theta_dot
+                    + sp(0.75) * cv * td0
+                    + uv * theta_dot)
+                    * inv_u;
+                let ad1 = (hddot1 * cos_rel + sp(0.75) * cv * td1) * inv_u;
+                let vx = uv * cos_t - hdot * sin_rel;
+                let kc = sp(k_ap * (c / (2.0 * u) * g_over_k));
+                let ap0 = sp(k_ap * f_prime) * alpha + kc * ad0 - sp(m.w0_over_u);
+                let ap1 = kc * ad1;
+                let vn = hdot * cos_rel + sp(0.5) * cv * theta_dot + uv * sin_t;
+                let (pn, pc) = match m.projection {
+                    MomentProjection::Exact => (cos_rel, sin_rel),
+                    MomentProjection::Paper => (sp(cos_ta), sp(sin_ta)),
+                };
+                let e0 = ap0 + sp(m.theta_bar);
+                let k_v = sp(0.5) * cv * theta_dot;
+                let k_s = sp(0.25) * cv * theta_dot * inv_u;
+                let vx2 = vx * vx;
+                let n0 = sp(apparent) * (uv * ad0 - sp(0.25) * cv * td0);
+                let n1 = sp(apparent) * (uv * ad1 - sp(0.25) * cv * td1);
+                let friction = sp(m.friction * rho / 2.0 * c * dy) * vx2;
+                let sep = sp(m.cdcf * rho / 2.0 * c * dy) * (vx2 + vn * vn).sqrt() * vn;
+                let (mm0, mm1) = (sp(gain) * y * pn, sp(gain) * y * pc);
+                let (wv, a0, eta, sam) = (sp(self.w), sp(m.alpha0), sp(m.eta_s), sp(self.sam));
+                self.blocks.push(Block {
+                    le0: e0 - sp(0.75) * cv * theta_dot * inv_u + pad,
+                    le1: ap1,
+                    e0,
+                    e1: ap1,
+                    g0: uv * e0 - k_v,
+                    g1: uv * ap1,
+                    vx2,
+                    n0,
+                    n1,
+                    k_s,
+                    friction,
+                    sep,
+                    p0: hdot * cos_rel,
+                    p1: hdot * sin_rel,
+                    sin_t,
+                    cos_t,
+                    t0: wv * (mm0 * a0 + mm1 * eta * k_s * k_s),
+                    t1: wv * (mm0 + mm1 * a0 - sp(2.0) * mm1 * eta * k_s),
+                    t2: wv * mm1 * eta,
+                    l0: mm0 * n0 - mm1 * friction,
+                    l1: mm0 * n1,
+                    s0: mm0 * (sep + sam * n0),
+                    s1: mm0 * sam * n1,
+                });
+            }
+        }
+    }
+
+    /// Q_aero [N m], the generalised aerodynamic torque on the crank, at crank acceleration
+    /// `a` (the residual's strip sum).
+    pub fn torque(&self, a: f64) -> f64 {
+        let (lo, hi) = (f64x4::splat(self.stall_min), f64x4::splat(self.stall_max));
+        let a = f64x4::splat(a);
+        let mut acc = f64x4::ZERO;
+        for b in &self.blocks {
+            let le = b.le0 + b.le1 * a;
+            let e = b.e0 + b.e1 * a;
+            let g = b.g0 + b.g1 * a;
+            let v = (g * g + b.vx2).sqrt();
+            let attached = ((b.t2 * e + b.t1) * e + b.t0) * v + (b.l0 + b.l1 * a);
+            let separated = b.s0 + b.s1 * a;
+            // Ordered comparisons: a NaN (padding) lane is separated.
+            acc += (le.simd_ge(lo) & le.simd_le(hi)).select(attached, separated);
+        }
+        lane_sum(acc)
+    }
+
+    /// Q_aero and the air power at crank acceleration `a`.
+    pub fn sums(&self, a: f64) -> StripSums {
+        let av = f64x4::splat(a);
+        let mut power = f64x4::ZERO;
+        for b in &self.blocks {
+            let (dn, dfx) = forces(self, b, av);
+            power += b.p0 * dn + b.p1 * dfx;
+        }
+        StripSums {
+            torque: self.torque(a),
+            power: lane_sum(power),
+        }
+    }
+
+    /// Lift and thrust [N] of each wing (right, left) at crank acceleration `a`, with the flap
+    /// angles' cosines `cos_phi`: what [`StripModel::wing_loads`] gives, to rounding.
+    pub fn forces(&self, a: f64, cos_phi: [f64; 2]) -> [(f64, f64); 2] {
+        let av = f64x4::splat(a);
+        let (right, left) = self.blocks.split_at(self.per_wing);
+        let wing = |blocks: &[Block], cos_phi: f64| {
+            let (mut lift, mut thrust) = (f64x4::ZERO, f64x4::ZERO);
+            for b in blocks {
+                let (dn, dfx) = forces(self, b, av);
+                lift += dn * b.cos_t + dfx * b.sin_t;
+                thrust += dfx * b.cos_t - dn * b.sin_t;
+            }
+            (cos_phi * lane_sum(lift), lane_sum(thrust))
+        };
+        [wing(right, cos_phi[0]), wing(left, cos_phi[1])]
+    }
+
+    /// Crank accelerations at which a strip changes its stall state (appended to `out`).
+    pub fn breakpoints(&self, out: &mut Vec<f64>) {
+        for b in &self.blocks {
+            let (le0, le1) = (b.le0.to_array(), b.le1.to_array());
+            for l in 0..LANES {
+                if le1[l] != 0.0 {
+                    for limit in [self.stall_min, self.stall_max] {
+                        let a = (limit - le0[l]) / le1[l];
+                        if a.is_finite() {
+                            out.push(a);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
