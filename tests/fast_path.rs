@@ -227,3 +227,18 @@ fn outputs_after_an_evaluation_equal_a_fresh_evaluation() {
         }
     }
 }
+
+/// The constant-speed cycle (one strip pass per sample) equals the full strip model's
+/// snapshots at t1dd = 0, sample by sample, stalled strips and odd strip counts included.
+#[test]
+fn cycle_samples_equal_the_strip_model() {
+    use flapping_wing::model::cycle::constant_speed_cycle;
+    for v in vehicles() {
+        let c = constant_speed_cycle(&v, 72);
+        let w = 2.0 * PI * v.params().drive.frequency;
+        for (k, s) in c.samples.iter().enumerate() {
+            let full = v.snapshot(2.0 * PI * k as f64 / 72.0, w, 0.0);
+            assert_outputs_close(s, &full, 1e-12);
+        }
+    }
+}

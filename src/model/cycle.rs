@@ -45,12 +45,14 @@ pub struct Cycle {
     pub summary: CycleSummary,
 }
 
-/// Samples one revolution at the constant crank speed 2 pi f of the parameters.
+/// Samples one revolution at the constant crank speed 2 pi f of the parameters, each sample
+/// with one strip pass ([`Vehicle::snapshot_one_pass`] at prescribed speed: what
+/// [`Vehicle::snapshot`] gives at t1dd = 0, to rounding).
 pub fn constant_speed_cycle(vehicle: &Vehicle, samples: usize) -> Cycle {
     let n = samples.max(1);
     let w = 2.0 * PI * vehicle.params().drive.frequency;
     let snaps: Vec<Snapshot> = (0..n)
-        .map(|k| vehicle.snapshot(2.0 * PI * k as f64 / n as f64, w, 0.0))
+        .map(|k| vehicle.snapshot_prescribed(2.0 * PI * k as f64 / n as f64, w))
         .collect();
     let mean = |f: fn(&Snapshot) -> f64| snaps.iter().map(f).sum::<f64>() / n as f64;
     let mean_load = mean(|s| s.load.total);

@@ -742,6 +742,24 @@ impl Vehicle {
         })
     }
 
+    /// [`Self::snapshot_one_pass`] at the prescribed crank speed `t1d` (t1dd = 0), which
+    /// cannot fail: [`Self::snapshot`] at t1dd = 0 with one strip pass, to rounding.
+    pub fn snapshot_prescribed(&self, t1: f64, t1d: f64) -> Snapshot {
+        let fz = self.frozen(t1);
+        let cos_phi = [
+            fz.pose.flap_right.value.cos(),
+            fz.pose.flap_left.value.cos(),
+        ];
+        with_scratch(|scratch| {
+            let rates = match self.reuse(scratch, t1, t1d, None) {
+                Some(s) => s.rates,
+                None => self.prescribed_on(&fz, t1, t1d, scratch),
+            };
+            let forces = scratch.strips.forces(0.0, cos_phi);
+            self.snapshot_from(&fz, t1, t1d, &rates, forces)
+        })
+    }
+
     /// The snapshot at (t1, t1d) from the rates and both wings' (lift, thrust) [N]; the load
     /// torque's aerodynamic part is -Q_aero of the rates, so that it balances the motor torque
     /// also on a stall jump.
