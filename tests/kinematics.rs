@@ -160,3 +160,27 @@ fn centred_mount_swings_symmetrically() {
         assert!((s.flap_max + s.flap_min).abs() < 1e-12);
     }
 }
+
+/// The link directions the pose carries (computed without trigonometry) are the unit vectors
+/// of its angles, and the differentiated loop they enter still closes.
+#[test]
+fn pose_directions_are_the_unit_vectors_of_its_angles() {
+    use flapping_wing::model::kinematics::e;
+    let link = linkage();
+    for k in 0..720 {
+        let t1 = 2.0 * std::f64::consts::PI * k as f64 / 720.0 - 0.3;
+        let p = link.pose(t1);
+        let close = |v: nalgebra::Vector2<f64>, a: f64, what: &str| {
+            assert!((v - e(a)).norm() < 1e-14, "{what} at t1 = {t1}: {v:?} vs e({a})");
+        };
+        close(p.crank_dir, t1, "crank");
+        close(p.right.coupler_dir, p.right.coupler.value, "right coupler");
+        close(p.right.rocker_dir, p.right.rocker.value, "right rocker");
+        close(p.left.coupler_dir, p.left.coupler.value, "left coupler");
+        close(p.left.rocker_dir, p.left.rocker.value, "left rocker");
+        close(p.psi_dir_right, p.psi_right.value, "right wing");
+        close(p.psi_dir_left, p.psi_left.value, "left wing");
+        assert!(link.right.residual(t1, &p.right) < 1e-14);
+        assert!(link.left.residual(t1, &p.left) < 1e-14);
+    }
+}

@@ -5,7 +5,7 @@
 
 use nalgebra::Vector2;
 
-use super::kinematics::{e, e_perp, Angle, Linkage, Pose};
+use super::kinematics::{Angle, Linkage, Pose};
 use super::params::Params;
 
 /// Reflected inertia and gravity terms at one crank angle.
@@ -57,6 +57,8 @@ impl LinkInertia {
         let l1 = linkage.right.l1;
         // Crank: centre (l1/2) e(t1), rotating at t1d.
         let mut acc = Acc::default();
+        let e1 = pose.crank_dir;
+        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
         acc.body(
             self.m1,
             self.m1 * l1 * l1 / 12.0,
@@ -65,42 +67,36 @@ impl LinkInertia {
                 d1: 1.0,
                 d2: 0.0,
             },
-            (0.5 * l1 * e(t1)).y,
-            0.5 * l1 * e_perp(t1),
-            -0.5 * l1 * e(t1),
+            (0.5 * l1 * e1).y,
+            0.5 * l1 * perp(e1),
+            -0.5 * l1 * e1,
         );
-        for (bar, coupler, rocker, psi) in [
+        for (bar, lp, psi, e_psi) in [
             (
                 &linkage.right,
-                pose.right.coupler,
-                pose.right.rocker,
+                &pose.right,
                 pose.psi_right,
+                pose.psi_dir_right,
             ),
-            (
-                &linkage.left,
-                pose.left.coupler,
-                pose.left.rocker,
-                pose.psi_left,
-            ),
+            (&linkage.left, &pose.left, pose.psi_left, pose.psi_dir_left),
         ] {
+            let (coupler, rocker) = (lp.coupler, lp.rocker);
+            let (e2, e3) = (lp.coupler_dir, lp.rocker_dir);
             let l2 = bar.l2;
             let l3 = bar.l3;
             // Coupler: centre A + (l2/2) e(t2).
-            let pos = l1 * e(t1) + 0.5 * l2 * e(coupler.value);
-            let j = l1 * e_perp(t1) + 0.5 * l2 * coupler.d1 * e_perp(coupler.value);
-            let jp = -l1 * e(t1)
-                + 0.5
-                    * l2
-                    * (coupler.d2 * e_perp(coupler.value) - coupler.d1.powi(2) * e(coupler.value));
+            let pos = l1 * e1 + 0.5 * l2 * e2;
+            let j = l1 * perp(e1) + 0.5 * l2 * coupler.d1 * perp(e2);
+            let jp = -l1 * e1 + 0.5 * l2 * (coupler.d2 * perp(e2) - coupler.d1.powi(2) * e2);
             acc.body(self.m2, self.m2 * l2 * l2 / 12.0, coupler, pos.y, j, jp);
             // Rocker and wing: one body turning about the fixed pivot C.
             acc.d += self.i_rocker_wing * rocker.d1.powi(2);
             acc.dp += 2.0 * self.i_rocker_wing * rocker.d1 * rocker.d2;
             // Heights: rocker centre C - (l3/2) e(t3), wing centre C + (l4/2) e(psi).
-            let h = self.m3 * (bar.pivot.y - 0.5 * l3 * rocker.value.sin())
-                + self.m4 * (bar.pivot.y + 0.5 * self.l4 * psi.value.sin());
-            let dh = -self.m3 * 0.5 * l3 * rocker.value.cos() * rocker.d1
-                + self.m4 * 0.5 * self.l4 * psi.value.cos() * psi.d1;
+            let h = self.m3 * (bar.pivot.y - 0.5 * l3 * e3.y)
+                + self.m4 * (bar.pivot.y + 0.5 * self.l4 * e_psi.y);
+            let dh =
+                -self.m3 * 0.5 * l3 * e3.x * rocker.d1 + self.m4 * 0.5 * self.l4 * e_psi.x * psi.d1;
             acc.mh += h;
             acc.mdh += dh;
         }

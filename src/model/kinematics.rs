@@ -39,6 +39,10 @@ pub struct LoopPose {
     pub coupler: Angle,
     /// Rocker angle (t3 or t5), direction B -> C.
     pub rocker: Angle,
+    /// e(coupler angle), the unit vector A -> B.
+    pub coupler_dir: Vector2<f64>,
+    /// e(rocker angle), the unit vector B -> C.
+    pub rocker_dir: Vector2<f64>,
 }
 
 /// Which side of the line A-C the joint B lies on: B = C + l3 e(beta + sigma*gamma), where beta
@@ -77,32 +81,45 @@ impl FourBar {
     /// The caller guarantees closure (validated parameters); the cosine is clamped so that
     /// rounding at a near-singular pose cannot produce NaN.
     pub fn pose(&self, t1: f64) -> LoopPose {
-        let a = self.l1 * e(t1);
+        self.pose_at(e(t1))
+    }
+
+    /// [`FourBar::pose`] from the crank direction `e1` = e(t1). The link directions come
+    /// from the triangle A-C-B without trigonometry (e(phi) is the unit vector C -> A turned by
+    /// the triangle angle gamma at C); atan2 gives the angles themselves.
+    pub fn pose_at(&self, e1: Vector2<f64>) -> LoopPose {
+        let a = self.l1 * e1;
         let ca = a - self.pivot;
         let s = ca.norm();
-        let beta = ca.y.atan2(ca.x);
         let cos_gamma = ((self.l3 * self.l3 + s * s - self.l2 * self.l2) / (2.0 * self.l3 * s))
             .clamp(-1.0, 1.0);
+        let sin_gamma = (1.0 - cos_gamma * cos_gamma).max(0.0).sqrt();
         let sigma = match self.assembly {
             Assembly::Clockwise => -1.0,
             Assembly::CounterClockwise => 1.0,
         };
-        // Direction C -> B; the rocker vector B -> C points the opposite way.
-        let phi = beta + sigma * cos_gamma.acos();
-        let b = self.pivot + self.l3 * e(phi);
+        // Direction C -> B, phi = beta + sigma gamma; the rocker vector B -> C points the
+        // opposite way (t3 = phi + pi).
+        let u = ca / s;
+        let sg = sigma * sin_gamma;
+        let e_phi = Vector2::new(u.x * cos_gamma - u.y * sg, u.y * cos_gamma + u.x * sg);
+        let b = self.pivot + self.l3 * e_phi;
         let ab = b - a;
-        let t2 = ab.y.atan2(ab.x);
-        let t3 = wrap(phi + PI);
+        let e2 = ab / ab.norm();
+        let e3 = -e_phi;
+        let t2 = e2.y.atan2(e2.x);
+        let t3 = e3.y.atan2(e3.x);
+        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
 
         // Differentiated loop: l2 e'(t2) t2' + l3 e'(t3) t3' = -l1 e'(t1).
-        let m = Matrix2::from_columns(&[self.l2 * e_perp(t2), self.l3 * e_perp(t3)]);
+        let m = Matrix2::from_columns(&[self.l2 * perp(e2), self.l3 * perp(e3)]);
         let lu = m.lu();
-        let rhs1 = -self.l1 * e_perp(t1);
+        let rhs1 = -self.l1 * perp(e1);
         let d1 = lu
             .solve(&rhs1)
             .unwrap_or_else(|| Vector2::new(f64::NAN, f64::NAN));
         // Twice: l2 e'(t2) t2'' + l3 e'(t3) t3'' = l1 e(t1) + l2 t2'^2 e(t2) + l3 t3'^2 e(t3).
-        let rhs2 = self.l1 * e(t1) + self.l2 * d1.x * d1.x * e(t2) + self.l3 * d1.y * d1.y * e(t3);
+        let rhs2 = self.l1 * e1 + self.l2 * d1.x * d1.x * e2 + self.l3 * d1.y * d1.y * e3;
         let d2 = lu
             .solve(&rhs2)
             .unwrap_or_else(|| Vector2::new(f64::NAN, f64::NAN));
@@ -117,6 +134,8 @@ impl FourBar {
                 d1: d1.y,
                 d2: d2.y,
             },
+            coupler_dir: e2,
+            rocker_dir: e3,
         }
     }
 
@@ -192,6 +211,12 @@ pub struct Pose {
     pub flap_right: Angle,
     /// Left flap angle phi_L = pi - psi_L (tip up), wrapped to (-pi, pi].
     pub flap_left: Angle,
+    /// e(t1), the crank direction.
+    pub crank_dir: Vector2<f64>,
+    /// e(psi_R) and e(psi_L), the wing directions.
+    pub psi_dir_right: Vector2<f64>,
+    /// See `psi_dir_right`.
+    pub psi_dir_left: Vector2<f64>,
 }
 
 /// Both loops and the wing mount.
@@ -233,8 +258,12 @@ impl Linkage {
 
     /// Poses and flap angles at crank angle t1 [rad].
     pub fn pose(&self, t1: f64) -> Pose {
-        let right = self.right.pose(t1);
-        let left = self.left.pose(t1);
+        let crank_dir = e(t1);
+        let right = self.right.pose_at(crank_dir);
+        let left = self.left.pose_at(crank_dir);
+        // e(t3 + delta) and e(t5 - delta) by angle addition.
+        let (sd, cd) = self.mount.sin_cos();
+        let turn = |v: Vector2<f64>, s: f64| Vector2::new(v.x * cd - v.y * s, v.y * cd + v.x * s);
         let psi_right = Angle {
             value: right.rocker.value + self.mount,
             ..right.rocker
@@ -257,6 +286,9 @@ impl Linkage {
                 d1: -psi_left.d1,
                 d2: -psi_left.d2,
             },
+            crank_dir,
+            psi_dir_right: turn(right.rocker_dir, sd),
+            psi_dir_left: turn(left.rocker_dir, -sd),
         }
     }
 }

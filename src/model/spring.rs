@@ -3,7 +3,7 @@
 
 use nalgebra::Vector2;
 
-use super::kinematics::{e, e_perp, Angle, Linkage, Pose};
+use super::kinematics::{Angle, Linkage, Pose};
 use super::params::{Params, Spring, Torsion};
 
 /// State of one spring.
@@ -30,13 +30,13 @@ pub fn wing_springs(p: &Params, linkage: &Linkage, pose: &Pose) -> [SpringState;
     let sides = [
         (
             linkage.right.pivot,
-            pose.psi_right,
+            (pose.psi_right, pose.psi_dir_right),
             pose.flap_right,
             t.neutral_right,
         ),
         (
             linkage.left.pivot,
-            pose.psi_left,
+            (pose.psi_left, pose.psi_dir_left),
             pose.flap_left,
             t.neutral_left,
         ),
@@ -63,10 +63,15 @@ pub fn torsion_state(t: &Torsion, flap: Angle, neutral: f64) -> (f64, f64) {
     )
 }
 
-/// One spring attached at distance r along the wing of direction psi pivoted at `pivot`.
-pub fn spring_state(s: &Spring, pivot: Vector2<f64>, psi: Angle) -> SpringState {
-    let q = pivot + s.attachment * e(psi.value);
-    let dq = s.attachment * psi.d1 * e_perp(psi.value);
+/// One spring attached at distance r along the wing of direction psi (with `e_psi` =
+/// e(psi)) pivoted at `pivot`.
+pub fn spring_state(
+    s: &Spring,
+    pivot: Vector2<f64>,
+    (psi, e_psi): (Angle, Vector2<f64>),
+) -> SpringState {
+    let q = pivot + s.attachment * e_psi;
+    let dq = s.attachment * psi.d1 * Vector2::new(-e_psi.y, e_psi.x);
     let length = q.norm();
     let length_rate = if length > 0.0 {
         q.dot(&dq) / length

@@ -81,6 +81,7 @@ pub fn in_phase_reflected(v: &Vehicle, t1: f64) -> (Reflected, Pose) {
     let (mut pose, _, _) = v.pose(t1);
     pose.left = pose.right;
     pose.psi_left = pose.psi_right;
+    pose.psi_dir_left = pose.psi_dir_right;
     pose.flap_left = pose.flap_right;
     (inertia.reflected(&link, t1, &pose), pose)
 }
