@@ -538,6 +538,9 @@ fn solve_residual(
         let (mut a1, mut r1) = (scale, residual(scale));
         let mut change = f64::INFINITY;
         // Secant phase: where r is smooth and nearly affine this converges in a few steps.
+        // Two steps in a row that do not cut |r| by 4 mean a stall jump near the root: on to
+        // the bracket (which alone decides a jump).
+        let mut slow = 0;
         for _ in 0..8 {
             let slope = (r1 - r0) / (a1 - a0);
             if !(slope.is_finite() && slope > 0.0) {
@@ -553,6 +556,14 @@ fn solve_residual(
             r1 = residual(a1);
             if r1.abs() <= 1e-13 * r_scale {
                 return Ok(Acceleration::Root(a1));
+            }
+            slow = if r1.abs() > 0.25 * r0.abs() {
+                slow + 1
+            } else {
+                0
+            };
+            if slow == 2 {
+                break;
             }
         }
         // Bracketing phase: expand around the last two points until r changes sign.
