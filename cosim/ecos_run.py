@@ -20,7 +20,7 @@ import numpy as np
 from . import host_cli, ssp
 from .fmpy_master import default_record
 
-#: The name of the parameter sets in the package (packaging/src/ssp.rs, PARAMETER_SET).
+#: The name of the parameter sets in the package (packaging/src/ssp/ssv.rs, PARAMETER_SET).
 PARAMETER_SET = "spinUpFromRest"
 
 

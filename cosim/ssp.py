@@ -1,7 +1,7 @@
 """The coupled vehicle's SSP package, read back: `target/ssp/FlappingVehicle.ssp` is written
 by `cargo run --release -p packaging` from the one connection list in
-`packaging/src/ssp.rs`; the masters, the campaigns and the tests take the components, the
-connections, the start values and the default experiment from its `SystemStructure.ssd` and
+`packaging/src/ssp/coupling.rs`; the masters, the campaigns and the tests take the components,
+the connections, the start values and the default experiment from its `SystemStructure.ssd` and
 its parameter sets (`.ssv`), never from a list of their own.
 """
 

@@ -1,4 +1,4 @@
-"""The SSP package target/ssp/FlappingVehicle.ssp (packaging/src/ssp.rs): its schema validity,
+"""The SSP package target/ssp/FlappingVehicle.ssp (packaging/src/ssp/): its schema validity,
 that its connectors are the FMUs' variables, that the parameter set carries the drive's own
 reflected inertia bit for bit, and that the two SSP hosts (ecos here, libcosim in
 test_cosim_libcosim.py) run it exactly as the fmpy Jacobi master does.

@@ -70,10 +70,6 @@ pub fn html_escape(s: &str) -> String {
 /// documentation/index.html (`html`) and documentation/ID_ref.csv (the default experiment).
 pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), String> {
     let id = M::MODEL_IDENTIFIER;
-    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
     let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
     let entries: [(String, Vec<u8>); 4] = [
         (
@@ -87,6 +83,19 @@ pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), Stri
             reference::default_experiment_csv::<M>()?.into_bytes(),
         ),
     ];
+    write_zip(out, entries)
+}
+
+/// Writes the zip `out` with `entries` (name, bytes) in that order, each deflated. The zip
+/// crate's default timestamp (1980-01-01, no `time` feature) makes the file reproducible.
+pub fn write_zip(
+    out: &Path,
+    entries: impl IntoIterator<Item = (String, Vec<u8>)>,
+) -> Result<(), String> {
+    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), opts)
             .map_err(|e| format!("zip {name}: {e}"))?;

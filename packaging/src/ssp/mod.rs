@@ -1,0 +1,63 @@
+//! The coupled vehicle as an SSP 1.0 package (`target/ssp/FlappingVehicle.ssp`): the one
+//! place the coupling is written down. The Python masters, libcosim, ecos and the tests all
+//! read it back from the package's `SystemStructure.ssd`.
+//!
+//! The package holds `SystemStructure.ssd` (both components, their connectors with the units
+//! of the FMUs' own modelDescription.xml, the two connections, the default experiment),
+//! `resources/FlappingWing.fmu`, `resources/DcMotorDrive.fmu` and one parameter set (`.ssv`)
+//! per component with the spin-up from rest. Every real crosses the file boundary in Rust's
+//! shortest round-trip form (`{:?}`), which parses back to the same bits.
+//!
+//! `coupling` holds the components, connections and start values; `interface` reads what
+//! the SSD needs of each FMU's modelDescription.xml; `connectors` checks each component's
+//! connectors against it; `ssd` and `ssv` write the two kinds of document (with the shared
+//! pieces of `xml_writing`); [`write_package`] zips them with the FMUs.
+
+mod connectors;
+mod coupling;
+mod interface;
+mod ssd;
+mod ssv;
+mod xml_writing;
+
+use std::path::Path;
+
+pub use connectors::{connectors, Connector};
+pub use coupling::{
+    drive_inertia, starts, Component, Connection, End, Start, COMPONENTS, CONNECTIONS, EXPERIMENT,
+    SYSTEM, THROTTLE,
+};
+pub use interface::{parse_model_description, read_fmu_interface, FmuInterface, FmuVariable};
+pub use ssd::system_structure;
+pub use ssv::{parameter_set, parameter_set_path, PARAMETER_SET};
+pub use xml_writing::real;
+
+/// Writes `<dir>/FlappingVehicle.ssp` from the FMUs in `fmu_dir` (`<ID>.fmu`); returns its path.
+pub fn write_package(fmu_dir: &Path, dir: &Path) -> Result<std::path::PathBuf, String> {
+    let paths = COMPONENTS.map(|c| fmu_dir.join(format!("{}.fmu", c.model_identifier)));
+    let fmus = [
+        read_fmu_interface(&paths[0])?,
+        read_fmu_interface(&paths[1])?,
+    ];
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "SystemStructure.ssd".into(),
+        system_structure(&fmus)?.into_bytes(),
+    )];
+    let all_starts = starts();
+    for ((c, f), p) in COMPONENTS.iter().zip(&fmus).zip(&paths) {
+        let cs = connectors(c.name, f, &all_starts)?;
+        entries.push((
+            parameter_set_path(c.name),
+            parameter_set(c.name, &cs, f)?.into_bytes(),
+        ));
+        let bytes = std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
+        entries.push((format!("resources/{}.fmu", c.model_identifier), bytes));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let out = dir.join(format!("{SYSTEM}.ssp"));
+    crate::write_zip(&out, entries)?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;
