@@ -106,30 +106,16 @@ pub fn write_zip(
     Ok(())
 }
 
-/// Builds the cdylib of `package` and writes `target/fmu/ID.fmu`; returns its path.
-pub fn package<M: Model>(package: &str, lib_name: &str, html: &str) -> Result<PathBuf, String> {
+/// Builds the cdylib of `package` and writes `<dir>/ID.fmu`; returns its path.
+pub fn package<M: Model>(
+    package: &str,
+    lib_name: &str,
+    html: &str,
+    dir: &Path,
+) -> Result<PathBuf, String> {
     let so = build_cdylib(package, lib_name)?;
-    let dir = target_dir().join("fmu");
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let out = dir.join(format!("{}.fmu", M::MODEL_IDENTIFIER));
     write_fmu::<M>(&so, &out, html)?;
     Ok(out)
-}
-
-/// The modes every FMU's packaging binary understands besides building the FMU:
-/// `--write-model-description PATH`, `--write-reference PATH`, `--print-variables`.
-/// Returns `None` for other arguments.
-pub fn common_mode<M: Model>(args: &[&str]) -> Option<Result<(), String>> {
-    Some(match args {
-        ["--write-model-description", path] => {
-            std::fs::write(path, xml::model_description::<M>()).map_err(|e| format!("{path}: {e}"))
-        }
-        ["--write-reference", path] => reference::default_experiment_csv::<M>()
-            .and_then(|csv| std::fs::write(path, csv).map_err(|e| format!("{path}: {e}"))),
-        ["--print-variables"] => {
-            print!("{}", xml::variables_markdown::<M>());
-            Ok(())
-        }
-        _ => return None,
-    })
 }

@@ -13,22 +13,31 @@
 //! Then it writes the SSP package `target/ssp/FlappingVehicle.ssp` from both FMUs and the
 //! connection list of [`packaging::ssp`].
 //!
-//! Other modes, for the vehicle by default or for `--model FlappingWing|DcMotorDrive`:
+//! `--model FlappingWing|DcMotorDrive` alone builds that FMU only (no SSP package);
+//! `--out-dir DIR` writes `DIR/fmu/` and `DIR/ssp/` instead of the target directory's. Other
+//! modes, for the vehicle by default or for `--model`:
 //! - `--write-model-description PATH`: writes the generated modelDescription.xml only;
 //! - `--write-reference PATH`: writes the reference CSV only (tests/reference/ is made so);
 //! - `--print-variables`: prints the variable table as Markdown;
 //! - `--print-cycle-means` (vehicle only): prints the library's constant-speed cycle means as JSON.
+//!
+//! The arguments are parsed by clap in [`cli`] (`--help` lists them).
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod cli;
+
+use std::path::Path;
 use std::process::ExitCode;
 
+use clap::Parser;
+use cli::{Action, Cli, ModelId};
 use dc_motor_drive_fmu::DriveFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::{xml, Model};
-use packaging::{common_mode, html_escape, package, target_dir};
+use fmi2_slave::{reference, xml, Model};
+use packaging::{html_escape, package, target_dir};
 
 /// documentation/index.html of FlappingWing.fmu.
 fn documentation() -> String {
@@ -92,61 +101,70 @@ fn cycle_means() -> Result<String, String> {
     .to_string())
 }
 
-fn run() -> Result<(), String> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    match args.as_slice() {
-        [] => {
-            let out = package::<VehicleFmu>(
-                "flapping-wing-cdylib",
-                "flapping_wing_cdylib",
-                &documentation(),
-            )?;
-            println!("wrote {}", out.display());
-            let drive = package::<DriveFmu>(
-                "dc-motor-drive-cdylib",
-                "dc_motor_drive_cdylib",
-                &drive_documentation(),
-            )?;
-            println!("wrote {}", drive.display());
-            let fmu_dir = out.parent().ok_or("the FMU has no directory")?;
-            let ssp = packaging::ssp::write_package(fmu_dir, &target_dir().join("ssp"))?;
-            println!("wrote {}", ssp.display());
+fn run(action: Action) -> Result<(), String> {
+    let write = |path: &Path, text: String| {
+        std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    };
+    match action {
+        Action::Package { models, out_dir } => {
+            let out_dir = out_dir.unwrap_or_else(target_dir);
+            let fmu_dir = out_dir.join("fmu");
+            for model in &models {
+                let out = match model {
+                    ModelId::FlappingWing => package::<VehicleFmu>(
+                        "flapping-wing-cdylib",
+                        "flapping_wing_cdylib",
+                        &documentation(),
+                        &fmu_dir,
+                    )?,
+                    ModelId::DcMotorDrive => package::<DriveFmu>(
+                        "dc-motor-drive-cdylib",
+                        "dc_motor_drive_cdylib",
+                        &drive_documentation(),
+                        &fmu_dir,
+                    )?,
+                };
+                println!("wrote {}", out.display());
+            }
+            if models.len() == 2 {
+                let ssp = packaging::ssp::write_package(&fmu_dir, &out_dir.join("ssp"))?;
+                println!("wrote {}", ssp.display());
+            }
             Ok(())
         }
-        ["--model", "FlappingWing", rest @ ..] => vehicle_mode(rest),
-        ["--model", "DcMotorDrive", rest @ ..] => common_mode::<DriveFmu>(rest).unwrap_or_else(|| {
-            Err(format!(
-                "unknown arguments {rest:?} for DcMotorDrive; expected --write-model-description PATH, \
-                 --write-reference PATH or --print-variables"
-            ))
-        }),
-        ["--model", other, ..] => Err(format!(
-            "unknown model {other}; expected FlappingWing or DcMotorDrive"
-        )),
-        rest => vehicle_mode(rest),
-    }
-}
-
-/// The vehicle's modes (the default model).
-fn vehicle_mode(args: &[&str]) -> Result<(), String> {
-    if let Some(r) = common_mode::<VehicleFmu>(args) {
-        return r;
-    }
-    match args {
-        ["--print-cycle-means"] => {
+        Action::WriteModelDescription(model, path) => write(
+            &path,
+            match model {
+                ModelId::FlappingWing => xml::model_description::<VehicleFmu>(),
+                ModelId::DcMotorDrive => xml::model_description::<DriveFmu>(),
+            },
+        ),
+        Action::WriteReference(model, path) => write(
+            &path,
+            match model {
+                ModelId::FlappingWing => reference::default_experiment_csv::<VehicleFmu>()?,
+                ModelId::DcMotorDrive => reference::default_experiment_csv::<DriveFmu>()?,
+            },
+        ),
+        Action::PrintVariables(model) => {
+            print!(
+                "{}",
+                match model {
+                    ModelId::FlappingWing => xml::variables_markdown::<VehicleFmu>(),
+                    ModelId::DcMotorDrive => xml::variables_markdown::<DriveFmu>(),
+                }
+            );
+            Ok(())
+        }
+        Action::PrintCycleMeans => {
             println!("{}", cycle_means()?);
             Ok(())
         }
-        other => Err(format!(
-            "unknown arguments {other:?}; expected none, [--model FlappingWing|DcMotorDrive] followed by \
-             --write-model-description PATH, --write-reference PATH or --print-variables, or --print-cycle-means"
-        )),
     }
 }
 
 fn main() -> ExitCode {
-    match run() {
+    match Cli::parse().action().and_then(run) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("packaging: {e}");
