@@ -11,7 +11,7 @@
 //! - [`instance`]: the state machines, the clock and the integrator calls (safe Rust).
 //! - [`serialize`]: FMU state blobs.
 //! - [`xml`]: modelDescription.xml from the table, in schema order.
-//! - [`reference`]: the default experiment simulated in-process (the reference result).
+//! - [`reference`](mod@reference): the default experiment simulated in-process (the reference result).
 //! - [`exports`]: the generic C functions and the [`export_fmi2!`] macro (the only `unsafe`
 //!   code with `types`).
 //!

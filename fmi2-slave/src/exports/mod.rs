@@ -7,8 +7,13 @@
 //! [`export_fmi2!`](crate::export_fmi2) once with its model type, which emits the 44
 //! `#[no_mangle]` functions, each forwarding to the generic function of the same name here.
 //! This crate never invokes the macro, so it exports nothing by itself. The 44 signatures
-//! are written once, in [`fmi2_functions!`](crate::fmi2_functions); the macro and
-//! [`EXPORTED`] are both generated from that list.
+//! are written once, in the hidden `__export_fmi2_functions!`; the macro and [`EXPORTED`]
+//! are both generated from that list.
+//!
+//! The helpers `__export_fmi2_functions!`, `__export_fmi2_shims!` and `__export_fmi2_names!`
+//! are `#[macro_export]` because the expansion of `export_fmi2!` in the FMU's crate reaches
+//! them through `$crate::`; they are not an interface of their own, hence `#[doc(hidden)]`
+//! and the `__export_fmi2_` prefix (the usual mark of a macro's private helpers).
 //!
 //! - `ffi`: the host's logger, panic guarding, pointers to slices.
 //! - [`common`]: instantiation, lifecycle, get/set (both interfaces).
@@ -33,7 +38,7 @@ pub use model_exchange::*;
 /// the model type; in [`crate::exports`] each has a function of the same name).
 #[doc(hidden)]
 #[macro_export]
-macro_rules! fmi2_functions {
+macro_rules! __export_fmi2_functions {
     ($then:ident { $($pass:tt)* }) => {
         $crate::$then! { { $($pass)* }
             plain fn fmi2GetTypesPlatform() -> *const $crate::types::Fmi2Char;
@@ -85,10 +90,10 @@ macro_rules! fmi2_functions {
 }
 
 /// The `#[no_mangle]` shims of [`export_fmi2!`](crate::export_fmi2), generated from
-/// [`fmi2_functions!`](crate::fmi2_functions).
+/// `__export_fmi2_functions!`.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! fmi2_shims {
+macro_rules! __export_fmi2_shims {
     ({ $model:ty } $($kind:ident fn $name:ident($($arg:ident: $t:ty),*) -> $ret:ty;)*) => {$(
         #[doc = concat!("FMI 2.0 `", stringify!($name), "`.")]
         ///
@@ -97,7 +102,7 @@ macro_rules! fmi2_shims {
         #[no_mangle]
         pub unsafe extern "C" fn $name($($arg: $t),*) -> $ret {
             // SAFETY: the host's arguments are passed on unchanged under the same contract.
-            unsafe { $crate::fmi2_shims!(@call $kind $name $model; $($arg),*) }
+            unsafe { $crate::__export_fmi2_shims!(@call $kind $name $model; $($arg),*) }
         }
     )*};
     (@call plain $name:ident $model:ty; $($arg:ident),*) => {
@@ -108,28 +113,28 @@ macro_rules! fmi2_shims {
     };
 }
 
-/// The names in [`fmi2_functions!`](crate::fmi2_functions), as [`EXPORTED`].
+/// The names in `__export_fmi2_functions!`, as [`EXPORTED`].
 #[doc(hidden)]
 #[macro_export]
-macro_rules! fmi2_names {
+macro_rules! __export_fmi2_names {
     ({} $($kind:ident fn $name:ident($($arg:ident: $t:ty),*) -> $ret:ty;)*) => {
         /// Every function [`export_fmi2!`](crate::export_fmi2) exports: the complete FMI 2.0 list.
         pub const EXPORTED: &[&str] = &[$(stringify!($name)),*];
     };
 }
 
-fmi2_functions!(fmi2_names {});
+__export_fmi2_functions!(__export_fmi2_names {});
 
 /// Emits the 44 `#[no_mangle] extern "C"` FMI 2.0 functions for a model type, each calling
 /// the generic function of the same name in [`crate::exports`]. Invoke it exactly once, in
 /// the crate that builds the FMU's cdylib (every cdylib linking that crate exports them).
 ///
 /// ```ignore
-/// fmi2_slave::export_fmi2!(crate::fmi2::VehicleFmu);
+/// fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu); // in wing-cdylib/src/lib.rs
 /// ```
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
-        $crate::fmi2_functions!(fmi2_shims { $model });
+        $crate::__export_fmi2_functions!(__export_fmi2_shims { $model });
     };
 }
