@@ -125,6 +125,26 @@ pub struct Panel {
     pub headroom: f64,
 }
 
+impl Panel {
+    /// A chart of `series` against time t [s], its y axis `y_label` with `headroom` (the
+    /// fraction of the data's range above it); the rest default.
+    pub fn against_time(
+        title: impl Into<String>,
+        y_label: impl Into<String>,
+        headroom: f64,
+        series: Vec<Series>,
+    ) -> Self {
+        Self {
+            title: title.into(),
+            x_label: "time t [s]".into(),
+            y_label: y_label.into(),
+            series,
+            headroom,
+            ..Default::default()
+        }
+    }
+}
+
 static FONT: Once = Once::new();
 
 fn register_font() {

@@ -19,6 +19,15 @@ pub fn ensure_dir(out: &Path) -> anyhow::Result<()> {
         .map_err(|e| anyhow::anyhow!("creating output folder {}: {e}", out.display()))
 }
 
+/// A run's output grid: the interval `dt` [s] and the end time `t_end` [s] are positive
+/// and finite.
+pub fn check_time_grid(dt: f64, t_end: f64) -> anyhow::Result<()> {
+    if !(dt > 0.0 && t_end > 0.0 && t_end.is_finite()) {
+        anyhow::bail!("need dt > 0 and t_end > 0, got dt = {dt}, t_end = {t_end}");
+    }
+    Ok(())
+}
+
 /// Arguments every subcommand takes.
 #[derive(clap::Args, Debug, Clone)]
 pub struct Common {

@@ -189,13 +189,7 @@ pub struct Row {
 /// Integrates and writes `simulate.csv`, `simulate.json` and `simulate.png`.
 pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
     super::ensure_dir(out)?;
-    if !(opts.dt > 0.0 && opts.t_end > 0.0 && opts.t_end.is_finite()) {
-        bail!(
-            "need dt > 0 and t_end > 0, got dt = {}, t_end = {}",
-            opts.dt,
-            opts.t_end
-        );
-    }
+    super::check_time_grid(opts.dt, opts.t_end)?;
     let v = Vehicle::new(params.clone()).map_err(|e| anyhow!("{e}"))?;
     let w0 = opts.speed0.unwrap_or(2.0 * PI * params.drive.frequency);
     let steps = (opts.t_end / opts.dt).round().max(1.0) as usize;
@@ -261,41 +255,35 @@ pub fn run(params: &Params, opts: &Options, out: &Path) -> Result<Value> {
     write_json(&out.join("simulate.json"), &result)?;
     if opts.plots {
         let col = |y: fn(&Row) -> f64| rows.iter().map(|r| (r.time_s, y(r))).collect::<Vec<_>>();
-        let speed = Panel {
-            title: "Torque-driven crank: speed".into(),
-            x_label: "time t [s]".into(),
-            y_label: "crank speed [rad/s]".into(),
-            series: vec![Series::line(
+        let speed = Panel::against_time(
+            "Torque-driven crank: speed",
+            "crank speed [rad/s]",
+            0.2,
+            vec![Series::line(
                 "crank speed",
                 col(|r| r.crank_speed_rad_s),
                 PALETTE[0],
             )],
-            headroom: 0.2,
-            ..Default::default()
-        };
-        let forces = Panel {
-            title: "Lift and thrust".into(),
-            x_label: "time t [s]".into(),
-            y_label: "force [N]".into(),
-            series: vec![
+        );
+        let forces = Panel::against_time(
+            "Lift and thrust",
+            "force [N]",
+            0.25,
+            vec![
                 Series::line("lift", col(|r| r.lift_n), PALETTE[0]),
                 Series::line("thrust", col(|r| r.thrust_n), PALETTE[1]),
             ],
-            headroom: 0.25,
-            ..Default::default()
-        };
-        let torque = Panel {
-            title: "Motor torque".into(),
-            x_label: "time t [s]".into(),
-            y_label: "torque [N m]".into(),
-            series: vec![Series::line(
+        );
+        let torque = Panel::against_time(
+            "Motor torque",
+            "torque [N m]",
+            0.2,
+            vec![Series::line(
                 "motor torque",
                 col(|r| r.torque_nm),
                 PALETTE[2],
             )],
-            headroom: 0.2,
-            ..Default::default()
-        };
+        );
         save(
             &out.join("simulate.png"),
             &[speed, forces, torque],

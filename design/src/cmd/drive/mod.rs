@@ -144,13 +144,7 @@ pub struct Options {
 /// Runs everything and writes `drive.csv`, `drive.json` and `drive.png` into `out`.
 pub fn run(params: &Params, motor: &DriveParams, opts: &Options, out: &Path) -> Result<Value> {
     super::ensure_dir(out)?;
-    if !(opts.dt > 0.0 && opts.t_end > 0.0 && opts.t_end.is_finite()) {
-        bail!(
-            "need dt > 0 and t_end > 0, got dt = {}, t_end = {}",
-            opts.dt,
-            opts.t_end
-        );
-    }
+    super::check_time_grid(opts.dt, opts.t_end)?;
     if !(0.0..=1.0).contains(&opts.throttle) {
         bail!("throttle must be in [0, 1], got {}", opts.throttle);
     }
