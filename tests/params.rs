@@ -12,7 +12,10 @@ fn rejects(edit: impl FnOnce(&mut Params), field: &str, needle: &str) {
             condition,
         }) => {
             assert_eq!(f, field, "condition: {condition}");
-            assert!(condition.contains(needle), "`{condition}` lacks `{needle}`");
+            assert!(
+                condition.contains(needle),
+                "{field}: `{condition}` lacks `{needle}`"
+            );
             assert!(Vehicle::new(p).is_err());
         }
         other => panic!("expected Invalid for {field}, got {other:?}"),
@@ -24,83 +27,46 @@ fn defaults_are_valid() {
     Params::default().validate().unwrap();
 }
 
+/// A change to the defaults, the field the error must name and a part of its condition.
+type Case = (fn(&mut Params), &'static str, &'static str);
+
 #[test]
 fn non_positive_lengths_masses_and_chord_are_rejected() {
-    rejects(
-        |p| p.geometry.crank_length = 0.0,
-        "geometry.crank_length",
-        "must be > 0, got 0",
-    );
-    rejects(
-        |p| p.geometry.coupler_length = -0.02,
-        "geometry.coupler_length",
-        "must be > 0",
-    );
-    rejects(
-        |p| p.geometry.rocker_length = 0.0,
-        "geometry.rocker_length",
-        "must be > 0",
-    );
-    rejects(
-        |p| p.geometry.wing_length = -1.0,
-        "geometry.wing_length",
-        "must be > 0",
-    );
-    rejects(|p| p.masses.crank = 0.0, "masses.crank", "must be > 0");
-    rejects(
-        |p| p.masses.coupler = -1e-3,
-        "masses.coupler",
-        "must be > 0",
-    );
-    rejects(|p| p.masses.rocker = 0.0, "masses.rocker", "must be > 0");
-    rejects(|p| p.masses.wing = 0.0, "masses.wing", "must be > 0");
-    rejects(|p| p.aero.chord = 0.0, "aero.chord", "must be > 0");
-    rejects(|p| p.flight.speed = 0.0, "flight.speed", "must be > 0");
-    rejects(
-        |p| p.drive.frequency = 0.0,
-        "drive.frequency",
-        "must be > 0",
-    );
-    rejects(
-        |p| p.spring.stiffness = -1.0,
-        "spring.stiffness",
-        "must be >= 0",
-    );
-    rejects(|p| p.drive.inertia = -1e-4, "drive.inertia", "must be >= 0");
+    #[rustfmt::skip] // one case a row
+    let cases: [Case; 13] = [
+        (|p| p.geometry.crank_length = 0.0,     "geometry.crank_length",   "must be > 0, got 0"),
+        (|p| p.geometry.coupler_length = -0.02, "geometry.coupler_length", "must be > 0"),
+        (|p| p.geometry.rocker_length = 0.0,    "geometry.rocker_length",  "must be > 0"),
+        (|p| p.geometry.wing_length = -1.0,     "geometry.wing_length",    "must be > 0"),
+        (|p| p.masses.crank = 0.0,              "masses.crank",            "must be > 0"),
+        (|p| p.masses.coupler = -1e-3,          "masses.coupler",          "must be > 0"),
+        (|p| p.masses.rocker = 0.0,             "masses.rocker",           "must be > 0"),
+        (|p| p.masses.wing = 0.0,               "masses.wing",             "must be > 0"),
+        (|p| p.aero.chord = 0.0,                "aero.chord",              "must be > 0"),
+        (|p| p.flight.speed = 0.0,              "flight.speed",            "must be > 0"),
+        (|p| p.drive.frequency = 0.0,           "drive.frequency",         "must be > 0"),
+        (|p| p.spring.stiffness = -1.0,         "spring.stiffness",        "must be >= 0"),
+        (|p| p.drive.inertia = -1e-4,           "drive.inertia",           "must be >= 0"),
+    ];
+    for (edit, field, needle) in cases {
+        rejects(edit, field, needle);
+    }
 }
 
 #[test]
 fn nan_and_infinity_are_rejected() {
-    rejects(
-        |p| p.flight.speed = f64::NAN,
-        "flight.speed",
-        "must be finite",
-    );
-    rejects(
-        |p| p.geometry.pivot_x = f64::INFINITY,
-        "geometry.pivot_x",
-        "must be finite",
-    );
-    rejects(
-        |p| p.aero.twist_rate = f64::NEG_INFINITY,
-        "aero.twist_rate",
-        "must be finite",
-    );
-    rejects(
-        |p| p.spring.free_length = f64::NAN,
-        "spring.free_length",
-        "must be finite",
-    );
-    rejects(
-        |p| p.geometry.mount = WingMount::Angle(f64::NAN),
-        "geometry.mount",
-        "must be finite",
-    );
-    rejects(
-        |p| p.aero.friction_coefficient = Some(f64::NAN),
-        "aero.friction_coefficient",
-        "must be finite",
-    );
+    #[rustfmt::skip] // one case a row
+    let cases: [Case; 6] = [
+        (|p| p.flight.speed = f64::NAN,                     "flight.speed",              "must be finite"),
+        (|p| p.geometry.pivot_x = f64::INFINITY,            "geometry.pivot_x",          "must be finite"),
+        (|p| p.aero.twist_rate = f64::NEG_INFINITY,         "aero.twist_rate",           "must be finite"),
+        (|p| p.spring.free_length = f64::NAN,               "spring.free_length",        "must be finite"),
+        (|p| p.geometry.mount = WingMount::Angle(f64::NAN), "geometry.mount",            "must be finite"),
+        (|p| p.aero.friction_coefficient = Some(f64::NAN),  "aero.friction_coefficient", "must be finite"),
+    ];
+    for (edit, field, needle) in cases {
+        rejects(edit, field, needle);
+    }
 }
 
 #[test]
