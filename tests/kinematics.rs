@@ -171,7 +171,10 @@ fn pose_directions_are_the_unit_vectors_of_its_angles() {
         let t1 = 2.0 * std::f64::consts::PI * k as f64 / 720.0 - 0.3;
         let p = link.pose(t1);
         let close = |v: nalgebra::Vector2<f64>, a: f64, what: &str| {
-            assert!((v - e(a)).norm() < 1e-14, "{what} at t1 = {t1}: {v:?} vs e({a})");
+            assert!(
+                (v - e(a)).norm() < 1e-14,
+                "{what} at t1 = {t1}: {v:?} vs e({a})"
+            );
         };
         close(p.crank_dir, t1, "crank");
         close(p.right.coupler_dir, p.right.coupler.value, "right coupler");
