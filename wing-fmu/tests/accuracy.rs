@@ -43,6 +43,13 @@ fn default_tolerance_is_within_3e_4_rad_and_2e_5_j_of_a_tight_run() {
         "the default run flaps: {angle} rad, {work} J"
     );
     assert!((angle - angle_ref).abs() < 3e-4, "{angle} vs {angle_ref}");
+    // The physics does not change with the speed work, only the cost: the tight run agrees
+    // with the tight run of the code before it (round 2 of issue 8, 46.05944362743573 rad
+    // through fmpy at tolerance 1e-12) to 1e-7 rad (measured 1.2e-8).
+    assert!(
+        (angle_ref - 46.05944362743573).abs() < 1e-7,
+        "tight run {angle_ref} rad moved from the previous code's 46.05944362743573 rad"
+    );
     assert!((work - work_ref).abs() < 2e-5, "{work} vs {work_ref}");
 }
 
