@@ -14,6 +14,8 @@
 //! - [`reference`]: the default experiment simulated in-process (the reference result).
 //! - [`exports`]: the generic C functions and the [`export_fmi2!`] macro (the only `unsafe`
 //!   code with `types`).
+//! - `harness` (feature `testing`, for the FMU crates' tests only): an in-process host and
+//!   the checks every FMU must pass.
 //!
 //! The co-simulation layer owns the integrator: each fmi2DoStep integrates the model's
 //! continuous states with the adaptive Dormand-Prince integrator of [`ode_solver`].
@@ -28,6 +30,10 @@ pub mod exports;
 // other side of the FFI boundary, with a SAFETY line at each block.
 #[allow(unsafe_code)]
 pub mod hostile;
+// The shared test harness is a host too: it calls the exported functions with raw pointers.
+#[cfg(feature = "testing")]
+#[allow(unsafe_code)]
+pub mod harness;
 pub mod instance;
 pub mod model;
 pub mod reference;
@@ -37,10 +43,10 @@ pub mod variables;
 pub mod xml;
 
 #[cfg(test)]
-mod testing;
-#[cfg(test)]
 #[allow(unsafe_code)] // the C-API tests call the exports as a host
 mod tests;
+#[cfg(test)]
+mod toy;
 
 pub use model::{guid, Model, States};
 pub use ode_solver;

@@ -1,9 +1,9 @@
-//! The layer's own tests on the toy model x' = -k x + u (testing.rs), independent of any
+//! The layer's own tests on the toy model x' = -k x + u (toy.rs), independent of any
 //! product model: closed-form solution, state machine, validation, reset and FMU states.
 
 use crate::instance::{Call, Instance, Logger, Phase};
 use crate::serialize::{decode, encode};
-use crate::testing::Decay;
+use crate::toy::Decay;
 use crate::types::Fmi2Status;
 
 struct Quiet;

@@ -214,57 +214,30 @@ pub fn guid() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_slave::variables::{format_real, BaseType};
+    use fmi2_slave::variables::format_real;
 
+    /// The table's consistency, units, states, GUID and ranges are shared checks
+    /// (tests/fmi2.rs); the model reads its inputs in this order.
     #[test]
-    fn the_table_is_consistent() {
-        table().check(UNITS).unwrap();
-        assert_eq!(
-            table().state_names(),
-            [
-                "stateOfCharge",
-                "batteryEnergy",
-                "batteryLoss",
-                "copperLoss",
-                "frictionLoss",
-                "gearLoss",
-                "shaftWork"
-            ]
-        );
+    fn inputs_are_in_the_order_the_model_reads_them() {
         let inputs: Vec<_> = table().inputs().iter().map(|v| v.name).collect();
         assert_eq!(
             inputs,
             ["crankSpeed", "throttle"],
             "the model reads u[0], u[1]"
         );
-        for u in UNITS {
-            assert!(
-                VARIABLES.iter().any(|v| v.unit == Some(u.name)),
-                "unit {} is unused",
-                u.name
-            );
-        }
     }
 
     #[test]
-    fn setters_and_getters_round_trip() {
+    fn battery_cells_set_the_cell_count() {
         let mut s = DriveParams::default();
-        for (i, v) in VARIABLES.iter().enumerate() {
-            match v.access {
-                Access::RealParameter { get, set } => {
-                    let x = 0.5 + i as f64;
-                    set(&mut s, x);
-                    assert_eq!(get(&s), x, "{}", v.name);
-                }
-                Access::IntegerParameter { get, set } => {
-                    set(&mut s, 3).unwrap();
-                    assert_eq!(get(&s), 3);
-                    assert_eq!(s.battery.cells, 3);
-                    assert!(set(&mut s, -1).is_err());
-                }
-                _ => {}
-            }
-        }
+        let Access::IntegerParameter { get, set } = by_name("batteryCells").unwrap().access else {
+            panic!("batteryCells is an Integer parameter")
+        };
+        set(&mut s, 3).unwrap();
+        assert_eq!(get(&s), 3);
+        assert_eq!(s.battery.cells, 3);
+        assert!(set(&mut s, -1).is_err());
     }
 
     #[test]
@@ -304,23 +277,5 @@ mod tests {
                 v.name
             );
         }
-    }
-
-    #[test]
-    fn guid_is_stable_and_well_formed() {
-        let g = guid();
-        assert_eq!(g.len(), 38);
-        assert!(g.starts_with('{') && g.ends_with('}'));
-        assert_eq!(g, guid());
-    }
-
-    #[test]
-    fn ranges_are_compact() {
-        assert_eq!(table().vr_ranges(BaseType::Integer), "100");
-        assert_eq!(
-            table().vr_ranges(BaseType::Real),
-            "0..=10, 20..=21, 30..=42, 50..=56, 80..=86"
-        );
-        assert_eq!(table().vr_ranges(BaseType::Boolean), "none");
     }
 }

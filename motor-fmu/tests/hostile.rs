@@ -1,38 +1,13 @@
-//! The hostile host against DcMotorDrive: random legal and illegal call sequences checked
-//! against the FMI 2.0.4 state tables (fmi2_slave::hostile), the bad inputs of issue 9,
-//! and the battery that ends.
+//! The hostile host against DcMotorDrive: the bad inputs of issue 9 and the battery that
+//! ends (the random call sequences and the NaN-input blob are shared checks, tests/fmi2.rs).
 
 use dc_motor_drive_fmu::variables::vr;
 use dc_motor_drive_fmu::DriveFmu;
-use fmi2_slave::hostile::{Op, Session};
-use fmi2_slave::instance::{Instance, Logger};
-use fmi2_slave::types::{Fmi2Status, Fmi2Type};
-use proptest::prelude::*;
-
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
-
-    /// Every call of a random sequence answers as the state table says, in both interfaces.
-    #[test]
-    fn random_sequences_follow_the_state_table(
-        codes in proptest::collection::vec(any::<u32>(), 1..40),
-        me in any::<bool>(),
-    ) {
-        let ops: Vec<Op> = codes.into_iter().map(Op::from_code).collect();
-        let kind = if me { Fmi2Type::ModelExchange } else { Fmi2Type::CoSimulation };
-        let r = Session::<DriveFmu>::new(kind).run(&ops);
-        prop_assert!(r.is_ok(), "{:?}\n{:?}", r.err(), ops);
-    }
-}
-
-struct Quiet;
-
-impl Logger for Quiet {
-    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
-}
+use fmi2_slave::harness::Captured;
+use fmi2_slave::instance::Instance;
 
 fn instance(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
-    let mut i = Instance::<DriveFmu>::new("bad", Box::new(Quiet), false);
+    let mut i = Instance::<DriveFmu>::new("bad", Box::new(Captured::default()), false);
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
     for (n, x) in reals {
@@ -116,17 +91,13 @@ fn an_hour_stalled_empties_the_battery_and_stops_at_zero() {
     assert!(e[0] > 3.5 * 864.0 && e[0] < 4.2 * 864.0, "{}", e[0]);
 }
 
-/// A blob carrying a NaN crankSpeed with a recomputed checksum used to pass
-/// fmi2DeSerializeFMUstate (and the drive stepped on with it); now it is refused by content.
+/// A blob with an invalid parameter and a recomputed checksum is refused by content, naming
+/// the FMU variable (the NaN input is a shared check).
 #[test]
-fn a_blob_with_a_nan_input_and_a_valid_checksum_is_refused() {
+fn a_blob_with_an_invalid_parameter_and_a_valid_checksum_is_refused() {
     use fmi2_slave::serialize::{decode, encode};
     let mut i = instance(&[]);
     i.exit_initialization_mode().unwrap();
-    let mut core = i.core().clone();
-    core.inputs[0] = f64::NAN;
-    let e = decode::<DriveFmu>(&encode(&core)).unwrap_err();
-    assert!(e.contains("input `crankSpeed` must be finite"), "{e}");
     let mut core = i.core().clone();
     core.settings.gearbox.ratio = 1e300;
     let e = decode::<DriveFmu>(&encode(&core)).unwrap_err();

@@ -3,7 +3,7 @@ use crate::instance::{Call, Instance, Logger};
 use crate::types::{Fmi2Component, Fmi2Status};
 
 use super::*;
-use crate::testing::Decay;
+use crate::toy::Decay;
 use std::cell::RefCell;
 use std::rc::Rc;
 

@@ -1,0 +1,178 @@
+//! The checks of a variable table and of the modelDescription.xml generated from it.
+
+use std::str::FromStr;
+
+use super::{workspace_file, Fixture};
+use crate::instance::table;
+use crate::model::{Model, States};
+use crate::variables::{Access, BaseType};
+use crate::xml;
+
+/// The table is consistent (unique names and value references, defined and used units,
+/// dependencies on states and inputs), its states and value-reference ranges are the
+/// fixture's, and every variable has a causality/variability/initial combination that FMI
+/// 2.0 (section 2.2.7, tables of the combinations and of `initial`) allows, with a start
+/// value exactly where the standard asks for one.
+pub fn check_table<M: Model>(f: &Fixture) {
+    let t = table::<M>();
+    t.check(M::units()).unwrap();
+    assert_eq!(t.state_names(), f.states);
+    assert_eq!(M::States::LEN, f.states.len(), "States::LEN");
+    for u in M::units() {
+        assert!(
+            t.0.iter().any(|v| v.unit == Some(u.name)),
+            "unit {} is unused",
+            u.name
+        );
+    }
+    for v in t.0 {
+        let (c, var, init) = (v.causality_name(), v.variability(), v.initial());
+        let allowed: &[Option<&str>] = match (c, var) {
+            ("parameter", "fixed" | "tunable") => &[Some("exact")],
+            ("input", "discrete" | "continuous") => &[None],
+            ("output" | "local", "discrete" | "continuous") => {
+                &[Some("calculated"), Some("exact"), Some("approx")]
+            }
+            _ => panic!(
+                "{}: causality {c} with variability {var} is not allowed",
+                v.name
+            ),
+        };
+        assert!(
+            allowed.contains(&init),
+            "{}: initial {init:?} with {c}/{var}",
+            v.name
+        );
+        let needs_start = c == "input" || matches!(init, Some("exact" | "approx"));
+        assert_eq!(v.start_text().is_some(), needs_start, "{}: start", v.name);
+    }
+    let [integer, real, boolean] = f.ranges;
+    assert_eq!(t.vr_ranges(BaseType::Integer), integer);
+    assert_eq!(t.vr_ranges(BaseType::Real), real);
+    assert_eq!(t.vr_ranges(BaseType::Boolean), boolean);
+}
+
+/// Every parameter's setter and getter address the same field: a value set reads back, and
+/// an Integer parameter refuses -1.
+pub fn check_setters_and_getters<M: Model>(_: &Fixture) {
+    let mut s = M::Settings::default();
+    for (i, v) in M::variables().iter().enumerate() {
+        match v.access {
+            Access::RealParameter { get, set } => {
+                let x = 0.5 + i as f64;
+                set(&mut s, x);
+                assert_eq!(get(&s), x, "{}", v.name);
+            }
+            Access::IntegerParameter { get, set } => {
+                set(&mut s, 7).unwrap();
+                assert_eq!(get(&s), 7, "{}", v.name);
+                assert!(set(&mut s, -1).is_err(), "{}", v.name);
+            }
+            Access::BooleanParameter { get, set } => {
+                set(&mut s, true);
+                assert!(get(&s), "{}", v.name);
+                set(&mut s, false);
+                assert!(!get(&s), "{}", v.name);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// The GUID is `{8-4-4-4-12}` hex, stable, and the hash of the table's canonical text.
+pub fn check_guid<M: Model>(_: &Fixture) {
+    let g = crate::guid::<M>();
+    assert_eq!(g.len(), 38);
+    assert!(g.starts_with('{') && g.ends_with('}'));
+    let hex: String = g[1..37].chars().filter(|c| *c != '-').collect();
+    assert_eq!(hex.len(), 32, "{g}");
+    assert!(hex.chars().all(|c| c.is_ascii_hexdigit()), "{g}");
+    assert_eq!(g, crate::guid::<M>());
+    assert_eq!(g, crate::variables::guid_of(&M::guid_text()));
+}
+
+/// The checked-in modelDescription.xml is what the table generates; it carries the GUID,
+/// every variable in table order, each derivative's state index and the elements in schema
+/// order; the `fmi` crate's FMI 2.0 schema reads it back with the same GUID, variables and
+/// states.
+pub fn check_model_description<M: Model>(f: &Fixture) {
+    let path = workspace_file(f.model_description);
+    let checked_in =
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let x = xml::model_description::<M>();
+    assert!(
+        checked_in == x,
+        "{} differs from what the variable table generates; run `{}`",
+        f.model_description,
+        f.regenerate
+    );
+    let t = table::<M>();
+    let id = M::MODEL_IDENTIFIER;
+    assert!(x.contains(&format!("guid=\"{}\"", crate::guid::<M>())));
+    assert!(x.contains(&format!("<ModelExchange modelIdentifier=\"{id}\"")));
+    assert!(x.contains(&format!("<CoSimulation modelIdentifier=\"{id}\"")));
+    let mut at = 0;
+    for v in t.0 {
+        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+        at += x[at..]
+            .find(&needle)
+            .unwrap_or_else(|| panic!("{} missing or out of order", v.name));
+    }
+    for s in t.state_names() {
+        let i = t.index_of(s).unwrap();
+        assert!(
+            x.contains(&format!("derivative=\"{i}\"")),
+            "der({s}) declares its state"
+        );
+    }
+    let (start, stop, step) = M::DEFAULT_EXPERIMENT;
+    let experiment = format!(
+        "<DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        crate::variables::format_real(start),
+        crate::variables::format_real(stop),
+        crate::variables::format_real(step)
+    );
+    assert!(x.contains(&experiment), "{experiment}");
+    let order = [
+        "<ModelExchange",
+        "<CoSimulation",
+        "<UnitDefinitions>",
+        "<LogCategories>",
+        "<DefaultExperiment",
+        "<ModelVariables>",
+        "<ModelStructure>",
+        "<Outputs>",
+        "<Derivatives>",
+        "<InitialUnknowns>",
+    ];
+    let pos: Vec<usize> = order
+        .iter()
+        .map(|e| x.find(e).unwrap_or_else(|| panic!("{e} missing")))
+        .collect();
+    assert!(pos.windows(2).all(|w| w[0] < w[1]), "{pos:?}");
+
+    let md = fmi::schema::fmi2::Fmi2ModelDescription::from_str(&x)
+        .unwrap_or_else(|e| panic!("the fmi crate's schema refuses it: {e}"));
+    assert_eq!(md.guid, crate::guid::<M>());
+    assert_eq!(md.fmi_version, "2.0");
+    assert_eq!(md.num_variables(), t.0.len());
+    assert_eq!(md.num_states(), f.states.len());
+    assert_eq!(md.num_event_indicators(), 0);
+    for v in t.0 {
+        let read = md
+            .model_variable_by_name(v.name)
+            .unwrap_or_else(|e| panic!("{}: {e}", v.name));
+        assert_eq!(read.value_reference, v.vr, "{}", v.name);
+    }
+}
+
+/// The README's variable table of this FMU is what the table generates.
+pub fn check_readme<M: Model>(f: &Fixture) {
+    let readme = std::fs::read_to_string(workspace_file("README.md")).expect("README.md exists");
+    assert!(
+        readme.contains(&xml::variables_markdown::<M>()),
+        "README.md's {} variable table differs from the table; paste `{}`",
+        M::MODEL_IDENTIFIER,
+        f.print_variables
+    );
+}
