@@ -1,24 +1,12 @@
 //! The vehicle's binding through the generic instance, in-process (no C).
 
 use super::*;
-use fmi2_slave::instance::{Call, Clock, Core, Instance, Logger, Phase};
+use fmi2_slave::harness::Captured;
+use fmi2_slave::instance::{Call, Clock, Core, Instance, Phase};
 use fmi2_slave::serialize::{decode, encode};
 use fmi2_slave::types::Fmi2Status;
-use std::cell::RefCell;
-use std::rc::Rc;
 
 const VR_CRANK_TORQUE: u32 = 40;
-
-#[derive(Clone, Default)]
-struct Captured(Rc<RefCell<Vec<(Fmi2Status, String, String)>>>);
-
-impl Logger for Captured {
-    fn log(&self, status: Fmi2Status, category: &str, message: &str) {
-        self.0
-            .borrow_mut()
-            .push((status, category.into(), message.into()));
-    }
-}
 
 fn instance() -> (Instance<VehicleFmu>, Captured) {
     let log = Captured::default();
@@ -107,12 +95,12 @@ fn debug_logging_categories_are_honoured() {
     let (mut inst, log) = instance();
     inst.log(Fmi2Status::Ok, "hidden");
     inst.log(Fmi2Status::Error, "shown");
-    assert_eq!(log.0.borrow().len(), 1);
+    assert_eq!(log.entries().len(), 1);
     inst.set_debug_logging(true, &["logEvents"]).unwrap();
     inst.log(Fmi2Status::Ok, "shown");
     inst.log(Fmi2Status::Error, "hidden");
-    assert_eq!(log.0.borrow().len(), 2);
-    assert_eq!(log.0.borrow()[1].1, "logEvents");
+    assert_eq!(log.entries().len(), 2);
+    assert_eq!(log.entries()[1].category, "logEvents");
     let f = inst.set_debug_logging(true, &["logNothing"]).unwrap_err();
     assert!(
         f.message.contains("unknown log category `logNothing`"),

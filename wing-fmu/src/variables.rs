@@ -212,38 +212,8 @@ pub fn guid() -> String {
 mod tests {
     use super::*;
 
-    #[test]
-    fn the_table_is_consistent() {
-        table().check(UNITS).unwrap();
-        assert_eq!(
-            table().state_names(),
-            ["crankAngle", "crankSpeed", "crankWork", "aeroWork"]
-        );
-    }
-
-    #[test]
-    fn setters_and_getters_round_trip() {
-        let mut s = Settings::default();
-        for (i, v) in VARIABLES.iter().enumerate() {
-            match v.access {
-                Access::RealParameter { get, set } => {
-                    let x = 0.5 + i as f64;
-                    set(&mut s, x);
-                    assert_eq!(get(&s), x, "{}", v.name);
-                }
-                Access::IntegerParameter { get, set } => {
-                    set(&mut s, 7).unwrap();
-                    assert_eq!(get(&s), 7);
-                    assert!(set(&mut s, -1).is_err());
-                }
-                Access::BooleanParameter { get, set } => {
-                    set(&mut s, true);
-                    assert!(get(&s));
-                }
-                _ => {}
-            }
-        }
-    }
+    // The table's consistency, units, states, setters, GUID and ranges are shared checks
+    // (tests/fmi2.rs).
 
     #[test]
     fn starts_come_from_the_defaults() {
@@ -261,23 +231,5 @@ mod tests {
             Some("false")
         );
         assert_eq!(by_name("lift").unwrap().start_text(), None);
-    }
-
-    #[test]
-    fn guid_is_stable_and_well_formed() {
-        let g = guid();
-        assert_eq!(g.len(), 38);
-        assert!(g.starts_with('{') && g.ends_with('}'));
-        assert_eq!(g, guid());
-    }
-
-    #[test]
-    fn ranges_are_compact() {
-        use fmi2_slave::variables::BaseType;
-        assert_eq!(table().vr_ranges(BaseType::Integer), "100");
-        assert_eq!(
-            table().vr_ranges(BaseType::Real),
-            "0..=34, 40, 50..=75, 80..=83"
-        );
     }
 }

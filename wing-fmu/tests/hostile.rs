@@ -1,41 +1,14 @@
-//! The hostile host against FlappingWing: random legal and illegal call sequences checked
-//! against the FMI 2.0.4 state tables (fmi2_slave::hostile), and the bad-input table of
-//! issue 9 as tests (each once hung or killed the host).
+//! The hostile host against FlappingWing: the bad-input table of issue 9 as tests (each once
+//! hung or killed the host). The random call sequences and the NaN-input blob are shared
+//! checks (tests/fmi2.rs).
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::hostile::{Op, Session};
-use fmi2_slave::instance::{Instance, Logger};
-use fmi2_slave::types::{Fmi2Status, Fmi2Type};
-use proptest::prelude::*;
-use std::sync::{Arc, Mutex};
+use fmi2_slave::harness::Captured;
+use fmi2_slave::instance::Instance;
+use fmi2_slave::types::Fmi2Status;
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
-
-    /// Every call of a random sequence answers as the state table says, in both interfaces.
-    #[test]
-    fn random_sequences_follow_the_state_table(
-        codes in proptest::collection::vec(any::<u32>(), 1..40),
-        me in any::<bool>(),
-    ) {
-        let ops: Vec<Op> = codes.into_iter().map(Op::from_code).collect();
-        let kind = if me { Fmi2Type::ModelExchange } else { Fmi2Type::CoSimulation };
-        let r = Session::<VehicleFmu>::new(kind).run(&ops);
-        prop_assert!(r.is_ok(), "{:?}\n{:?}", r.err(), ops);
-    }
-}
-
-#[derive(Clone, Default)]
-struct Messages(Arc<Mutex<Vec<String>>>);
-
-impl Logger for Messages {
-    fn log(&self, _: Fmi2Status, _: &str, m: &str) {
-        self.0.lock().unwrap().push(m.to_owned());
-    }
-}
-
-fn instance() -> (Instance<VehicleFmu>, Messages) {
-    let log = Messages::default();
+fn instance() -> (Instance<VehicleFmu>, Captured) {
+    let log = Captured::default();
     let mut i = Instance::<VehicleFmu>::new("bad", Box::new(log.clone()), false);
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
@@ -138,23 +111,13 @@ fn calls_that_blocked_now_discard_within_the_budget() {
     }
 }
 
-/// A blob carrying a NaN input with a recomputed checksum used to pass
-/// fmi2DeSerializeFMUstate; now it is refused by content, like fmi2SetReal refuses the value.
+/// A blob with an out-of-range parameter and a recomputed checksum is refused by content,
+/// naming the FMU variable (the NaN input is a shared check).
 #[test]
-fn a_blob_with_a_nan_input_and_a_valid_checksum_is_refused() {
+fn a_blob_with_an_invalid_parameter_and_a_valid_checksum_is_refused() {
     use fmi2_slave::serialize::{decode, encode};
     let (mut i, _) = instance();
     i.exit_initialization_mode().unwrap();
-    let mut core = i.core().clone();
-    core.inputs[0] = f64::NAN;
-    let e = decode::<VehicleFmu>(&encode(&core)).unwrap_err();
-    assert!(e.contains("input `crankTorque` must be finite"), "{e}");
-    let f = i.restore(&core).unwrap_err();
-    assert!(
-        f.message.contains("input `crankTorque` must be finite"),
-        "{}",
-        f.message
-    );
     let mut core = i.core().clone();
     core.settings.params.aero.strips = 1_000_000_000;
     let e = decode::<VehicleFmu>(&encode(&core)).unwrap_err();

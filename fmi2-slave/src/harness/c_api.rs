@@ -156,7 +156,7 @@ pub fn check_model_exchange<M: Model>(f: &Fixture) {
         let event_mode = s.save();
         assert_eq!(s.step(0.0, 1e-3), Fmi2Status::Error);
         has("fmi2DoStep: a co-simulation function; this instance was instantiated for model exchange");
-        assert_eq!(s.restore(event_mode), Fmi2Status::Ok);
+        assert_eq!(s.restore(&event_mode), Fmi2Status::Ok);
         assert_eq!(
             fmi2GetContinuousStates::<M>(s.c, x.as_mut_ptr(), n),
             Fmi2Status::Ok
@@ -167,7 +167,7 @@ pub fn check_model_exchange<M: Model>(f: &Fixture) {
             "only in ContinuousTimeMode"
         );
         has("fmi2SetContinuousStates: not allowed in state EventMode");
-        assert_eq!(s.restore(event_mode), Fmi2Status::Ok);
+        assert_eq!(s.restore(&event_mode), Fmi2Status::Ok);
         let mut info = Fmi2EventInfo {
             new_discrete_states_needed: FMI2_TRUE,
             terminate_simulation: FMI2_TRUE,
@@ -194,7 +194,7 @@ pub fn check_model_exchange<M: Model>(f: &Fixture) {
             Fmi2Status::Error,
             "only in EventMode"
         );
-        assert_eq!(s.restore(continuous), Fmi2Status::Ok);
+        assert_eq!(s.restore(&continuous), Fmi2Status::Ok);
         assert_eq!(
             fmi2GetEventIndicators::<M>(s.c, null_mut(), 0),
             Fmi2Status::Ok
@@ -205,7 +205,7 @@ pub fn check_model_exchange<M: Model>(f: &Fixture) {
             Fmi2Status::Error
         );
         has("ni is 1; this FMU has 0 event indicators");
-        assert_eq!(s.restore(continuous), Fmi2Status::Ok);
+        assert_eq!(s.restore(&continuous), Fmi2Status::Ok);
         assert_eq!(
             fmi2GetDerivatives::<M>(s.c, dx.as_mut_ptr(), n - 1),
             Fmi2Status::Error
@@ -214,7 +214,7 @@ pub fn check_model_exchange<M: Model>(f: &Fixture) {
             "fmi2GetDerivatives: nx is {}; this FMU has {n}",
             n - 1
         ));
-        assert_eq!(s.restore(continuous), Fmi2Status::Ok);
+        assert_eq!(s.restore(&continuous), Fmi2Status::Ok);
 
         assert_eq!(fmi2SetTime::<M>(s.c, 0.0), Fmi2Status::Ok);
         assert_eq!(
@@ -250,7 +250,7 @@ pub fn check_model_exchange<M: Model>(f: &Fixture) {
             Fmi2Status::Error
         );
         has(&format!("state 0 (`{}`) must be finite", f.states[0]));
-        assert_eq!(s.restore(before_nan), Fmi2Status::Ok);
+        assert_eq!(s.restore(&before_nan), Fmi2Status::Ok);
         for state in [event_mode, continuous, before_nan] {
             s.free_state(state);
         }
@@ -287,18 +287,18 @@ pub fn check_fmu_states<M: Model>(f: &Fixture) {
     let state = s.save();
     let t = 50.0 * h;
     let first = s.run(t, 50, h, f.inputs, &names);
-    assert_eq!(s.restore(state), Fmi2Status::Ok);
+    assert_eq!(s.restore(&state), Fmi2Status::Ok);
     assert_eq!(first, s.run(t, 50, h, f.inputs, &names));
     let mut size = 0;
     // SAFETY: live instance, states it saved, buffers of the sizes passed.
     unsafe {
         assert_eq!(
-            fmi2SerializedFMUstateSize::<M>(s.c, state, &mut size),
+            fmi2SerializedFMUstateSize::<M>(s.c, state.ptr(), &mut size),
             Fmi2Status::Ok
         );
         let mut blob = vec![0 as c_char; size];
         assert_eq!(
-            fmi2SerializeFMUstate::<M>(s.c, state, blob.as_mut_ptr(), size),
+            fmi2SerializeFMUstate::<M>(s.c, state.ptr(), blob.as_mut_ptr(), size),
             Fmi2Status::Ok
         );
         s.free_state(state);
@@ -307,7 +307,7 @@ pub fn check_fmu_states<M: Model>(f: &Fixture) {
             fmi2DeSerializeFMUstate::<M>(s.c, blob.as_ptr(), size, &mut restored),
             Fmi2Status::Ok
         );
-        assert_eq!(s.restore(restored), Fmi2Status::Ok);
+        assert_eq!(fmi2SetFMUstate::<M>(s.c, restored), Fmi2Status::Ok);
         assert_eq!(first, s.run(t, 50, h, f.inputs, &names));
         blob[size / 2] ^= 1;
         let mut bad: Fmi2FmuState = null_mut();
@@ -316,7 +316,8 @@ pub fn check_fmu_states<M: Model>(f: &Fixture) {
             Fmi2Status::Error
         );
         assert!(s.messages().contains("corrupted"), "{}", s.messages());
-        s.free_state(restored);
+        assert_eq!(fmi2FreeFMUstate::<M>(s.c, &mut restored), Fmi2Status::Ok);
+        assert!(restored.is_null());
     }
 
     let me = Slave::<M>::model_exchange();
@@ -338,14 +339,14 @@ pub fn check_fmu_states<M: Model>(f: &Fixture) {
             fmi2SetContinuousStates::<M>(me.c, moved.as_ptr(), n),
             Fmi2Status::Ok
         );
-        assert_eq!(me.restore(state), Fmi2Status::Ok);
+        assert_eq!(me.restore(&state), Fmi2Status::Ok);
         let mut y = vec![0.0; n];
         assert_eq!(
             fmi2GetContinuousStates::<M>(me.c, y.as_mut_ptr(), n),
             Fmi2Status::Ok
         );
         assert_eq!(y, x0);
-        assert_eq!(cs.restore(state), Fmi2Status::Error);
+        assert_eq!(cs.restore(&state), Fmi2Status::Error);
         assert!(cs.messages().contains(
             "the FMU state is in state ContinuousTimeMode, which a co-simulation instance cannot be in"
         ), "{}", cs.messages());

@@ -101,22 +101,28 @@ pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
     }
 }
 
-/// A [`Logger`] for the safe instance that keeps the messages' texts (clones share them).
+/// A [`Logger`] for the safe instance that keeps every message (clones share them).
 #[derive(Clone, Default)]
-pub struct Captured(Arc<Mutex<Vec<String>>>);
+pub struct Captured(Arc<Log>);
 
 impl Captured {
+    /// Every message so far.
+    pub fn entries(&self) -> Vec<Entry> {
+        self.0.entries()
+    }
+
     /// The messages' texts, one a line.
     pub fn messages(&self) -> String {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).join("\n")
+        self.0.messages()
     }
 }
 
 impl Logger for Captured {
-    fn log(&self, _: Fmi2Status, _: &str, m: &str) {
-        self.0
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .push(m.to_owned());
+    fn log(&self, status: Fmi2Status, category: &str, message: &str) {
+        self.0.push(Entry {
+            status,
+            category: category.to_owned(),
+            message: message.to_owned(),
+        });
     }
 }

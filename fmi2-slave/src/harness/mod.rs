@@ -23,7 +23,7 @@ pub mod table;
 
 pub use host::{Captured, Log};
 pub use import::{exported_symbols_are_the_fmi2_functions, with_packaged_fmu};
-pub use slave::{vr, Slave};
+pub use slave::{vr, Saved, Slave};
 
 use crate::model::Model;
 
@@ -60,7 +60,8 @@ pub fn workspace_file(name: &str) -> std::path::PathBuf {
 
 /// Every shared check, in turn; the one that fails says which it is.
 pub fn check_model<M: Model>(f: &Fixture) {
-    let checks: &[(&str, fn(&Fixture))] = &[
+    type Check = fn(&Fixture);
+    let checks: &[(&str, Check)] = &[
         ("variable table", table::check_table::<M>),
         ("setters and getters", table::check_setters_and_getters::<M>),
         ("GUID", table::check_guid::<M>),

@@ -200,30 +200,41 @@ impl<M: Model> Slave<M> {
     }
 
     /// fmi2GetFMUstate of a new state (asserts it succeeds).
-    pub fn save(&self) -> Fmi2FmuState {
+    pub fn save(&self) -> Saved {
         let mut s: Fmi2FmuState = null_mut();
         // SAFETY: live instance; `s` receives a state owned by it.
         assert_eq!(
             unsafe { fmi2GetFMUstate::<M>(self.c, &mut s) },
             Fmi2Status::Ok
         );
-        s
+        Saved(s)
     }
 
-    /// fmi2SetFMUstate of a state this instance saved.
-    pub fn restore(&self, s: Fmi2FmuState) -> Fmi2Status {
-        // SAFETY: live instance; the FMU checks the state pointer is one of its own.
-        unsafe { fmi2SetFMUstate::<M>(self.c, s) }
+    /// fmi2SetFMUstate of a saved state.
+    pub fn restore(&self, s: &Saved) -> Fmi2Status {
+        // SAFETY: live instance; `s` holds a state made by fmi2GetFMUstate and not freed.
+        unsafe { fmi2SetFMUstate::<M>(self.c, s.0) }
     }
 
     /// fmi2FreeFMUstate (asserts it succeeds and clears the pointer).
-    pub fn free_state(&self, mut s: Fmi2FmuState) {
-        // SAFETY: live instance; `s` was saved by it and is freed once.
+    pub fn free_state(&self, s: Saved) {
+        let mut p = s.0;
+        // SAFETY: live instance; the state was saved by it and is freed once (`s` moved in).
         assert_eq!(
-            unsafe { fmi2FreeFMUstate::<M>(self.c, &mut s) },
+            unsafe { fmi2FreeFMUstate::<M>(self.c, &mut p) },
             Fmi2Status::Ok
         );
-        assert!(s.is_null());
+        assert!(p.is_null());
+    }
+}
+
+/// A state saved by [`Slave::save`], alive until [`Slave::free_state`].
+pub struct Saved(Fmi2FmuState);
+
+impl Saved {
+    /// The FMU-state pointer, for the calls the wrapper does not cover.
+    pub fn ptr(&self) -> Fmi2FmuState {
+        self.0
     }
 }
 
