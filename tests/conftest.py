@@ -1,5 +1,6 @@
-"""Shared fixtures for the FMU tests: the packaged FMU, the library's cycle means and an
-fmpy slave whose logger messages are captured (cosim.slave.Slave, the masters' wrapper)."""
+"""Shared fixtures for the FMU tests: the packaged FMUs and SSP package (each test that needs
+one fails, never skips, when it is missing), the library's cycle means and an fmpy slave whose
+logger messages are captured (cosim.slave.Slave, the masters' wrapper)."""
 
 import json
 import os
@@ -10,16 +11,36 @@ import subprocess
 import pytest
 from fmpy import extract, read_model_description
 
+from cosim import ssp
 from cosim.slave import Slave
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU = ROOT / "target" / "fmu" / "FlappingWing.fmu"
+
+
+def packaged(path):
+    """A file `cargo run --release -p packaging` builds: a failed test, never a skip, when it
+    is missing (scripts/test.sh builds it first)."""
+    path = pathlib.Path(path)
+    assert path.is_file(), f"{path} is missing: run `cargo run --release -p packaging`"
+    return str(path)
 
 
 @pytest.fixture(scope="session")
 def fmu_path():
-    assert FMU.is_file(), f"{FMU} is missing: run `cargo run --release -p packaging`"
-    return str(FMU)
+    """target/fmu/FlappingWing.fmu."""
+    return packaged(ROOT / "target" / "fmu" / "FlappingWing.fmu")
+
+
+@pytest.fixture(scope="session")
+def motor_fmu():
+    """target/fmu/DcMotorDrive.fmu."""
+    return packaged(ROOT / "target" / "fmu" / "DcMotorDrive.fmu")
+
+
+@pytest.fixture(scope="session")
+def ssp_package():
+    """target/ssp/FlappingVehicle.ssp (both FMUs coupled)."""
+    return packaged(ssp.SSP)
 
 
 @pytest.fixture(scope="session")

@@ -18,7 +18,7 @@ import pytest
 
 from cosim import campaign, ssp
 
-pytestmark = pytest.mark.skipif(not ssp.SSP.exists(), reason=f"{ssp.SSP} is missing: run `cargo run --release -p packaging`")
+pytestmark = pytest.mark.usefixtures("ssp_package")
 
 SPEC = """
 [system]

@@ -3,7 +3,7 @@ and the DcMotorDrive FMU) run by the fmpy master of cosim/fmpy_master.py (Gauss-
 h = 1 ms, throttle 0.843, from rest, 5 s), against the library's monolithic reference and
 steady state (`flapping-design drive`).
 
-Skips, with the reason, while the package does not exist.
+Fails while the package does not exist (the `ssp_package` fixture of conftest.py).
 
 Tolerances (cosim/README.md and docs/coupling.md give the measured values):
 - Energy balance. battery energy - (aero work + losses + stored change) splits exactly into
@@ -21,8 +21,7 @@ import pytest
 
 from cosim import common, fmpy_master, ssp
 
-REASON = None if ssp.SSP.exists() else f"{ssp.SSP} is missing: run `cargo run --release -p packaging`"
-needs_fmus = pytest.mark.skipif(REASON is not None, reason=str(REASON))
+pytestmark = pytest.mark.usefixtures("ssp_package")
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +35,6 @@ def coupled():
     return table, info, common.analyse(table)
 
 
-@needs_fmus
 def test_energy_balance_closes_to_the_coupling_error(coupled):
     table, info, a = coupled
     e = a["energy"]
@@ -56,7 +54,6 @@ def test_energy_balance_closes_to_the_coupling_error(coupled):
     assert (table["motor.batteryEnergy"][1:] > 0).all()
 
 
-@needs_fmus
 def test_settles_to_the_library_steady_state(coupled, library):
     _, _, a = coupled
     s = a["settled"]
@@ -71,7 +68,6 @@ def test_settles_to_the_library_steady_state(coupled, library):
     assert abs(a["energy"]["battery_energy_J"] / eb_mono - 1) < 5e-3
 
 
-@needs_fmus
 def test_start_values_are_the_packages(coupled):
     _, info, _ = coupled
     starts = {f"{a}.{b}": v for (a, b), v in ssp.read().parameters().items()}
@@ -79,7 +75,6 @@ def test_start_values_are_the_packages(coupled):
     assert info["step_s"] == 1e-3 and info["t_end_s"] == 5.0
 
 
-@needs_fmus
 def test_a_start_value_of_an_unknown_component_is_refused():
     with pytest.raises(KeyError, match="nosuch.throttle"):
         fmpy_master.run(parameters={"nosuch.throttle": 0.5}, t_end=0.01)

@@ -2,7 +2,8 @@
 (libcosimpy's `CosimExecution.from_ssp_file`: fixedStep, h = 1 ms, throttle 0.843, from rest,
 5 s), against the library's monolithic reference and steady state, and against the fmpy master.
 
-Skips, with the reason, while the package or libcosimpy is missing.
+Fails while the package is missing (the `ssp_package` fixture of conftest.py); skips while
+libcosimpy is not installed.
 
 libcosim's fixed-step algorithm steps every simulator, then transfers the outputs (a Jacobi
 scheme): the vehicle gets the torque the motor computed at the previous crank speed, one step
@@ -21,16 +22,11 @@ import pytest
 from cosim import common, fmpy_master, ssp
 
 
-def _skip_reason():
-    if importlib.util.find_spec("libcosimpy") is None:
-        return "libcosimpy is not installed (pip install -r requirements.txt)"
-    if not ssp.SSP.exists():
-        return f"{ssp.SSP} is missing: run `cargo run --release -p packaging`"
-    return None
-
-
-REASON = _skip_reason()
-pytestmark = pytest.mark.skipif(REASON is not None, reason=str(REASON))
+pytestmark = [
+    pytest.mark.skipif(importlib.util.find_spec("libcosimpy") is None,
+                       reason="libcosimpy is not installed (pip install -r requirements.txt)"),
+    pytest.mark.usefixtures("ssp_package"),
+]
 
 
 @pytest.fixture(scope="module")

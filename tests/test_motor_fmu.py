@@ -13,16 +13,9 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU = ROOT / "target" / "fmu" / "DcMotorDrive.fmu"
 ENERGIES = ["batteryEnergy", "batteryLoss", "copperLoss", "frictionLoss", "gearLoss", "shaftWork"]
 # Default parameters (motor/README.md): N, eta, k_t, R_m, R_b, capacity, full-cell OCV.
 N, ETA, KT, RM, RB, CAP, VOC = 45.0, 0.70, 2.67e-3, 1.1, 0.080, 0.240, 4.2
-
-
-@pytest.fixture(scope="module")
-def motor_fmu():
-    assert FMU.is_file(), f"{FMU} is missing: run `cargo run --release -p packaging`"
-    return str(FMU)
 
 
 def constant(speed, throttle=0.843, stop=5.0):

@@ -15,7 +15,7 @@ from lxml import etree
 from cosim import fmpy_master, ssp
 from cosim.slave import Slave, model_description
 
-pytestmark = pytest.mark.skipif(not ssp.SSP.exists(), reason=f"{ssp.SSP} is missing: run `cargo run --release -p packaging`")
+pytestmark = pytest.mark.usefixtures("ssp_package")
 
 FMU_DIR = ssp.ROOT / "target" / "fmu"
 
