@@ -6,7 +6,8 @@
 //!
 //! - [`types`]: the C types of the standard.
 //! - [`variables`]: the types of a variable table (value references, names, units, start
-//!   values, dependencies) and the GUID hash.
+//!   values, dependencies), its builders and the GUID hash.
+//! - [`units`]: the SI unit catalogue the tables use.
 //! - [`model`]: the [`Model`] trait and the continuous-state vector.
 //! - [`instance`]: the state machines, the clock and the integrator calls (safe Rust).
 //! - [`serialize`]: FMU state blobs.
@@ -39,6 +40,7 @@ pub mod model;
 pub mod reference;
 pub mod serialize;
 pub mod types;
+pub mod units;
 pub mod variables;
 pub mod xml;
 

@@ -1,7 +1,9 @@
 //! A toy model for the layer's own tests: x' = -k x + u, y = x, one parameter, one input.
 
 use crate::model::Model;
-use crate::variables::{Access, InitialDeps, Unit, Variable};
+use crate::real_param;
+use crate::units::PER_S;
+use crate::variables::{InitialDeps, Unit};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct DecaySettings {
@@ -32,98 +34,20 @@ pub struct Decay {
     k: f64,
 }
 
-static VARIABLES: &[Variable<DecaySettings, DecayOutputs>] = &[
-    Variable {
-        vr: 0,
-        name: "k",
-        description: "rate",
-        unit: Some("1/s"),
-        display_unit: None,
-        access: Access::RealParameter {
-            get: |s| s.k,
-            set: |s, v| s.k = v,
-        },
-    },
-    Variable {
-        vr: 1,
-        name: "x0",
-        description: "start",
-        unit: None,
-        display_unit: None,
-        access: Access::RealParameter {
-            get: |s| s.x0,
-            set: |s, v| s.x0 = v,
-        },
-    },
-    Variable {
-        vr: 2,
-        name: "n",
-        description: "an integer",
-        unit: None,
-        display_unit: None,
-        access: Access::IntegerParameter {
-            get: |s| s.n,
-            set: |s, v| {
-                s.n = v;
-                Ok(())
-            },
-        },
-    },
-    Variable {
-        vr: 3,
-        name: "on",
-        description: "a boolean",
-        unit: None,
-        display_unit: None,
-        access: Access::BooleanParameter {
-            get: |s| s.on,
-            set: |s, v| s.on = v,
-        },
-    },
-    Variable {
-        vr: 10,
-        name: "u",
-        description: "input",
-        unit: None,
-        display_unit: None,
-        access: Access::RealInput { start: || 0.5 },
-    },
-    Variable {
-        vr: 20,
-        name: "x",
-        description: "state",
-        unit: None,
-        display_unit: None,
-        access: Access::RealOutput {
-            get: |o| o.x,
-            depends: &["x"],
-            initial: InitialDeps::Only(&["x0"]),
-        },
-    },
-    Variable {
-        vr: 21,
-        name: "der(x)",
-        description: "derivative",
-        unit: None,
-        display_unit: None,
-        access: Access::RealDerivative {
-            state: "x",
-            get: |o| o.dx,
-            depends: &["x", "u"],
-        },
-    },
+type Variable = crate::variables::Variable<DecaySettings, DecayOutputs>;
+
+#[rustfmt::skip]
+static VARIABLES: &[Variable] = &[
+    real_param!(0, "k", k).unit(&PER_S).doc("rate"),
+    real_param!(1, "x0", x0).doc("start"),
+    Variable::integer_parameter(2, "n", |s| s.n, |s, v| { s.n = v; Ok(()) }).field("n").doc("an integer"),
+    Variable::boolean_parameter(3, "on", |s| s.on, |s, v| s.on = v).field("on").doc("a boolean"),
+    Variable::input(10, "u", || 0.5).doc("input"),
+    Variable::output(20, "x", |o| o.x).depends(&["x"]).initial_deps(InitialDeps::Only(&["x0"])).doc("state"),
+    Variable::derivative(21, "der(x)", "x", |o| o.dx).depends(&["x", "u"]).doc("derivative"),
 ];
 
-static UNITS: &[Unit] = &[Unit {
-    name: "1/s",
-    kg: 0,
-    m: 0,
-    s: -1,
-    a: 0,
-    rad: 0,
-    factor: 1.0,
-    display: &[],
-}];
+static UNITS: &[Unit] = &[PER_S];
 
 impl Model for Decay {
     type Settings = DecaySettings;
@@ -135,7 +59,7 @@ impl Model for Decay {
     const GENERATION_TOOL: &'static str = "fmi2-slave tests";
     const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.0, 0.1);
 
-    fn variables() -> &'static [Variable<DecaySettings, DecayOutputs>] {
+    fn variables() -> &'static [Variable] {
         VARIABLES
     }
     fn units() -> &'static [Unit] {

@@ -6,65 +6,30 @@
 
 use super::DriveOutputs;
 use dc_motor_drive::{DriveError, DriveParams};
-use fmi2_slave::variables::{Access, InitialDeps, Table, Unit};
+use fmi2_slave::units::display::{G_CM2, MA_H, RPM};
+use fmi2_slave::units::*;
+use fmi2_slave::variables::{InitialDeps::Only, Table, Unit};
 use fmi2_slave::{derivative, real_param};
 
 /// A variable of this FMU.
 pub type Variable = fmi2_slave::variables::Variable<DriveParams, DriveOutputs>;
 
-const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
-
-/// Every unit used in [`VARIABLES`] (a test checks the table against it).
+/// Every unit used in [`VARIABLES`], with its display units, in modelDescription.xml order
+/// (a shared check says each is used and no other is).
 pub static UNITS: &[Unit] = &[
-    Unit {
-        display: &[("rpm", RPM_PER_RAD_S)],
-        ..Unit::si("rad/s", 0, 0, -1, 0, 1)
-    },
-    Unit::si("1/s", 0, 0, -1, 0, 0),
-    Unit::si("A", 0, 0, 0, 1, 0),
-    Unit {
-        factor: 3600.0,
-        display: &[("mA.h", 1000.0)],
-        ..Unit::si("A.h", 0, 0, 1, 1, 0)
-    },
-    Unit::si("V", 1, 2, -3, -1, 0),
-    Unit::si("Ohm", 1, 2, -3, -2, 0),
-    Unit::si("N.m", 1, 2, -2, 0, 0),
-    Unit::si("N.m/A", 1, 2, -2, -1, 0),
-    Unit {
-        display: &[("g.cm2", 1e7)],
-        ..Unit::si("kg.m2", 1, 2, 0, 0, 0)
-    },
-    Unit::si("W", 1, 2, -3, 0, 0),
-    Unit::si("J", 1, 2, -2, 0, 0),
+    RAD_PER_S.with_display(&[RPM]),
+    PER_S,
+    A,
+    A_H.with_display(&[MA_H]),
+    V,
+    OHM,
+    N_M,
+    N_M_PER_A,
+    KG_M2.with_display(&[G_CM2]),
+    W,
+    J,
 ];
 
-macro_rules! output {
-    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $deps:expr, $init:expr, $get:expr) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            unit: $unit,
-            display_unit: $disp,
-            access: Access::RealOutput {
-                get: $get,
-                depends: $deps,
-                initial: $init,
-            },
-        }
-    };
-}
-
-const NONE: Option<&str> = None;
-const A: Option<&str> = Some("A");
-const V: Option<&str> = Some("V");
-const W: Option<&str> = Some("W");
-const J: Option<&str> = Some("J");
-const OHM: Option<&str> = Some("Ohm");
-const RAD_S: Option<&str> = Some("rad/s");
-const RPM: Option<&str> = Some("rpm");
-const ALL: InitialDeps = InitialDeps::AllKnowns;
 /// Depends on the state of charge and both inputs (the operating point).
 const DRIVE: &[&str] = &["stateOfCharge", "crankSpeed", "throttle"];
 
@@ -81,107 +46,73 @@ pub const VR_THROTTLE: u32 = 21;
 /// Every variable, in modelDescription.xml order. The continuous states are stateOfCharge,
 /// batteryEnergy, batteryLoss, copperLoss, frictionLoss, gearLoss and shaftWork, in the
 /// order of their `der(...)` entries.
+#[rustfmt::skip]
 pub static VARIABLES: &[Variable] = &[
-    Variable {
-        vr: 100,
-        name: "batteryCells",
-        description: "Battery cells in series (pack open-circuit voltage = cells x the cell OCV table)",
-        unit: None,
-        display_unit: None,
-        access: Access::IntegerParameter {
-            get: |s| i32::try_from(s.battery.cells).unwrap_or(i32::MAX),
-            set: |s, v| {
-                s.battery.cells = u32::try_from(v).map_err(|_| format!("batteryCells must be >= 1, got {v}"))?;
-                Ok(())
-            },
-        },
-    },
-    real_param!(0, "batteryCapacity", Some("A.h"), Some("mA.h"), "Battery capacity C (1S 240 mAh LiPo)", battery.capacity_ah),
-    real_param!(1, "batteryResistance", OHM, NONE, "Internal resistance of the whole pack R_b", battery.internal_resistance),
-    real_param!(2, "socStart", NONE, NONE, "State of charge at the start time, in [0, 1]", battery.initial_soc),
-    real_param!(3, "torqueConstant", Some("N.m/A"), NONE, "Motor torque constant k_t = back-EMF constant k_e (FAULHABER 1524 T 003 SR)", motor.torque_constant),
-    real_param!(4, "motorResistance", OHM, NONE, "Motor terminal resistance R_m", motor.terminal_resistance),
-    real_param!(5, "noLoadCurrent", A, NONE, "Motor no-load current I0 (friction torque k_t*I0)", motor.no_load_current),
-    real_param!(6, "rotorInertia", Some("kg.m2"), Some("g.cm2"), "Motor rotor inertia J_rotor (not in the equations: set the vehicle's driveInertia to reflectedInertia)", motor.rotor_inertia),
-    real_param!(7, "gearRatio", NONE, NONE, "Gear ratio N: motorSpeed = N*crankSpeed", gearbox.ratio),
-    real_param!(8, "gearEfficiency", NONE, NONE, "Gear efficiency eta, in (0, 1]", gearbox.efficiency),
-    real_param!(9, "frictionSmoothingSpeed", RAD_S, RPM, "Speed scale w_s of the smooth Coulomb friction k_t*I0*tanh(motorSpeed/w_s)", motor.friction_smoothing_speed),
-    real_param!(10, "cutoffVoltage", V, NONE, "Discharge cut-off voltage of one cell: the drive opens its bridge (no current, no motor torque) when the loaded battery voltage would fall below batteryCells*cutoffVoltage, or the battery is empty; 0 disables the voltage limit", battery.cutoff_voltage),
-    Variable {
-        vr: VR_CRANK_SPEED,
-        name: "crankSpeed",
-        description: "Crank speed (from the vehicle); held over a communication step, or extrapolated linearly after fmi2SetRealInputDerivatives",
-        unit: RAD_S,
-        display_unit: RPM,
-        access: Access::RealInput { start: || 0.0 },
-    },
-    Variable {
-        vr: VR_THROTTLE,
-        name: "throttle",
-        description: "Throttle = PWM duty cycle, clamped to [0, 1]; start: 22 rad/s (3.5 Hz) at the vehicle's mean load on a fresh battery",
-        unit: None,
-        display_unit: None,
-        access: Access::RealInput { start: || THROTTLE_START },
-    },
-    output!(30, "crankTorque", Some("N.m"), NONE, "Torque the drive applies to the crank (connect to the vehicle's crankTorque)", DRIVE, ALL, |o| o.op.crank_torque),
-    output!(31, "motorCurrent", A, NONE, "Motor (armature) current i_m; negative when generating", DRIVE, ALL, |o| o.op.motor_current),
-    output!(32, "batteryCurrent", A, NONE, "Battery current i_b = duty*i_m; negative when charging", DRIVE, ALL, |o| o.op.battery_current),
-    output!(33, "batteryVoltage", V, NONE, "Battery terminal voltage V_oc - R_b*i_b", DRIVE, ALL, |o| o.op.battery_voltage),
-    output!(34, "openCircuitVoltage", V, NONE, "Battery open-circuit voltage V_oc(stateOfCharge)", &["stateOfCharge"], ALL, |o| o.op.open_circuit_voltage),
-    output!(35, "motorVoltage", V, NONE, "Average motor terminal voltage duty*batteryVoltage", DRIVE, ALL, |o| o.op.motor_voltage),
-    output!(36, "motorSpeed", RAD_S, RPM, "Motor speed gearRatio*crankSpeed", &["crankSpeed"], ALL, |o| o.op.motor_speed),
-    output!(37, "reflectedInertia", Some("kg.m2"), NONE, "Rotor inertia reflected to the crank gearRatio^2*rotorInertia: set the vehicle's driveInertia to it", &[], InitialDeps::Only(&["rotorInertia", "gearRatio"]), |o| o.reflected_inertia),
-    output!(38, "duty", NONE, NONE, "PWM duty cycle used: throttle clamped to [0, 1]", &["throttle"], ALL, |o| o.op.duty),
-    output!(39, "chemicalPower", W, NONE, "Chemical power of the battery V_oc*i_b = der(batteryEnergy)", DRIVE, ALL, |o| o.op.chemical_power),
-    output!(40, "shaftPower", W, NONE, "Mechanical power delivered to the crank crankTorque*crankSpeed = der(shaftWork)", DRIVE, ALL, |o| o.op.shaft_power),
-    output!(41, "lossPower", W, NONE, "Total loss: battery + copper + friction + gear", DRIVE, ALL, |o| o.op.total_loss()),
-    output!(42, "driveCutOff", NONE, NONE, "1 while the battery protection has opened the bridge (battery empty or below the cut-off voltage while discharging, or full while regenerating): no current, no motor torque; else 0", DRIVE, ALL, |o| f64::from(u8::from(o.op.cut_off))),
-    output!(50, "stateOfCharge", NONE, NONE, "Battery state of charge, in [0, 1] (0 empty, 1 full; the battery protection stops discharge at 0 and charge at 1, and the output is clamped against the integrator's overshoot at those ends)", &["stateOfCharge"], InitialDeps::Only(&["socStart"]), |o| o.x[0].clamp(0.0, 1.0)),
-    output!(51, "batteryEnergy", J, NONE, "Chemical energy drawn from the battery since the start, integral of V_oc*i_b", &["batteryEnergy"], InitialDeps::Only(&[]), |o| o.x[1]),
-    output!(52, "batteryLoss", J, NONE, "Energy lost in the battery resistance, integral of R_b*i_b^2", &["batteryLoss"], InitialDeps::Only(&[]), |o| o.x[2]),
-    output!(53, "copperLoss", J, NONE, "Energy lost in the motor winding, integral of R_m*i_m^2", &["copperLoss"], InitialDeps::Only(&[]), |o| o.x[3]),
-    output!(54, "frictionLoss", J, NONE, "Energy lost in motor friction, integral of friction torque x motorSpeed", &["frictionLoss"], InitialDeps::Only(&[]), |o| o.x[4]),
-    output!(55, "gearLoss", J, NONE, "Energy lost in the gearbox", &["gearLoss"], InitialDeps::Only(&[]), |o| o.x[5]),
-    output!(56, "shaftWork", J, NONE, "Work delivered to the crank, integral of crankTorque*crankSpeed", &["shaftWork"], InitialDeps::Only(&[]), |o| o.x[6]),
-    derivative!(80, "stateOfCharge", Some("1/s"), "Derivative of stateOfCharge: -batteryCurrent/(3600*batteryCapacity)", DRIVE, 0),
-    derivative!(81, "batteryEnergy", W, "Derivative of batteryEnergy: chemicalPower", DRIVE, 1),
-    derivative!(82, "batteryLoss", W, "Derivative of batteryLoss: R_b*i_b^2", DRIVE, 2),
-    derivative!(83, "copperLoss", W, "Derivative of copperLoss: R_m*i_m^2", DRIVE, 3),
-    derivative!(84, "frictionLoss", W, "Derivative of frictionLoss: friction torque x motorSpeed", DRIVE, 4),
-    derivative!(85, "gearLoss", W, "Derivative of gearLoss: gear loss power", DRIVE, 5),
-    derivative!(86, "shaftWork", W, "Derivative of shaftWork: shaftPower", DRIVE, 6),
+    Variable::integer_parameter(100, "batteryCells", |s| i32::try_from(s.battery.cells).unwrap_or(i32::MAX), set_cells).field("battery.cells").doc("Battery cells in series (pack open-circuit voltage = cells x the cell OCV table)"),
+    real_param!(0, "batteryCapacity", battery.capacity_ah).unit(&A_H).display("mA.h").doc("Battery capacity C (1S 240 mAh LiPo)"),
+    real_param!(1, "batteryResistance", battery.internal_resistance).unit(&OHM).doc("Internal resistance of the whole pack R_b"),
+    real_param!(2, "socStart", battery.initial_soc).doc("State of charge at the start time, in [0, 1]"),
+    real_param!(3, "torqueConstant", motor.torque_constant).unit(&N_M_PER_A).doc("Motor torque constant k_t = back-EMF constant k_e (FAULHABER 1524 T 003 SR)"),
+    real_param!(4, "motorResistance", motor.terminal_resistance).unit(&OHM).doc("Motor terminal resistance R_m"),
+    real_param!(5, "noLoadCurrent", motor.no_load_current).unit(&A).doc("Motor no-load current I0 (friction torque k_t*I0)"),
+    real_param!(6, "rotorInertia", motor.rotor_inertia).unit(&KG_M2).display("g.cm2").doc("Motor rotor inertia J_rotor (not in the equations: set the vehicle's driveInertia to reflectedInertia)"),
+    real_param!(7, "gearRatio", gearbox.ratio).doc("Gear ratio N: motorSpeed = N*crankSpeed"),
+    real_param!(8, "gearEfficiency", gearbox.efficiency).doc("Gear efficiency eta, in (0, 1]"),
+    real_param!(9, "frictionSmoothingSpeed", motor.friction_smoothing_speed).unit(&RAD_PER_S).display("rpm").doc("Speed scale w_s of the smooth Coulomb friction k_t*I0*tanh(motorSpeed/w_s)"),
+    real_param!(10, "cutoffVoltage", battery.cutoff_voltage).unit(&V).doc("Discharge cut-off voltage of one cell: the drive opens its bridge (no current, no motor torque) when the loaded battery voltage would fall below batteryCells*cutoffVoltage, or the battery is empty; 0 disables the voltage limit"),
+    Variable::input(VR_CRANK_SPEED, "crankSpeed", || 0.0).unit(&RAD_PER_S).display("rpm").doc("Crank speed (from the vehicle); held over a communication step, or extrapolated linearly after fmi2SetRealInputDerivatives"),
+    Variable::input(VR_THROTTLE, "throttle", || THROTTLE_START).doc("Throttle = PWM duty cycle, clamped to [0, 1]; start: 22 rad/s (3.5 Hz) at the vehicle's mean load on a fresh battery"),
+    Variable::output(30, "crankTorque", |o| o.op.crank_torque).unit(&N_M).depends(DRIVE).doc("Torque the drive applies to the crank (connect to the vehicle's crankTorque)"),
+    Variable::output(31, "motorCurrent", |o| o.op.motor_current).unit(&A).depends(DRIVE).doc("Motor (armature) current i_m; negative when generating"),
+    Variable::output(32, "batteryCurrent", |o| o.op.battery_current).unit(&A).depends(DRIVE).doc("Battery current i_b = duty*i_m; negative when charging"),
+    Variable::output(33, "batteryVoltage", |o| o.op.battery_voltage).unit(&V).depends(DRIVE).doc("Battery terminal voltage V_oc - R_b*i_b"),
+    Variable::output(34, "openCircuitVoltage", |o| o.op.open_circuit_voltage).unit(&V).depends(&["stateOfCharge"]).doc("Battery open-circuit voltage V_oc(stateOfCharge)"),
+    Variable::output(35, "motorVoltage", |o| o.op.motor_voltage).unit(&V).depends(DRIVE).doc("Average motor terminal voltage duty*batteryVoltage"),
+    Variable::output(36, "motorSpeed", |o| o.op.motor_speed).unit(&RAD_PER_S).display("rpm").depends(&["crankSpeed"]).doc("Motor speed gearRatio*crankSpeed"),
+    Variable::output(37, "reflectedInertia", |o| o.reflected_inertia).unit(&KG_M2).initial_deps(Only(&["rotorInertia", "gearRatio"])).doc("Rotor inertia reflected to the crank gearRatio^2*rotorInertia: set the vehicle's driveInertia to it"),
+    Variable::output(38, "duty", |o| o.op.duty).depends(&["throttle"]).doc("PWM duty cycle used: throttle clamped to [0, 1]"),
+    Variable::output(39, "chemicalPower", |o| o.op.chemical_power).unit(&W).depends(DRIVE).doc("Chemical power of the battery V_oc*i_b = der(batteryEnergy)"),
+    Variable::output(40, "shaftPower", |o| o.op.shaft_power).unit(&W).depends(DRIVE).doc("Mechanical power delivered to the crank crankTorque*crankSpeed = der(shaftWork)"),
+    Variable::output(41, "lossPower", |o| o.op.total_loss()).unit(&W).depends(DRIVE).doc("Total loss: battery + copper + friction + gear"),
+    Variable::output(42, "driveCutOff", |o| f64::from(u8::from(o.op.cut_off))).depends(DRIVE).doc("1 while the battery protection has opened the bridge (battery empty or below the cut-off voltage while discharging, or full while regenerating): no current, no motor torque; else 0"),
+    Variable::output(50, "stateOfCharge", |o| o.x[0].clamp(0.0, 1.0)).depends(&["stateOfCharge"]).initial_deps(Only(&["socStart"])).doc("Battery state of charge, in [0, 1] (0 empty, 1 full; the battery protection stops discharge at 0 and charge at 1, and the output is clamped against the integrator's overshoot at those ends)"),
+    Variable::output(51, "batteryEnergy", |o| o.x[1]).unit(&J).depends(&["batteryEnergy"]).initial_deps(Only(&[])).doc("Chemical energy drawn from the battery since the start, integral of V_oc*i_b"),
+    Variable::output(52, "batteryLoss", |o| o.x[2]).unit(&J).depends(&["batteryLoss"]).initial_deps(Only(&[])).doc("Energy lost in the battery resistance, integral of R_b*i_b^2"),
+    Variable::output(53, "copperLoss", |o| o.x[3]).unit(&J).depends(&["copperLoss"]).initial_deps(Only(&[])).doc("Energy lost in the motor winding, integral of R_m*i_m^2"),
+    Variable::output(54, "frictionLoss", |o| o.x[4]).unit(&J).depends(&["frictionLoss"]).initial_deps(Only(&[])).doc("Energy lost in motor friction, integral of friction torque x motorSpeed"),
+    Variable::output(55, "gearLoss", |o| o.x[5]).unit(&J).depends(&["gearLoss"]).initial_deps(Only(&[])).doc("Energy lost in the gearbox"),
+    Variable::output(56, "shaftWork", |o| o.x[6]).unit(&J).depends(&["shaftWork"]).initial_deps(Only(&[])).doc("Work delivered to the crank, integral of crankTorque*crankSpeed"),
+    derivative!(80, "stateOfCharge", 0).unit(&PER_S).depends(DRIVE).doc("Derivative of stateOfCharge: -batteryCurrent/(3600*batteryCapacity)"),
+    derivative!(81, "batteryEnergy", 1).unit(&W).depends(DRIVE).doc("Derivative of batteryEnergy: chemicalPower"),
+    derivative!(82, "batteryLoss", 2).unit(&W).depends(DRIVE).doc("Derivative of batteryLoss: R_b*i_b^2"),
+    derivative!(83, "copperLoss", 3).unit(&W).depends(DRIVE).doc("Derivative of copperLoss: R_m*i_m^2"),
+    derivative!(84, "frictionLoss", 4).unit(&W).depends(DRIVE).doc("Derivative of frictionLoss: friction torque x motorSpeed"),
+    derivative!(85, "gearLoss", 5).unit(&W).depends(DRIVE).doc("Derivative of gearLoss: gear loss power"),
+    derivative!(86, "shaftWork", 6).unit(&W).depends(DRIVE).doc("Derivative of shaftWork: shaftPower"),
 ];
 
-/// The FMU parameter behind each dotted field of [`DriveParams`] that
-/// [`DriveParams::validate`] can name (the OCV table and the nominal voltage are not
-/// parameters of the FMU).
-const FIELDS: &[(&str, &str)] = &[
-    ("battery.cells", "batteryCells"),
-    ("battery.capacity_ah", "batteryCapacity"),
-    ("battery.internal_resistance", "batteryResistance"),
-    ("battery.initial_soc", "socStart"),
-    ("motor.torque_constant", "torqueConstant"),
-    ("motor.terminal_resistance", "motorResistance"),
-    ("motor.no_load_current", "noLoadCurrent"),
-    ("motor.rotor_inertia", "rotorInertia"),
-    ("motor.friction_smoothing_speed", "frictionSmoothingSpeed"),
-    ("gearbox.ratio", "gearRatio"),
-    ("gearbox.efficiency", "gearEfficiency"),
-    ("battery.cutoff_voltage", "cutoffVoltage"),
-];
+/// `batteryCells` is a u32 of the model: a negative value is refused when set.
+fn set_cells(s: &mut DriveParams, v: i32) -> Result<(), String> {
+    s.battery.cells =
+        u32::try_from(v).map_err(|_| format!("batteryCells must be >= 1, got {v}"))?;
+    Ok(())
+}
 
 /// A validation error in the FMU's terms, e.g. "invalid parameter `gearEfficiency`
-/// (gearbox.efficiency): must be finite and in (0, 1], got 1.5".
+/// (gearbox.efficiency): must be finite and in (0, 1], got 1.5": the parameter is the one
+/// whose [`field`](fmi2_slave::variables::Variable::field) is the error's (the OCV table and
+/// the nominal voltage are not parameters of the FMU).
 pub fn explain(e: &DriveError) -> String {
     match e {
         DriveError::InvalidParameter {
             field,
             condition,
             value,
-        } => match FIELDS.iter().find(|(f, _)| f == field) {
-            Some((_, name)) => {
-                format!("invalid parameter `{name}` ({field}): must be {condition}, got {value}")
-            }
+        } => match table().parameter_of_field(field) {
+            Some(v) => format!(
+                "invalid parameter `{}` ({field}): must be {condition}, got {value}",
+                v.name
+            ),
             None => e.to_string(),
         },
         other => other.to_string(),
@@ -214,7 +145,7 @@ pub fn guid() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_slave::variables::format_real;
+    use fmi2_slave::variables::{format_real, Access};
 
     /// The table's consistency, units, states, GUID and ranges are shared checks
     /// (tests/fmi2.rs); the model reads its inputs in this order.

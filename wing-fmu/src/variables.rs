@@ -5,74 +5,37 @@
 
 use super::settings::{crank_torque_start, Settings};
 use super::VehicleOutputs;
-use fmi2_slave::variables::{Access, InitialDeps, Table, Unit};
+use fmi2_slave::units::display::{DEG, DEG_PER_M, DEG_PER_S, DEG_PER_S2, G, MM, RPM};
+use fmi2_slave::units::*;
+use fmi2_slave::variables::{InitialDeps::Only, Table, Unit};
 use fmi2_slave::{derivative, real_param};
 
 /// A variable of this FMU.
 pub type Variable = fmi2_slave::variables::Variable<Settings, VehicleOutputs>;
 
-const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
-const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
-
-/// Every unit used in [`VARIABLES`] (a test checks that no other is used).
+/// Every unit used in [`VARIABLES`], with its display units, in modelDescription.xml order
+/// (a shared check says each is used and no other is).
 pub static UNITS: &[Unit] = &[
-    Unit {
-        display: &[("deg", DEG_PER_RAD)],
-        ..Unit::si("rad", 0, 0, 0, 0, 1)
-    },
-    Unit {
-        display: &[("rpm", RPM_PER_RAD_S), ("deg/s", DEG_PER_RAD)],
-        ..Unit::si("rad/s", 0, 0, -1, 0, 1)
-    },
-    Unit {
-        display: &[("deg/s2", DEG_PER_RAD)],
-        ..Unit::si("rad/s2", 0, 0, -2, 0, 1)
-    },
-    Unit {
-        display: &[("deg/m", DEG_PER_RAD)],
-        ..Unit::si("rad/m", 0, -1, 0, 0, 1)
-    },
-    Unit::si("Hz", 0, 0, -1, 0, 0),
-    Unit {
-        display: &[("mm", 1000.0)],
-        ..Unit::si("m", 0, 1, 0, 0, 0)
-    },
-    Unit::si("m/s", 0, 1, -1, 0, 0),
-    Unit::si("m/s2", 0, 1, -2, 0, 0),
-    Unit::si("m2/s", 0, 2, -1, 0, 0),
-    Unit {
-        display: &[("g", 1000.0)],
-        ..Unit::si("kg", 1, 0, 0, 0, 0)
-    },
-    Unit::si("kg/m3", 1, -3, 0, 0, 0),
-    Unit::si("kg.m2", 1, 2, 0, 0, 0),
-    Unit::si("N", 1, 1, -2, 0, 0),
-    Unit::si("N/m", 1, 0, -2, 0, 0),
-    Unit::si("N.m", 1, 2, -2, 0, 0),
-    Unit::si("N.m/rad", 1, 2, -2, 0, -1),
-    Unit::si("W", 1, 2, -3, 0, 0),
-    Unit::si("J", 1, 2, -2, 0, 0),
+    RAD.with_display(&[DEG]),
+    RAD_PER_S.with_display(&[RPM, DEG_PER_S]),
+    RAD_PER_S2.with_display(&[DEG_PER_S2]),
+    RAD_PER_M.with_display(&[DEG_PER_M]),
+    HZ,
+    M.with_display(&[MM]),
+    M_PER_S,
+    M_PER_S2,
+    M2_PER_S,
+    KG.with_display(&[G]),
+    KG_PER_M3,
+    KG_M2,
+    N,
+    N_PER_M,
+    N_M,
+    N_M_PER_RAD,
+    W,
+    J,
 ];
 
-macro_rules! output {
-    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $deps:expr, $init:expr, $($field:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            unit: $unit,
-            display_unit: $disp,
-            access: Access::RealOutput { get: |o| o.$($field).+, depends: $deps, initial: $init },
-        }
-    };
-}
-
-const M: Option<&str> = Some("m");
-const KG: Option<&str> = Some("kg");
-const RAD: Option<&str> = Some("rad");
-const DEG: Option<&str> = Some("deg");
-const NONE: Option<&str> = None;
-const ANGLE_DEPS: InitialDeps = InitialDeps::AllKnowns;
 /// Depends on the crank angle only (kinematics, gravity, springs).
 const ANGLE: &[&str] = &["crankAngle"];
 /// Depends on the crank angle and speed (kinetic energy).
@@ -85,113 +48,88 @@ pub const VR_CRANK_TORQUE: u32 = 40;
 
 /// Every variable, in modelDescription.xml order. The continuous states are crankAngle,
 /// crankSpeed, crankWork and aeroWork, in the order of their `der(...)` entries.
+#[rustfmt::skip]
 pub static VARIABLES: &[Variable] = &[
-    Variable {
-        vr: 200,
-        name: "prescribedSpeed",
-        description: "true: crank turns at 2*pi*flappingFrequency from crankAngleStart and loadTorque is the required motor torque; false: crank driven by crankTorque",
-        unit: None,
-        display_unit: None,
-        access: Access::BooleanParameter { get: |s| s.prescribed_speed, set: |s, v| s.prescribed_speed = v },
-    },
-    real_param!(0, "flappingFrequency", Some("Hz"), NONE, "Crank (flapping) frequency f of the prescribed-speed drive", params.drive.frequency),
-    real_param!(1, "crankLength", M, NONE, "Crank length l1", params.geometry.crank_length),
-    real_param!(2, "couplerLength", M, NONE, "Coupler length l2", params.geometry.coupler_length),
-    real_param!(3, "rockerLength", M, NONE, "Rocker length l3 (pivot C to joint B)", params.geometry.rocker_length),
-    real_param!(4, "wingLength", M, NONE, "Wing semi-span l4", params.geometry.wing_length),
-    real_param!(5, "pivotX", M, NONE, "Lateral offset dx of the right rocker pivot C_R = (dx, dy)", params.geometry.pivot_x),
-    real_param!(6, "pivotY", M, NONE, "Vertical offset dy of the rocker pivots", params.geometry.pivot_y),
-    real_param!(7, "crankMass", KG, NONE, "Crank mass m1", params.masses.crank),
-    real_param!(8, "couplerMass", KG, NONE, "Coupler mass m2, each side", params.masses.coupler),
-    real_param!(9, "rockerMass", KG, NONE, "Rocker mass m3, each side", params.masses.rocker),
-    real_param!(10, "wingMass", KG, NONE, "Wing mass m4, each side", params.masses.wing),
-    real_param!(11, "driveInertia", Some("kg.m2"), NONE, "Motor rotor and gearbox inertia reflected to the crank J_drive", params.drive.inertia),
-    real_param!(12, "wingChord", M, NONE, "Wing chord c", params.aero.chord),
-    real_param!(13, "flightSpeed", Some("m/s"), NONE, "Flight speed U", params.flight.speed),
-    real_param!(14, "airDensity", Some("kg/m3"), NONE, "Air density rho", params.flight.air_density),
-    real_param!(15, "flappingAxisAngle", RAD, DEG, "Pitch of the flapping axis to the stream theta_a", params.flight.axis_angle),
-    real_param!(16, "twistRate", Some("rad/m"), Some("deg/m"), "Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)", params.aero.twist_rate),
-    Variable {
-        vr: 100,
-        name: "strips",
-        description: "Number of aerodynamic strips per wing N",
-        unit: None,
-        display_unit: None,
-        access: Access::IntegerParameter {
-            get: |s| i32::try_from(s.params.aero.strips).unwrap_or(i32::MAX),
-            set: |s, v| {
-                s.params.aero.strips = u32::try_from(v).map_err(|_| format!("strips must be >= 1, got {v}"))?;
-                Ok(())
-            },
-        },
-    },
-    real_param!(17, "suctionEfficiency", NONE, NONE, "Leading-edge suction efficiency eta_s", params.aero.suction_efficiency),
-    real_param!(18, "springStiffness", Some("N/m"), NONE, "Spring stiffness ks (0: no springs)", params.spring.stiffness),
-    real_param!(19, "springFreeLength", M, NONE, "Spring free length l0", params.spring.free_length),
-    real_param!(20, "springAttachment", M, NONE, "Spring attachment distance r along the wing from the pivot", params.spring.attachment),
-    real_param!(32, "torsionStiffness", Some("N.m/rad"), NONE, "Torsion spring stiffness kt at each rocker pivot: torque -kt*(phi - phi0) on the wing (0: no torsion springs)", params.torsion.stiffness),
-    real_param!(33, "torsionNeutralRight", RAD, DEG, "Neutral flap angle phi0 of the right wing's torsion spring", params.torsion.neutral_right),
-    real_param!(34, "torsionNeutralLeft", RAD, DEG, "Neutral flap angle phi0 of the left wing's torsion spring", params.torsion.neutral_left),
-    real_param!(21, "crankAngleStart", RAD, DEG, "Crank angle at the start time", crank_angle_start),
-    real_param!(22, "crankSpeedStart", Some("rad/s"), Some("rpm"), "Crank speed at the start time in the torque-driven mode (default 2*pi*f of the default parameters)", crank_speed_start),
-    real_param!(23, "zeroLiftAngle", RAD, DEG, "Zero-lift angle alpha0 of the section (camber)", params.aero.zero_lift_angle),
-    real_param!(24, "meanPitch", RAD, DEG, "Mean pitch of the chord to the flapping axis theta_w", params.aero.mean_pitch),
-    real_param!(25, "crossFlowDrag", NONE, NONE, "Post-stall cross-flow drag coefficient Cdcf", params.aero.cross_flow_drag),
-    real_param!(26, "stallAngleMin", RAD, DEG, "Lower stall limit of the leading-edge angle of attack", params.aero.stall_angle_min),
-    real_param!(27, "stallAngleMax", RAD, DEG, "Upper stall limit of the leading-edge angle of attack", params.aero.stall_angle_max),
-    real_param!(28, "separatedApparentMass", NONE, NONE, "Factor on the apparent-mass force in separated flow", params.aero.separated_apparent_mass),
-    real_param!(29, "gravity", Some("m/s2"), NONE, "Gravitational acceleration g", params.flight.gravity),
-    real_param!(30, "kinematicViscosity", Some("m2/s"), NONE, "Kinematic viscosity of air nu (skin-friction Reynolds number)", params.flight.kinematic_viscosity),
-    Variable {
-        vr: 31,
-        name: "frictionCoefficient",
-        description: "Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58",
-        unit: None,
-        display_unit: None,
-        access: Access::RealParameter {
-            get: |s| s.params.aero.friction_coefficient.unwrap_or(0.0),
-            set: |s, v| s.params.aero.friction_coefficient = if v > 0.0 || v.is_nan() { Some(v) } else { None },
-        },
-    },
-    Variable {
-        vr: VR_CRANK_TORQUE,
-        name: "crankTorque",
-        description: "Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults",
-        unit: Some("N.m"),
-        display_unit: None,
-        access: Access::RealInput { start: crank_torque_start },
-    },
-    output!(50, "crankAngle", RAD, DEG, "Crank angle t1, continuous (not wrapped to one turn)", ANGLE, InitialDeps::Only(&["crankAngleStart"]), snap.crank_angle),
-    output!(51, "crankSpeed", Some("rad/s"), Some("rpm"), "Crank speed", &["crankSpeed"], InitialDeps::Only(&["prescribedSpeed", "flappingFrequency", "crankSpeedStart"]), snap.crank_speed),
-    output!(52, "crankAcceleration", Some("rad/s2"), NONE, "Crank acceleration", DRIVEN, InitialDeps::AllKnowns, snap.crank_acceleration),
-    output!(53, "couplerAngleRight", RAD, DEG, "Right coupler angle t2", ANGLE, ANGLE_DEPS, snap.coupler_angle_right),
-    output!(54, "rockerAngleRight", RAD, DEG, "Right rocker angle t3", ANGLE, ANGLE_DEPS, snap.rocker_angle_right),
-    output!(55, "couplerAngleLeft", RAD, DEG, "Left coupler angle t4", ANGLE, ANGLE_DEPS, snap.coupler_angle_left),
-    output!(56, "rockerAngleLeft", RAD, DEG, "Left rocker angle t5", ANGLE, ANGLE_DEPS, snap.rocker_angle_left),
-    output!(57, "flapAngleRight", RAD, DEG, "Right flap angle phi_R (tip up positive)", ANGLE, ANGLE_DEPS, snap.flap_angle_right),
-    output!(58, "flapAngleLeft", RAD, DEG, "Left flap angle phi_L (tip up positive)", ANGLE, ANGLE_DEPS, snap.flap_angle_left),
-    output!(59, "lift", Some("N"), NONE, "Total lift of both wings", DRIVEN, InitialDeps::AllKnowns, snap.lift),
-    output!(60, "thrust", Some("N"), NONE, "Total thrust of both wings", DRIVEN, InitialDeps::AllKnowns, snap.thrust),
-    output!(61, "liftRight", Some("N"), NONE, "Lift of the right wing", DRIVEN, InitialDeps::AllKnowns, snap.lift_right),
-    output!(62, "liftLeft", Some("N"), NONE, "Lift of the left wing", DRIVEN, InitialDeps::AllKnowns, snap.lift_left),
-    output!(63, "thrustRight", Some("N"), NONE, "Thrust of the right wing", DRIVEN, InitialDeps::AllKnowns, snap.thrust_right),
-    output!(64, "thrustLeft", Some("N"), NONE, "Thrust of the left wing", DRIVEN, InitialDeps::AllKnowns, snap.thrust_left),
-    output!(65, "aeroTorque", Some("N.m"), NONE, "Aerodynamic load torque at the crank", DRIVEN, InitialDeps::AllKnowns, snap.load.aero),
-    output!(66, "springTorque", Some("N.m"), NONE, "Load torque of the tension and torsion springs at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.spring),
-    output!(67, "inertiaTorque", Some("N.m"), NONE, "Inertia load torque at the crank (D + J_drive)*t1dd + C*t1d^2", DRIVEN, InitialDeps::AllKnowns, snap.load.inertia),
-    output!(68, "gravityTorque", Some("N.m"), NONE, "Gravity load torque at the crank", ANGLE, InitialDeps::AllKnowns, snap.load.gravity),
-    output!(69, "loadTorque", Some("N.m"), NONE, "Total load torque the motor must supply at the crank (equals crankTorque when torque-driven)", DRIVEN, InitialDeps::AllKnowns, snap.load.total),
-    output!(70, "crankPower", Some("W"), NONE, "Power delivered at the crank, loadTorque*crankSpeed", DRIVEN, InitialDeps::AllKnowns, snap.crank_power),
-    output!(71, "aeroPower", Some("W"), NONE, "Power the flapping wings deliver to the air", DRIVEN, InitialDeps::AllKnowns, snap.aero_power),
-    output!(72, "kineticEnergy", Some("J"), NONE, "Kinetic energy of links and drive", MOTION, InitialDeps::AllKnowns, snap.kinetic_energy),
-    output!(73, "potentialEnergy", Some("J"), NONE, "Gravity potential energy (zero at O) plus tension and torsion spring energy", ANGLE, InitialDeps::AllKnowns, snap.potential_energy),
-    output!(74, "crankWork", Some("J"), NONE, "Work done at the crank since the start, integral of crankTorque*crankSpeed (prescribed speed: loadTorque*crankSpeed)", &["crankWork"], InitialDeps::Only(&[]), crank_work),
-    output!(75, "aeroWork", Some("J"), NONE, "Work done on the air since the start, integral of aeroPower", &["aeroWork"], InitialDeps::Only(&[]), aero_work),
-    derivative!(80, "crankAngle", Some("rad/s"), "Derivative of crankAngle: crankSpeed (prescribed speed: 2*pi*flappingFrequency)", &["crankSpeed"], 0),
-    derivative!(81, "crankSpeed", Some("rad/s2"), "Derivative of crankSpeed: crankAcceleration (prescribed speed: 0)", DRIVEN, 1),
-    derivative!(82, "crankWork", Some("W"), "Derivative of crankWork: crankTorque*crankSpeed (prescribed speed: crankPower)", DRIVEN, 2),
-    derivative!(83, "aeroWork", Some("W"), "Derivative of aeroWork: aeroPower", DRIVEN, 3),
+    Variable::boolean_parameter(200, "prescribedSpeed", |s| s.prescribed_speed, |s, v| s.prescribed_speed = v).field("prescribed_speed").doc("true: crank turns at 2*pi*flappingFrequency from crankAngleStart and loadTorque is the required motor torque; false: crank driven by crankTorque"),
+    real_param!(0, "flappingFrequency", params.drive.frequency).unit(&HZ).doc("Crank (flapping) frequency f of the prescribed-speed drive"),
+    real_param!(1, "crankLength", params.geometry.crank_length).unit(&M).doc("Crank length l1"),
+    real_param!(2, "couplerLength", params.geometry.coupler_length).unit(&M).doc("Coupler length l2"),
+    real_param!(3, "rockerLength", params.geometry.rocker_length).unit(&M).doc("Rocker length l3 (pivot C to joint B)"),
+    real_param!(4, "wingLength", params.geometry.wing_length).unit(&M).doc("Wing semi-span l4"),
+    real_param!(5, "pivotX", params.geometry.pivot_x).unit(&M).doc("Lateral offset dx of the right rocker pivot C_R = (dx, dy)"),
+    real_param!(6, "pivotY", params.geometry.pivot_y).unit(&M).doc("Vertical offset dy of the rocker pivots"),
+    real_param!(7, "crankMass", params.masses.crank).unit(&KG).doc("Crank mass m1"),
+    real_param!(8, "couplerMass", params.masses.coupler).unit(&KG).doc("Coupler mass m2, each side"),
+    real_param!(9, "rockerMass", params.masses.rocker).unit(&KG).doc("Rocker mass m3, each side"),
+    real_param!(10, "wingMass", params.masses.wing).unit(&KG).doc("Wing mass m4, each side"),
+    real_param!(11, "driveInertia", params.drive.inertia).unit(&KG_M2).doc("Motor rotor and gearbox inertia reflected to the crank J_drive"),
+    real_param!(12, "wingChord", params.aero.chord).unit(&M).doc("Wing chord c"),
+    real_param!(13, "flightSpeed", params.flight.speed).unit(&M_PER_S).doc("Flight speed U"),
+    real_param!(14, "airDensity", params.flight.air_density).unit(&KG_PER_M3).doc("Air density rho"),
+    real_param!(15, "flappingAxisAngle", params.flight.axis_angle).unit(&RAD).display("deg").doc("Pitch of the flapping axis to the stream theta_a"),
+    real_param!(16, "twistRate", params.aero.twist_rate).unit(&RAD_PER_M).display("deg/m").doc("Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)"),
+    Variable::integer_parameter(100, "strips", |s| i32::try_from(s.params.aero.strips).unwrap_or(i32::MAX), set_strips).field("params.aero.strips").doc("Number of aerodynamic strips per wing N"),
+    real_param!(17, "suctionEfficiency", params.aero.suction_efficiency).doc("Leading-edge suction efficiency eta_s"),
+    real_param!(18, "springStiffness", params.spring.stiffness).unit(&N_PER_M).doc("Spring stiffness ks (0: no springs)"),
+    real_param!(19, "springFreeLength", params.spring.free_length).unit(&M).doc("Spring free length l0"),
+    real_param!(20, "springAttachment", params.spring.attachment).unit(&M).doc("Spring attachment distance r along the wing from the pivot"),
+    real_param!(32, "torsionStiffness", params.torsion.stiffness).unit(&N_M_PER_RAD).doc("Torsion spring stiffness kt at each rocker pivot: torque -kt*(phi - phi0) on the wing (0: no torsion springs)"),
+    real_param!(33, "torsionNeutralRight", params.torsion.neutral_right).unit(&RAD).display("deg").doc("Neutral flap angle phi0 of the right wing's torsion spring"),
+    real_param!(34, "torsionNeutralLeft", params.torsion.neutral_left).unit(&RAD).display("deg").doc("Neutral flap angle phi0 of the left wing's torsion spring"),
+    real_param!(21, "crankAngleStart", crank_angle_start).unit(&RAD).display("deg").doc("Crank angle at the start time"),
+    real_param!(22, "crankSpeedStart", crank_speed_start).unit(&RAD_PER_S).display("rpm").doc("Crank speed at the start time in the torque-driven mode (default 2*pi*f of the default parameters)"),
+    real_param!(23, "zeroLiftAngle", params.aero.zero_lift_angle).unit(&RAD).display("deg").doc("Zero-lift angle alpha0 of the section (camber)"),
+    real_param!(24, "meanPitch", params.aero.mean_pitch).unit(&RAD).display("deg").doc("Mean pitch of the chord to the flapping axis theta_w"),
+    real_param!(25, "crossFlowDrag", params.aero.cross_flow_drag).doc("Post-stall cross-flow drag coefficient Cdcf"),
+    real_param!(26, "stallAngleMin", params.aero.stall_angle_min).unit(&RAD).display("deg").doc("Lower stall limit of the leading-edge angle of attack"),
+    real_param!(27, "stallAngleMax", params.aero.stall_angle_max).unit(&RAD).display("deg").doc("Upper stall limit of the leading-edge angle of attack"),
+    real_param!(28, "separatedApparentMass", params.aero.separated_apparent_mass).doc("Factor on the apparent-mass force in separated flow"),
+    real_param!(29, "gravity", params.flight.gravity).unit(&M_PER_S2).doc("Gravitational acceleration g"),
+    real_param!(30, "kinematicViscosity", params.flight.kinematic_viscosity).unit(&M2_PER_S).doc("Kinematic viscosity of air nu (skin-friction Reynolds number)"),
+    Variable::real_parameter(31, "frictionCoefficient", |s| s.params.aero.friction_coefficient.unwrap_or(0.0), set_friction_coefficient).field("params.aero.friction_coefficient").doc("Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58"),
+    Variable::input(VR_CRANK_TORQUE, "crankTorque", crank_torque_start).unit(&N_M).doc("Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults"),
+    Variable::output(50, "crankAngle", |o| o.snap.crank_angle).unit(&RAD).display("deg").depends(ANGLE).initial_deps(Only(&["crankAngleStart"])).doc("Crank angle t1, continuous (not wrapped to one turn)"),
+    Variable::output(51, "crankSpeed", |o| o.snap.crank_speed).unit(&RAD_PER_S).display("rpm").depends(&["crankSpeed"]).initial_deps(Only(&["prescribedSpeed", "flappingFrequency", "crankSpeedStart"])).doc("Crank speed"),
+    Variable::output(52, "crankAcceleration", |o| o.snap.crank_acceleration).unit(&RAD_PER_S2).depends(DRIVEN).doc("Crank acceleration"),
+    Variable::output(53, "couplerAngleRight", |o| o.snap.coupler_angle_right).unit(&RAD).display("deg").depends(ANGLE).doc("Right coupler angle t2"),
+    Variable::output(54, "rockerAngleRight", |o| o.snap.rocker_angle_right).unit(&RAD).display("deg").depends(ANGLE).doc("Right rocker angle t3"),
+    Variable::output(55, "couplerAngleLeft", |o| o.snap.coupler_angle_left).unit(&RAD).display("deg").depends(ANGLE).doc("Left coupler angle t4"),
+    Variable::output(56, "rockerAngleLeft", |o| o.snap.rocker_angle_left).unit(&RAD).display("deg").depends(ANGLE).doc("Left rocker angle t5"),
+    Variable::output(57, "flapAngleRight", |o| o.snap.flap_angle_right).unit(&RAD).display("deg").depends(ANGLE).doc("Right flap angle phi_R (tip up positive)"),
+    Variable::output(58, "flapAngleLeft", |o| o.snap.flap_angle_left).unit(&RAD).display("deg").depends(ANGLE).doc("Left flap angle phi_L (tip up positive)"),
+    Variable::output(59, "lift", |o| o.snap.lift).unit(&N).depends(DRIVEN).doc("Total lift of both wings"),
+    Variable::output(60, "thrust", |o| o.snap.thrust).unit(&N).depends(DRIVEN).doc("Total thrust of both wings"),
+    Variable::output(61, "liftRight", |o| o.snap.lift_right).unit(&N).depends(DRIVEN).doc("Lift of the right wing"),
+    Variable::output(62, "liftLeft", |o| o.snap.lift_left).unit(&N).depends(DRIVEN).doc("Lift of the left wing"),
+    Variable::output(63, "thrustRight", |o| o.snap.thrust_right).unit(&N).depends(DRIVEN).doc("Thrust of the right wing"),
+    Variable::output(64, "thrustLeft", |o| o.snap.thrust_left).unit(&N).depends(DRIVEN).doc("Thrust of the left wing"),
+    Variable::output(65, "aeroTorque", |o| o.snap.load.aero).unit(&N_M).depends(DRIVEN).doc("Aerodynamic load torque at the crank"),
+    Variable::output(66, "springTorque", |o| o.snap.load.spring).unit(&N_M).depends(ANGLE).doc("Load torque of the tension and torsion springs at the crank"),
+    Variable::output(67, "inertiaTorque", |o| o.snap.load.inertia).unit(&N_M).depends(DRIVEN).doc("Inertia load torque at the crank (D + J_drive)*t1dd + C*t1d^2"),
+    Variable::output(68, "gravityTorque", |o| o.snap.load.gravity).unit(&N_M).depends(ANGLE).doc("Gravity load torque at the crank"),
+    Variable::output(69, "loadTorque", |o| o.snap.load.total).unit(&N_M).depends(DRIVEN).doc("Total load torque the motor must supply at the crank (equals crankTorque when torque-driven)"),
+    Variable::output(70, "crankPower", |o| o.snap.crank_power).unit(&W).depends(DRIVEN).doc("Power delivered at the crank, loadTorque*crankSpeed"),
+    Variable::output(71, "aeroPower", |o| o.snap.aero_power).unit(&W).depends(DRIVEN).doc("Power the flapping wings deliver to the air"),
+    Variable::output(72, "kineticEnergy", |o| o.snap.kinetic_energy).unit(&J).depends(MOTION).doc("Kinetic energy of links and drive"),
+    Variable::output(73, "potentialEnergy", |o| o.snap.potential_energy).unit(&J).depends(ANGLE).doc("Gravity potential energy (zero at O) plus tension and torsion spring energy"),
+    Variable::output(74, "crankWork", |o| o.crank_work).unit(&J).depends(&["crankWork"]).initial_deps(Only(&[])).doc("Work done at the crank since the start, integral of crankTorque*crankSpeed (prescribed speed: loadTorque*crankSpeed)"),
+    Variable::output(75, "aeroWork", |o| o.aero_work).unit(&J).depends(&["aeroWork"]).initial_deps(Only(&[])).doc("Work done on the air since the start, integral of aeroPower"),
+    derivative!(80, "crankAngle", 0).unit(&RAD_PER_S).depends(&["crankSpeed"]).doc("Derivative of crankAngle: crankSpeed (prescribed speed: 2*pi*flappingFrequency)"),
+    derivative!(81, "crankSpeed", 1).unit(&RAD_PER_S2).depends(DRIVEN).doc("Derivative of crankSpeed: crankAcceleration (prescribed speed: 0)"),
+    derivative!(82, "crankWork", 2).unit(&W).depends(DRIVEN).doc("Derivative of crankWork: crankTorque*crankSpeed (prescribed speed: crankPower)"),
+    derivative!(83, "aeroWork", 3).unit(&W).depends(DRIVEN).doc("Derivative of aeroWork: aeroPower"),
 ];
+
+/// `strips` is a u32 of the model: a negative value is refused when set.
+fn set_strips(s: &mut Settings, v: i32) -> Result<(), String> {
+    s.params.aero.strips = u32::try_from(v).map_err(|_| format!("strips must be >= 1, got {v}"))?;
+    Ok(())
+}
+
+/// `frictionCoefficient` <= 0 means "computed from the Reynolds number" (`None`).
+fn set_friction_coefficient(s: &mut Settings, v: f64) {
+    s.params.aero.friction_coefficient = if v > 0.0 || v.is_nan() { Some(v) } else { None };
+}
 
 /// The table with its lookups.
 pub fn table() -> Table<Settings, VehicleOutputs> {

@@ -12,7 +12,8 @@ use crate::xml;
 /// dependencies on states and inputs), its states and value-reference ranges are the
 /// fixture's, and every variable has a causality/variability/initial combination that FMI
 /// 2.0 (section 2.2.7, tables of the combinations and of `initial`) allows, with a start
-/// value exactly where the standard asks for one.
+/// value exactly where the standard asks for one. Every parameter names the settings field it
+/// sets, so that a validation error about the field can name the variable the host set.
 pub fn check_table<M: Model>(f: &Fixture) {
     let t = table::<M>();
     t.check(M::units()).unwrap();
@@ -45,6 +46,14 @@ pub fn check_table<M: Model>(f: &Fixture) {
         );
         let needs_start = c == "input" || matches!(init, Some("exact" | "approx"));
         assert_eq!(v.start_text().is_some(), needs_start, "{}: start", v.name);
+    }
+    let mut fields = std::collections::HashSet::new();
+    for v in t.0.iter().filter(|v| v.causality_name() == "parameter") {
+        let field = v
+            .field
+            .unwrap_or_else(|| panic!("{}: a parameter names the settings field it sets", v.name));
+        assert!(fields.insert(field), "{}: field {field} set twice", v.name);
+        assert_eq!(t.parameter_of_field(field).map(|p| p.name), Some(v.name));
     }
     let [integer, real, boolean] = f.ranges;
     assert_eq!(t.vr_ranges(BaseType::Integer), integer);

@@ -4,6 +4,11 @@
 //!
 //! `S` is the model's settings type (parameters), `O` its outputs type (what
 //! [`crate::Model::outputs`] computes).
+//!
+//! A table is written with the builders of [`build`] (one row per variable) and the units
+//! of [`crate::units`].
+
+pub mod build;
 
 /// `causality` of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -121,6 +126,10 @@ pub struct Variable<S: 'static, O: 'static> {
     pub display_unit: Option<&'static str>,
     /// Read/write dispatch.
     pub access: Access<S, O>,
+    /// For a parameter: the settings field it sets, as a dotted path (`params.aero.chord`),
+    /// so that a validation error about that field names this variable, the one the host
+    /// set ([`Table::parameter_of_field`]).
+    pub field: Option<&'static str>,
 }
 
 impl<S, O> Clone for Variable<S, O> {
@@ -239,45 +248,6 @@ impl Unit {
     }
 }
 
-/// A Real parameter of a variable table, read and written at a field path of the settings:
-/// `real_param!(vr, name, unit, display_unit, description, path.to.field)`.
-#[macro_export]
-macro_rules! real_param {
-    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $($field:ident).+) => {
-        $crate::variables::Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            unit: $unit,
-            display_unit: $disp,
-            access: $crate::variables::Access::RealParameter {
-                get: |s| s.$($field).+,
-                set: |s, v| s.$($field).+ = v,
-            },
-        }
-    };
-}
-
-/// The derivative `der(state)` of a continuous state, read from the outputs' derivative
-/// vector at index `i`: `derivative!(vr, state, unit, description, dependencies, i)`.
-#[macro_export]
-macro_rules! derivative {
-    ($vr:expr, $state:expr, $unit:expr, $desc:expr, $deps:expr, $i:expr) => {
-        $crate::variables::Variable {
-            vr: $vr,
-            name: concat!("der(", $state, ")"),
-            description: $desc,
-            unit: $unit,
-            display_unit: None,
-            access: $crate::variables::Access::RealDerivative {
-                state: $state,
-                get: |o| o.derivatives[$i],
-                depends: $deps,
-            },
-        }
-    };
-}
-
 /// A variable table with its lookups.
 pub struct Table<S: 'static, O: 'static>(pub &'static [Variable<S, O>]);
 
@@ -290,6 +260,11 @@ impl<S: Default, O> Table<S, O> {
     /// The variable with this name.
     pub fn by_name(&self, name: &str) -> Option<&'static Variable<S, O>> {
         self.0.iter().find(|v| v.name == name)
+    }
+
+    /// The parameter that sets this settings field (a dotted path, see [`Variable::field`]).
+    pub fn parameter_of_field(&self, field: &str) -> Option<&'static Variable<S, O>> {
+        self.0.iter().find(|v| v.field == Some(field))
     }
 
     /// The 1-based index of a variable in ModelVariables.
