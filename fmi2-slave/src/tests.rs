@@ -1,16 +1,10 @@
 //! The layer's own tests on the toy model x' = -k x + u (toy.rs), independent of any
 //! product model: closed-form solution, state machine, validation, reset and FMU states.
 
-use crate::instance::{Call, Instance, Logger, Phase};
+use crate::instance::{Call, Instance, Phase, Quiet};
 use crate::serialize::{decode, encode};
 use crate::toy::Decay;
 use crate::types::Fmi2Status;
-
-struct Quiet;
-
-impl Logger for Quiet {
-    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
-}
 
 const VR_K: u32 = 0;
 const VR_U: u32 = 10;

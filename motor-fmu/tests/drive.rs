@@ -5,31 +5,17 @@
 use dc_motor_drive::DriveParams;
 use dc_motor_drive_fmu::variables::{vr, THROTTLE_START};
 use dc_motor_drive_fmu::DriveFmu;
-use fmi2_slave::instance::{Instance, Logger};
-use fmi2_slave::types::Fmi2Status;
-
-struct Quiet;
-
-impl Logger for Quiet {
-    fn log(&self, _status: Fmi2Status, _category: &str, _message: &str) {}
-}
+use fmi2_slave::harness::{get_reals, initializing};
+use fmi2_slave::instance::Instance;
 
 fn initialised(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
-    let mut inst = Instance::<DriveFmu>::new("test", Box::new(Quiet), false);
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    for (n, x) in reals {
-        inst.set_real(&[vr(n)], &[*x]).unwrap();
-    }
-    inst.enter_initialization_mode().unwrap();
+    let (mut inst, _) = initializing::<DriveFmu>(reals);
     inst.exit_initialization_mode().unwrap();
     inst
 }
 
 fn get(inst: &mut Instance<DriveFmu>, names: &[&str]) -> Vec<f64> {
-    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-    let mut v = vec![0.0; vrs.len()];
-    inst.get_real(&vrs, &mut v).unwrap();
-    v
+    get_reals(inst, names)
 }
 
 const ENERGIES: [&str; 6] = [

@@ -1,19 +1,12 @@
 //! The hostile host against DcMotorDrive: the bad inputs of issue 9 and the battery that
 //! ends (the random call sequences and the NaN-input blob are shared checks, tests/fmi2.rs).
 
-use dc_motor_drive_fmu::variables::vr;
 use dc_motor_drive_fmu::DriveFmu;
-use fmi2_slave::harness::Captured;
+use fmi2_slave::harness::{get_reals, initializing};
 use fmi2_slave::instance::Instance;
 
 fn instance(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
-    let mut i = Instance::<DriveFmu>::new("bad", Box::new(Captured::default()), false);
-    i.setup_experiment(None, 0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    for (n, x) in reals {
-        i.set_real(&[vr(n)], &[*x]).unwrap();
-    }
-    i
+    initializing::<DriveFmu>(reals).0
 }
 
 #[test]
@@ -38,10 +31,7 @@ fn out_of_range_parameters_are_refused_naming_the_fmu_variable() {
 }
 
 fn get(i: &mut Instance<DriveFmu>, names: &[&str]) -> Vec<f64> {
-    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-    let mut v = vec![0.0; vrs.len()];
-    i.get_real(&vrs, &mut v).unwrap();
-    v
+    get_reals(i, names)
 }
 
 /// An hour stalled at full throttle empties the battery: stateOfCharge stops at 0 (it

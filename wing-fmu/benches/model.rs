@@ -8,14 +8,8 @@ use flapping_wing::model::cycle::{constant_speed_cycle, DEFAULT_SAMPLES};
 use flapping_wing::model::{Params, Vehicle};
 use flapping_wing_fmu::settings::crank_torque_start;
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::instance::{Instance, Logger};
-use fmi2_slave::types::Fmi2Status;
+use fmi2_slave::instance::{Instance, Quiet};
 use std::hint::black_box;
-
-struct Quiet;
-impl Logger for Quiet {
-    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
-}
 
 /// A co-simulation instance initialised at the defaults, tolerance unset.
 fn instance(prescribed: bool) -> Instance<VehicleFmu> {

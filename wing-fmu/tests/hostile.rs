@@ -3,20 +3,16 @@
 //! checks (tests/fmi2.rs).
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::harness::Captured;
+use fmi2_slave::harness::{initializing, Captured};
 use fmi2_slave::instance::Instance;
 use fmi2_slave::types::Fmi2Status;
 
 fn instance() -> (Instance<VehicleFmu>, Captured) {
-    let log = Captured::default();
-    let mut i = Instance::<VehicleFmu>::new("bad", Box::new(log.clone()), false);
-    i.setup_experiment(None, 0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    (i, log)
+    initializing::<VehicleFmu>(&[])
 }
 
 fn vr(name: &str) -> u32 {
-    flapping_wing_fmu::variables::by_name(name).unwrap().vr
+    fmi2_slave::harness::vr::<VehicleFmu>(name)
 }
 
 /// Exit initialisation with one parameter set: the message, if refused.

@@ -12,17 +12,20 @@
 //! - [`table`]: the variable table and the modelDescription.xml checks.
 //! - [`c_api`]: the common C-API checks.
 //! - [`import`]: the packaged FMU through the `fmi` crate's importer, and the symbol list.
+//! - [`in_process`]: the safe instance set up in-process, for tests of bad inputs.
 //!
 //! [`Logger`]: crate::instance::Logger
 
 pub mod c_api;
 pub mod host;
 pub mod import;
+pub mod in_process;
 pub mod slave;
 pub mod table;
 
 pub use host::{Captured, Log};
 pub use import::{exported_symbols_are_the_fmi2_functions, with_packaged_fmu};
+pub use in_process::{get_reals, initializing};
 pub use slave::{vr, Saved, Slave};
 
 use crate::model::Model;

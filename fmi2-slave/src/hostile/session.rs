@@ -6,17 +6,10 @@ use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
 
 use crate::exports::*;
-use crate::instance::{table, Instance, Logger, Phase};
+use crate::instance::{table, Instance, Phase, Quiet};
 use crate::model::{Model, States};
 use crate::types::*;
 use crate::variables::{Access, BaseType};
-
-/// Discards the messages (a test host that only checks statuses and states).
-struct Quiet;
-
-impl Logger for Quiet {
-    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
-}
 
 /// A saved FMU state with what the oracle knew when it was taken.
 struct Saved {

@@ -38,6 +38,13 @@ pub trait Logger {
     fn log(&self, status: Fmi2Status, category: &str, message: &str);
 }
 
+/// A logger that drops every message (for in-process hosts that check statuses only).
+pub struct Quiet;
+
+impl Logger for Quiet {
+    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
+}
+
 /// The log categories of modelDescription.xml, with what each covers.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     (
