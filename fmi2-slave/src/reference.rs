@@ -1,21 +1,12 @@
 //! A model's default experiment simulated in-process through the same [`Instance`] code the
 //! C functions use: the FMU's reference result.
 
-use crate::instance::{Failure, Instance, Logger};
+use crate::instance::{Failure, Instance, Quiet};
 use crate::model::Model;
-use crate::types::Fmi2Status;
 use crate::variables::{format_real, Access};
 
 /// Rows of the reference result are written every this many communication steps.
 pub const REFERENCE_EVERY: u64 = 10;
-
-struct Collect(std::cell::RefCell<Vec<String>>);
-
-impl Logger for Collect {
-    fn log(&self, _status: Fmi2Status, _category: &str, message: &str) {
-        self.0.borrow_mut().push(message.to_owned());
-    }
-}
 
 /// Simulates the default experiment in co-simulation (all start values, inputs at their
 /// starts) with the step size of [`Model::DEFAULT_EXPERIMENT`] and returns a CSV of `time`
@@ -23,7 +14,7 @@ impl Logger for Collect {
 /// round-trip form.
 pub fn default_experiment_csv<M: Model>() -> Result<String, String> {
     let (t0, t1, h) = M::DEFAULT_EXPERIMENT;
-    let mut inst = Instance::<M>::new("reference", Box::new(Collect(Default::default())), false);
+    let mut inst = Instance::<M>::new("reference", Box::new(Quiet), false);
     let fail = |f: Failure| format!("default experiment failed: {}", f.message);
     inst.setup_experiment(None, t0, Some(t1)).map_err(fail)?;
     inst.enter_initialization_mode().map_err(fail)?;

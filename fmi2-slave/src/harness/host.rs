@@ -1,46 +1,15 @@
-//! The host's side of the callbacks: a C logger that keeps every message, and a [`Logger`]
-//! that does the same for the safe [`Instance`](crate::instance::Instance).
+//! The host's side of the callbacks: a C logger that keeps every message in a [`Captured`],
+//! the logger the safe [`Instance`](crate::instance::Instance) uses in-process.
 
 use std::ffi::{c_char, c_void, CStr};
-use std::sync::{Arc, Mutex};
 
 use crate::instance::Logger;
+pub use crate::instance::{Captured, Entry};
 use crate::types::*;
 
-/// One message the FMU logged.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Entry {
-    /// Its status.
-    pub status: Fmi2Status,
-    /// Its log category.
-    pub category: String,
-    /// Its text.
-    pub message: String,
-}
-
-/// What the host's logger received.
-#[derive(Debug, Default)]
-pub struct Log(Mutex<Vec<Entry>>);
-
-impl Log {
-    /// Every message so far.
-    pub fn entries(&self) -> Vec<Entry> {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).clone()
-    }
-
-    /// The messages' texts, one a line.
-    pub fn messages(&self) -> String {
-        self.entries()
-            .iter()
-            .map(|e| e.message.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
-    }
-
-    fn push(&self, e: Entry) {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(e);
-    }
-}
+/// What the host's C logger received (the instance's [`Captured`], behind the
+/// environment pointer).
+pub type Log = Captured;
 
 /// Receives the FMU's messages. The FMU always calls the logger as `(…, "%s", message)`, so
 /// a six-argument function reads exactly what was passed.
@@ -65,11 +34,7 @@ extern "C" fn logger(
     let log = unsafe { &*(env as *const Log) };
     // A wrong format aborts the test process (a panic cannot unwind out of this function).
     assert_eq!(fmt, "%s", "the FMU logs every message as (\"%s\", message)");
-    log.push(Entry {
-        status,
-        category,
-        message,
-    });
+    log.log(status, &category, &message);
 }
 
 /// The callbacks of a host whose logger writes into `log` (which must outlive the instance).
@@ -98,31 +63,5 @@ pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
         free_memory: None,
         step_finished: None,
         component_environment: log as *const Log as *mut _,
-    }
-}
-
-/// A [`Logger`] for the safe instance that keeps every message (clones share them).
-#[derive(Clone, Default)]
-pub struct Captured(Arc<Log>);
-
-impl Captured {
-    /// Every message so far.
-    pub fn entries(&self) -> Vec<Entry> {
-        self.0.entries()
-    }
-
-    /// The messages' texts, one a line.
-    pub fn messages(&self) -> String {
-        self.0.messages()
-    }
-}
-
-impl Logger for Captured {
-    fn log(&self, status: Fmi2Status, category: &str, message: &str) {
-        self.0.push(Entry {
-            status,
-            category: category.to_owned(),
-            message: message.to_owned(),
-        });
     }
 }

@@ -1,5 +1,7 @@
 //! Failures, the logger a host provides and the log categories.
 
+use std::sync::{Arc, Mutex};
+
 use crate::types::Fmi2Status;
 
 /// A failed call: the status to return and the message to log.
@@ -43,6 +45,50 @@ pub struct Quiet;
 
 impl Logger for Quiet {
     fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
+}
+
+/// One logged message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Entry {
+    /// Its status.
+    pub status: Fmi2Status,
+    /// Its log category.
+    pub category: String,
+    /// Its text.
+    pub message: String,
+}
+
+/// A logger that keeps every message, for in-process hosts and tests (clones share them).
+#[derive(Debug, Clone, Default)]
+pub struct Captured(Arc<Mutex<Vec<Entry>>>);
+
+impl Captured {
+    /// Every message so far.
+    pub fn entries(&self) -> Vec<Entry> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).clone()
+    }
+
+    /// The messages' texts, one a line.
+    pub fn messages(&self) -> String {
+        self.entries()
+            .iter()
+            .map(|e| e.message.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+}
+
+impl Logger for Captured {
+    fn log(&self, status: Fmi2Status, category: &str, message: &str) {
+        self.0
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(Entry {
+                status,
+                category: category.to_owned(),
+                message: message.to_owned(),
+            });
+    }
 }
 
 /// The log categories of modelDescription.xml, with what each covers.
