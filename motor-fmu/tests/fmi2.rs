@@ -35,12 +35,13 @@ fn passes_the_shared_fmi2_checks() {
 }
 
 #[test]
-fn capacity_unit_is_ampere_hours() {
+fn capacity_is_in_ampere_hours_and_the_experiment_lasts_5_s() {
     let x = xml::model_description::<DriveFmu>();
     assert!(
         x.contains("<BaseUnit s=\"1\" A=\"1\" factor=\"3600\"/>"),
         "A.h"
     );
+    assert!(x.contains("<DefaultExperiment startTime=\"0\" stopTime=\"5\" stepSize=\"0.001\"/>"));
 }
 
 /// The names the co-simulation scripts use.
