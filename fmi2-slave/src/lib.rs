@@ -6,7 +6,8 @@
 //!
 //! - [`types`]: the C types of the standard.
 //! - [`variables`]: the types of a variable table (value references, names, units, start
-//!   values, dependencies) and the GUID hash.
+//!   values, dependencies), its builders and the GUID hash.
+//! - [`units`]: the SI unit catalogue the tables use.
 //! - [`model`]: the [`Model`] trait and the continuous-state vector.
 //! - [`instance`]: the state machines, the clock and the integrator calls (safe Rust).
 //! - [`serialize`]: FMU state blobs.
@@ -14,6 +15,8 @@
 //! - [`reference`](mod@reference): the default experiment simulated in-process (the reference result).
 //! - [`exports`]: the generic C functions and the [`export_fmi2!`] macro (the only `unsafe`
 //!   code with `types`).
+//! - `harness` (feature `testing`, for the FMU crates' tests only): an in-process host and
+//!   the checks every FMU must pass.
 //!
 //! The co-simulation layer owns the integrator: each fmi2DoStep integrates the model's
 //! continuous states with the adaptive Dormand-Prince integrator of [`ode_solver`].
@@ -28,19 +31,24 @@ pub mod exports;
 // other side of the FFI boundary, with a SAFETY line at each block.
 #[allow(unsafe_code)]
 pub mod hostile;
+// The shared test harness is a host too: it calls the exported functions with raw pointers.
+#[cfg(feature = "testing")]
+#[allow(unsafe_code)]
+pub mod harness;
 pub mod instance;
 pub mod model;
 pub mod reference;
 pub mod serialize;
 pub mod types;
+pub mod units;
 pub mod variables;
 pub mod xml;
 
 #[cfg(test)]
-mod testing;
-#[cfg(test)]
 #[allow(unsafe_code)] // the C-API tests call the exports as a host
 mod tests;
+#[cfg(test)]
+mod toy;
 
 pub use model::{guid, Model, States};
 pub use ode_solver;
