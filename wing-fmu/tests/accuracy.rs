@@ -3,13 +3,7 @@
 //! torque-driven at the defaults, against the same run at tolerance 1e-12.
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::instance::{Instance, Logger};
-use fmi2_slave::types::Fmi2Status;
-
-struct Quiet;
-impl Logger for Quiet {
-    fn log(&self, _: Fmi2Status, _: &str, _: &str) {}
-}
+use fmi2_slave::instance::{Instance, Quiet};
 
 /// crankAngle [rad] and crankWork [J] after 2 s of 1 ms steps.
 fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {

@@ -1,0 +1,338 @@
+//! The assembled vehicle: kinematics, inertia, springs and aerodynamics of both wings.
+//!
+//! - this module: [`Vehicle`], the frozen (acceleration-independent) terms, the state
+//!   derivatives' [`Rates`];
+//! - `snapshot`: [`Snapshot`] and [`LoadTorque`], everything the model reports at an instant;
+//! - `solve`: the crank-acceleration solve across stall jumps (Filippov blend);
+//! - `scratch`: the per-thread strip buffers and the last evaluation's solve.
+
+use std::sync::atomic::Ordering;
+
+use super::aero::{StripBlocks, StripModel, StripSums, WingLoads, WingMotion};
+use super::dynamics::{LinkInertia, Reflected};
+use super::error::{ModelError, ParamError};
+use super::kinematics::{Linkage, Pose};
+use super::params::Params;
+use super::spring::{wing_springs, SpringState};
+
+mod scratch;
+mod snapshot;
+mod solve;
+
+use scratch::{with_scratch, Scratch, SolveKey, Solved, NEXT_VEHICLE_ID};
+pub use snapshot::{LoadTorque, Snapshot};
+use solve::{solve_residual, Acceleration};
+
+/// The vehicle with its parameters validated and the derived constants precomputed.
+#[derive(Debug, Clone)]
+pub struct Vehicle {
+    /// Tells this vehicle's last solve in the per-thread scratch from another's (a clone
+    /// shares it: same parameters, same results).
+    id: u64,
+    params: Params,
+    linkage: Linkage,
+    inertia: LinkInertia,
+    aero: StripModel,
+}
+
+/// Load terms that do not depend on the crank acceleration.
+struct Frozen {
+    pose: Pose,
+    reflected: Reflected,
+    springs: [SpringState; 2],
+}
+
+impl Frozen {
+    /// Q_spring: the generalised torque of both wings' springs on t1 [N m].
+    fn spring_torque(&self) -> f64 {
+        self.springs[0].torque + self.springs[1].torque
+    }
+}
+
+/// What the state derivatives need at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rates {
+    /// Crank acceleration [rad/s^2] (0 at prescribed speed).
+    pub crank_acceleration: f64,
+    /// Load torque at the crank [N m] (the motor torque when torque-driven).
+    pub load_torque: f64,
+    /// Power delivered to the air [W].
+    pub aero_power: f64,
+    /// The aerodynamic flap moments reflected to the crank, Q_aero [N m] (the Filippov
+    /// blend on a stall jump).
+    pub aero_torque: f64,
+}
+
+/// The inputs of the acceleration solve must be finite.
+fn check_finite(t1: f64, t1d: f64, crank_torque: f64) -> Result<(), ModelError> {
+    for (what, value) in [
+        ("crank angle", t1),
+        ("crank speed", t1d),
+        ("crank torque", crank_torque),
+    ] {
+        if !value.is_finite() {
+            return Err(ModelError::NonFinite { what, value });
+        }
+    }
+    Ok(())
+}
+
+impl Vehicle {
+    /// Validates the parameters and precomputes the derived constants.
+    pub fn new(params: Params) -> Result<Self, ParamError> {
+        params.validate()?;
+        Ok(Self {
+            id: NEXT_VEHICLE_ID.fetch_add(1, Ordering::Relaxed),
+            linkage: Linkage::new(&params.geometry),
+            inertia: LinkInertia::new(&params),
+            aero: StripModel::new(&params),
+            params,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Both four-bar loops and the resolved wing mount.
+    pub fn linkage(&self) -> &Linkage {
+        &self.linkage
+    }
+
+    /// The strip model with its derived constants.
+    pub fn strip_model(&self) -> &StripModel {
+        &self.aero
+    }
+
+    fn frozen(&self, t1: f64) -> Frozen {
+        let pose = self.linkage.pose(t1);
+        let reflected = self.inertia.reflected(&self.linkage, t1, &pose);
+        let springs = wing_springs(&self.params, &self.linkage, &pose);
+        Frozen {
+            pose,
+            reflected,
+            springs,
+        }
+    }
+
+    /// Motion of both wings at (t1, t1d, t1dd).
+    fn wing_motions(pose: &Pose, t1: f64, t1d: f64, t1dd: f64) -> [WingMotion; 2] {
+        [pose.flap_right, pose.flap_left].map(|phi| WingMotion {
+            flap: phi.value,
+            flap_rate: phi.d1 * t1d,
+            flap_acceleration: phi.d1 * t1dd + phi.d2 * t1d * t1d,
+            crank_angle: t1,
+            crank_speed: t1d,
+            crank_acceleration: t1dd,
+            flap_gain: phi.d1,
+        })
+    }
+
+    fn wing_loads(&self, fz: &Frozen, t1: f64, t1d: f64, t1dd: f64) -> [WingLoads; 2] {
+        Self::wing_motions(&fz.pose, t1, t1d, t1dd).map(|m| self.aero.wing(&m))
+    }
+
+    fn load_torque(&self, fz: &Frozen, wings: &[WingLoads; 2], t1d: f64, t1dd: f64) -> LoadTorque {
+        let r = &fz.reflected;
+        let q_aero = wings[0].flap_moment * fz.pose.flap_right.d1
+            + wings[1].flap_moment * fz.pose.flap_left.d1;
+        let q_spring = fz.spring_torque();
+        let inertia = (r.d + self.params.drive.inertia) * t1dd + r.c * t1d * t1d;
+        let (gravity, aero, spring) = (r.g, -q_aero, -q_spring);
+        LoadTorque {
+            inertia,
+            gravity,
+            aero,
+            spring,
+            total: inertia + gravity + aero + spring,
+        }
+    }
+
+    /// Crank acceleration t1dd [rad/s^2] of the torque-driven crank at (t1, t1d) under the
+    /// motor torque `crank_torque` [N m], solved consistently with the aerodynamic loads
+    /// (apparent mass and alphadot depend on t1dd).
+    ///
+    /// The residual r(a) = M_load(a) - M_crank is nearly affine and increasing in a (link,
+    /// drive and apparent mass), but jumps where a strip's stall state flips with a. Secant
+    /// steps find the root where r is continuous; otherwise an Illinois bracket closes on the
+    /// jump and returns the acceleration at which r changes sign (to 1e-12 relative).
+    pub fn crank_acceleration(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<f64, ModelError> {
+        self.solve_acceleration(t1, t1d, crank_torque)
+            .map(|s| s.value())
+    }
+
+    /// The crank acceleration, with the stall jump it sits on if any.
+    fn solve_acceleration(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Acceleration, ModelError> {
+        check_finite(t1, t1d, crank_torque)?;
+        let fz = self.frozen(t1);
+        self.solve_full(&fz, t1, t1d, crank_torque)
+    }
+
+    /// The state derivatives' terms of the torque-driven crank at (t1, t1d) under
+    /// `crank_torque` [N m], with one strip pass: the crank acceleration of
+    /// [`Self::crank_acceleration`] and the air power of [`Self::snapshot_torque_driven`]
+    /// (the Filippov blend on a stall jump), to rounding.
+    pub fn rates_torque_driven(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Rates, ModelError> {
+        check_finite(t1, t1d, crank_torque)?;
+        let fz = self.frozen(t1);
+        with_scratch(|scratch| self.rates_on(&fz, t1, t1d, crank_torque, scratch)).map(|(r, _)| r)
+    }
+
+    /// [`Self::rates_torque_driven`] on the frozen terms, with the solved acceleration; leaves
+    /// the strip coefficients in `scratch.strips`.
+    fn rates_on(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+        scratch: &mut Scratch,
+    ) -> Result<(Rates, Acceleration), ModelError> {
+        let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
+        let sums = |a: f64| scratch.strips.sums(a);
+        let at = match acc {
+            Acceleration::Root(a) => sums(a),
+            Acceleration::Jump { lo, hi, weight_hi } => {
+                let (s_lo, s_hi) = (sums(lo), sums(hi));
+                let l = |x: f64, y: f64| x + weight_hi * (y - x);
+                StripSums {
+                    torque: l(s_lo.torque, s_hi.torque),
+                    power: l(s_lo.power, s_hi.power),
+                }
+            }
+        };
+        let rates = Rates {
+            crank_acceleration: acc.value(),
+            load_torque: crank_torque,
+            aero_power: at.power,
+            aero_torque: at.torque,
+        };
+        scratch.solved = Some((
+            SolveKey::new(self.id, t1, t1d, Some(crank_torque)),
+            Solved {
+                rates,
+                acceleration: acc,
+            },
+        ));
+        Ok((rates, acc))
+    }
+
+    /// The rates and acceleration of the last evaluation on `scratch` if it was at exactly
+    /// these inputs (its strip coefficients are still in `scratch.strips`).
+    fn reuse(&self, scratch: &Scratch, t1: f64, t1d: f64, torque: Option<f64>) -> Option<Solved> {
+        let key = SolveKey::new(self.id, t1, t1d, torque);
+        match scratch.solved {
+            Some((k, solved)) if k == key => Some(solved),
+            _ => None,
+        }
+    }
+
+    /// The load torque and air power of the crank turning at the constant speed `t1d`
+    /// (what [`Self::snapshot`] gives at t1dd = 0, to rounding), with one strip pass.
+    pub fn rates_prescribed(&self, t1: f64, t1d: f64) -> Rates {
+        let fz = self.frozen(t1);
+        with_scratch(|scratch| self.prescribed_on(&fz, t1, t1d, scratch))
+    }
+
+    /// [`Self::rates_prescribed`] on the frozen terms; leaves the strip coefficients in
+    /// `scratch.strips`.
+    fn prescribed_on(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) -> Rates {
+        self.fill_coefficients(fz, t1, t1d, scratch);
+        let sums = scratch.strips.sums(0.0);
+        let r = &fz.reflected;
+        let q_spring = fz.spring_torque();
+        let rates = Rates {
+            crank_acceleration: 0.0,
+            load_torque: r.c * t1d * t1d + r.g + -sums.torque + -q_spring,
+            aero_power: sums.power,
+            aero_torque: sums.torque,
+        };
+        scratch.solved = Some((
+            SolveKey::new(self.id, t1, t1d, None),
+            Solved {
+                rates,
+                acceleration: Acceleration::Root(0.0),
+            },
+        ));
+        rates
+    }
+
+    /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
+    fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
+        scratch.solved = None;
+        let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
+        scratch.strips.build(&self.aero, &motions);
+    }
+
+    /// The load-torque residual at crank acceleration `a` from the folded strip coefficients.
+    fn residual_at(&self, fz: &Frozen, strips: &StripBlocks, t1d: f64, torque: f64, a: f64) -> f64 {
+        let r = &fz.reflected;
+        let q_aero = strips.torque(a);
+        let q_spring = fz.spring_torque();
+        let inertia = (r.d + self.params.drive.inertia) * a + r.c * t1d * t1d;
+        inertia + r.g + -q_aero + -q_spring - torque
+    }
+
+    /// [`Self::solve_acceleration`] on the frozen terms, with the strip buffers of `scratch`.
+    fn solve_on(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+        scratch: &mut Scratch,
+    ) -> Result<Acceleration, ModelError> {
+        self.fill_coefficients(fz, t1, t1d, scratch);
+        let Scratch { strips, breaks, .. } = scratch;
+        let strips: &StripBlocks = strips;
+        solve_residual(
+            |a| self.residual_at(fz, strips, t1d, crank_torque, a),
+            |out| strips.breakpoints(out),
+            t1d,
+            crank_torque,
+            breaks,
+        )
+    }
+
+    /// [`Self::solve_acceleration`] with the residual evaluated by the full strip model
+    /// (the reference the coefficient path is tested against).
+    fn solve_full(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Acceleration, ModelError> {
+        // Everything but the acceleration-dependent rates is computed once.
+        let frames = Self::wing_motions(&fz.pose, t1, t1d, 0.0).map(|m| self.aero.wing_frame(&m));
+        let residual = |a: f64| {
+            let wings = [
+                self.aero.wing_loads(&frames[0], a),
+                self.aero.wing_loads(&frames[1], a),
+            ];
+            self.load_torque(fz, &wings, t1d, a).total - crank_torque
+        };
+        let breakpoints = |out: &mut Vec<f64>| {
+            for f in &frames {
+                self.aero.stall_breakpoints(f, out);
+            }
+        };
+        solve_residual(residual, breakpoints, t1d, crank_torque, &mut Vec::new())
+    }
+}

@@ -1,0 +1,63 @@
+//! Per-thread strip buffers, so that an evaluation allocates nothing once they have grown,
+//! and the last evaluation's solve, which the outputs read right after a step reuse.
+
+use std::cell::RefCell;
+use std::sync::atomic::AtomicU64;
+
+use super::solve::Acceleration;
+use super::Rates;
+use crate::model::aero::StripBlocks;
+
+/// Strip coefficients and stall breakpoints of one evaluation, kept per thread so that an
+/// evaluation allocates nothing once the buffers have grown to the strip count.
+#[derive(Default)]
+pub(super) struct Scratch {
+    pub(super) strips: StripBlocks,
+    pub(super) breaks: Vec<f64>,
+    /// Where `strips` were computed and what was solved on them: the outputs read right
+    /// after a step are at the state of its last evaluation, and reuse it.
+    pub(super) solved: Option<(SolveKey, Solved)>,
+}
+
+/// The inputs of one evaluation, bit for bit: vehicle, t1, t1d and the crank torque (`None`
+/// at prescribed speed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct SolveKey {
+    vehicle: u64,
+    t1: u64,
+    t1d: u64,
+    torque: Option<u64>,
+}
+
+impl SolveKey {
+    pub(super) fn new(vehicle: u64, t1: f64, t1d: f64, torque: Option<f64>) -> Self {
+        Self {
+            vehicle,
+            t1: t1.to_bits(),
+            t1d: t1d.to_bits(),
+            torque: torque.map(f64::to_bits),
+        }
+    }
+}
+
+/// The result of one evaluation on the strips of [`Scratch`].
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Solved {
+    pub(super) rates: Rates,
+    pub(super) acceleration: Acceleration,
+}
+
+/// Source of [`Vehicle`] ids.
+pub(super) static NEXT_VEHICLE_ID: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
+/// Runs `f` with this thread's scratch buffers (fresh ones if they are in use already).
+pub(super) fn with_scratch<T>(f: impl FnOnce(&mut Scratch) -> T) -> T {
+    SCRATCH.with(|s| match s.try_borrow_mut() {
+        Ok(mut s) => f(&mut s),
+        Err(_) => f(&mut Scratch::default()),
+    })
+}
