@@ -242,3 +242,66 @@ fn cycle_samples_equal_the_strip_model() {
         }
     }
 }
+
+/// Strip counts that are not a multiple of the four SIMD lanes (padding lanes carry no load):
+/// sums, breakpoints, the torque-driven rates and the outputs equal the full strip model's.
+#[test]
+fn any_strip_count_equals_the_strip_model() {
+    for strips in [1, 2, 3, 5, 6, 9, 13] {
+        let mut p = Params::default();
+        p.aero.strips = strips;
+        p.aero.twist_rate *= 2.0;
+        let v = Vehicle::new(p).unwrap();
+        let m = v.strip_model();
+        for k in 0..24 {
+            let t1 = 2.0 * PI * k as f64 / 24.0 + 0.05;
+            let t1d = 20.0;
+            let mut blocks = StripBlocks::default();
+            blocks.build(m, &motions(&v, t1, t1d));
+            for a in [0.0, -800.0, 600.0] {
+                let s = blocks.sums(a);
+                let pose = v.linkage().pose(t1);
+                let w = v.wings(t1, t1d, a);
+                let torque =
+                    w[0].flap_moment * pose.flap_right.d1 + w[1].flap_moment * pose.flap_left.d1;
+                let power = w[0].power + w[1].power;
+                let scale = 1e-12 * (1.0 + torque.abs() + power.abs());
+                assert!(
+                    (s.torque - torque).abs() <= scale,
+                    "{strips} strips: {} vs {torque}",
+                    s.torque
+                );
+                assert!(
+                    (s.power - power).abs() <= scale,
+                    "{strips} strips: {} vs {power}",
+                    s.power
+                );
+                let cos_phi = [pose.flap_right.value.cos(), pose.flap_left.value.cos()];
+                let f = blocks.forces(a, cos_phi);
+                for (wing, (lift, thrust)) in f.into_iter().enumerate() {
+                    let (l, t) = (w[wing].lift, w[wing].thrust);
+                    assert!(
+                        (lift - l).abs() <= 1e-12 * (1.0 + l.abs()),
+                        "{strips}: {lift} vs {l}"
+                    );
+                    assert!(
+                        (thrust - t).abs() <= 1e-12 * (1.0 + t.abs()),
+                        "{strips}: {thrust} vs {t}"
+                    );
+                }
+            }
+            let mut fast = Vec::new();
+            blocks.breakpoints(&mut fast);
+            assert_eq!(fast.len(), {
+                let mut full = Vec::new();
+                for mo in &motions(&v, t1, t1d) {
+                    m.stall_breakpoints(&m.wing_frame(mo), &mut full);
+                }
+                full.len()
+            });
+            let (snap, _) = v.snapshot_one_pass(t1, t1d, Some(0.06)).unwrap();
+            let full = v.snapshot_torque_driven(t1, t1d, 0.06).unwrap();
+            assert_outputs_close(&snap, &full, 1e-9);
+        }
+    }
+}
