@@ -9,8 +9,8 @@
 //! angle e = alpha' + theta_bar = e0 + e1 a, with g = U e - k_v = g0 + g1 a and
 //! V = sqrt(vx^2 + g^2), q = q_per_v V:
 //!
-//! - attached: dN = 2 pi (e + alpha0) q + n0 + n1 a, dFx = 2 pi (eta (e - k_s)^2 + alpha0 e) q
-//!   - friction;
+//! - attached: dN = 2 pi (e + alpha0) q + n0 + n1 a and
+//!   dFx = 2 pi (eta (e - k_s)^2 + alpha0 e) q minus the skin friction;
 //! - separated (le outside [stall_min, stall_max]): dN = sep + sam (n0 + n1 a), dFx = 0.
 //!
 //! The residual of the acceleration solve needs only Q_aero = sum m0 dN + m1 dFx, so each
