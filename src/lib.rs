@@ -6,7 +6,7 @@
 //! - [`solver`]: the adaptive Runge-Kutta integrator (the `ode-solver` crate, re-exported).
 //!
 //! No FMI here: the FlappingWing FMU (the variable table and the binding to `fmi2-slave`) is
-//! the crate `flapping-wing-fmu` in `wing-fmu/`.
+//! the crate `flapping-wing-fmu` in `flapping-wing-fmu/`.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

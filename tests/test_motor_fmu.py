@@ -14,7 +14,7 @@ from fmpy.validation import validate_fmu
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 ENERGIES = ["batteryEnergy", "batteryLoss", "copperLoss", "frictionLoss", "gearLoss", "shaftWork"]
-# Default parameters (motor/README.md): N, eta, k_t, R_m, R_b, capacity, full-cell OCV.
+# Default parameters (dc-motor-drive/README.md): N, eta, k_t, R_m, R_b, capacity, full-cell OCV.
 N, ETA, KT, RM, RB, CAP, VOC = 45.0, 0.70, 2.67e-3, 1.1, 0.080, 0.240, 4.2
 
 

@@ -1,5 +1,5 @@
 //! The C types of FMI 2.0 (`fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`), written by hand so
-//! that building the FMU needs no libclang. `wing-fmu/tests/fmi2_types.rs` checks them against the
+//! that building the FMU needs no libclang. `flapping-wing-fmu/tests/fmi2_types.rs` checks them against the
 //! bindgen-generated ones of the `fmi-sys` crate.
 
 use std::ffi::{c_char, c_int, c_uint, c_void};

@@ -65,7 +65,7 @@ fn drive_documentation() -> String {
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>DcMotorDrive</title></head><body>\n\
          <h1>DcMotorDrive FMU</h1>\n\
          <p>Battery-fed coreless DC motor with gearbox, the drive of the flapping-wing vehicle: FAULHABER 1524 T 003 SR, \
-         45:1 gearbox at 70 % efficiency, 1S 240 mAh LiPo (sources in the workspace's motor/README.md). Average-value PWM \
+         45:1 gearbox at 70 % efficiency, 1S 240 mAh LiPo (sources in the workspace's dc-motor-drive/README.md). Average-value PWM \
          (duty = throttle clamped to [0, 1]), inductance neglected, smooth Coulomb friction, lossy gearbox. The open-circuit \
          voltage table of the cell stays at its sourced default (it is not a parameter). FMI 2.0 model exchange and \
          co-simulation, linux64, version {}.</p>\n\

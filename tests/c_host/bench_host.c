@@ -142,7 +142,7 @@ int main(int argc, char **argv) {
     double wall = now_s() - t0;
 
     /* crankAngle and crankWork: looked up by name would need XML; their value references
-     * are fixed by the variable table (wing-fmu/tests/fmi2.rs checks the table). */
+     * are fixed by the variable table (flapping-wing-fmu/tests/fmi2.rs checks the table). */
     fmi2Real out[2] = {0.0, 0.0};
     const fmi2ValueReference vrs[2] = {VR_CRANK_ANGLE, VR_CRANK_WORK};
     CHECK(fmi2GetReal(c, vrs, 2, out));

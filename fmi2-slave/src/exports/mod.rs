@@ -130,7 +130,7 @@ __export_fmi2_functions!(__export_fmi2_names {});
 /// the crate that builds the FMU's cdylib (every cdylib linking that crate exports them).
 ///
 /// ```ignore
-/// fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu); // in wing-cdylib/src/lib.rs
+/// fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu); // in flapping-wing-cdylib/src/lib.rs
 /// ```
 #[macro_export]
 macro_rules! export_fmi2 {

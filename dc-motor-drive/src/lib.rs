@@ -5,7 +5,7 @@
 //! throttle, crank speed) plus one state, the state of charge, whose rate is [`soc_rate`].
 //!
 //! Defaults: FAULHABER 1524 T 003 SR motor, 45:1 gearbox at 70 % efficiency, 1S 240 mAh LiPo.
-//! Equations, sources and assumptions: `motor/README.md`.
+//! Equations, sources and assumptions: `dc-motor-drive/README.md`.
 //!
 //! ```
 //! use dc_motor_drive::{operating_point, soc_rate, DriveParams};

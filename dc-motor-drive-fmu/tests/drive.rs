@@ -109,7 +109,7 @@ fn state_of_charge_falls_at_minus_battery_current_over_capacity() {
 }
 
 /// crankSpeed 0, throttle 1, fresh battery: N eta k_t V_oc / (R_m + R_b) = 0.2994 N m
-/// (motor/README.md), exactly the crate's stall torque.
+/// (dc-motor-drive/README.md), exactly the crate's stall torque.
 #[test]
 fn stall_torque_is_the_closed_form() {
     let mut inst = initialised(&[("throttle", 1.0)]);
@@ -133,7 +133,7 @@ fn stall_torque_is_the_closed_form() {
 }
 
 /// The start value of throttle gives 22 rad/s (3.5 Hz) against the vehicle's mean load of
-/// 0.0627 N m on a fresh battery (motor/README.md). Measured 22.0014 rad/s.
+/// 0.0627 N m on a fresh battery (dc-motor-drive/README.md). Measured 22.0014 rad/s.
 #[test]
 fn throttle_start_gives_three_and_a_half_hertz_at_the_mean_load() {
     let w = DriveParams::default().steady_crank_speed(1.0, THROTTLE_START, 0.0627);

@@ -39,7 +39,7 @@ pub use shooting::{periodic_orbit, Periodic};
 pub use steady::{steady_state, SteadyState};
 
 /// Default throttle: the motor crate's throttle for 22 rad/s (3.5 Hz) at the constant-speed
-/// mean load on a fresh battery (`motor/README.md`).
+/// mean load on a fresh battery (`dc-motor-drive/README.md`).
 pub const DEFAULT_THROTTLE: f64 = 0.843;
 
 /// Command-line arguments of `drive`.

@@ -35,7 +35,7 @@ const DRIVE: &[&str] = &["stateOfCharge", "crankSpeed", "throttle"];
 
 /// Start value of the input `throttle` [1]: on a fresh battery, the throttle at which the
 /// drive's steady crank speed against the vehicle's mean load 0.0627 N m is 22 rad/s
-/// (3.5 Hz; motor/README.md, rounded to 3 digits; a test checks 22 rad/s to 0.1 rad/s).
+/// (3.5 Hz; dc-motor-drive/README.md, rounded to 3 digits; a test checks 22 rad/s to 0.1 rad/s).
 pub const THROTTLE_START: f64 = 0.843;
 
 /// The value reference of the input `crankSpeed`.

@@ -7,7 +7,7 @@
 //! - [`VehicleFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
 //!
 //! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
-//! crate `flapping-wing-cdylib` (`wing-cdylib/`): this rlib exports no symbol.
+//! crate `flapping-wing-cdylib` (`flapping-wing-cdylib/`): this rlib exports no symbol.
 //!
 //! Continuous states: `crankAngle` [rad], `crankSpeed` [rad/s], `crankWork` [J] and
 //! `aeroWork` [J]. Torque-driven, their derivatives are crankSpeed, the crank acceleration

@@ -1,7 +1,7 @@
 //! Parameters of the drive (battery, motor, gearbox), their defaults and their validation.
 //!
 //! All quantities are SI in code. The datasheet value and unit behind every default is given
-//! next to it; `motor/README.md` names the documents.
+//! next to it; `dc-motor-drive/README.md` names the documents.
 
 use serde::{Deserialize, Serialize};
 
@@ -239,7 +239,7 @@ impl DriveParams {
     }
 
     /// The upper bounds (and the cut-off's range) that keep every operating point and its
-    /// integration finite and bounded; motor/README.md ("Parameter ranges") gives the reasons.
+    /// integration finite and bounded; dc-motor-drive/README.md ("Parameter ranges") gives the reasons.
     fn validate_ranges(&self) -> Result<(), DriveError> {
         let (b, m, g) = (&self.battery, &self.motor, &self.gearbox);
         let at_most = |field: &str, v: f64, max: f64, condition: &'static str| {

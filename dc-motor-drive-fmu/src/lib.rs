@@ -5,7 +5,7 @@
 //! - [`DriveFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
 //!
 //! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
-//! crate `dc-motor-drive-cdylib` (`motor-cdylib/`): this rlib exports no symbol.
+//! crate `dc-motor-drive-cdylib` (`dc-motor-drive-cdylib/`): this rlib exports no symbol.
 //!
 //! The parameters are [`DriveParams`] (the OCV table stays at its sourced default). Inputs:
 //! `crankSpeed` [rad/s] and `throttle` [1] (clamped to [0, 1] by the physics). Continuous
