@@ -95,3 +95,68 @@ fn print_evaluations_per_do_step() {
         );
     }
 }
+
+/// Where the evaluations per doStep go (docs/performance.md, "Accuracy of the default
+/// configuration"): with stall switched off the default experiment takes one Dormand-Prince
+/// step per doStep; with it, the number of stall-state changes along the trajectory (sampled
+/// every 10 us from a tolerance-1e-11 run) and the time spent sliding on a stall jump:
+/// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_what_the_stall_flips_cost() {
+    use flapping_wing::model::Vehicle;
+    use flapping_wing_fmu::settings::{crank_torque_start, Settings};
+    use fmi2_slave::ode_solver::{integrate_from, Options};
+    use fmi2_slave::Model;
+    let u = [crank_torque_start()];
+    for stall in [true, false] {
+        let mut s = Settings::default();
+        if !stall {
+            (s.params.aero.stall_angle_min, s.params.aero.stall_angle_max) = (-1000.0, 1000.0);
+        }
+        let m = VehicleFmu::build(&s).unwrap();
+        let mut x = VehicleFmu::initial_states(&s);
+        let (mut h, mut f_end, mut evals) = (0.0, None, 0);
+        for k in 0..2000 {
+            let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
+            let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+            let o = integrate_from(rhs, t0, x, f_end, t1, h, &Options::default()).unwrap();
+            (x, h, f_end, evals) = (o.y, o.h_next, o.f_end, evals + o.evaluations);
+        }
+        eprintln!(
+            "stall {}: {:.2} evaluations per doStep, crankAngle {} rad after 2 s",
+            if stall { "on" } else { "off" },
+            evals as f64 / 2000.0,
+            x[0]
+        );
+    }
+    let s = Settings::default();
+    let m = VehicleFmu::build(&s).unwrap();
+    let v = Vehicle::new(s.params.clone()).unwrap();
+    let opts = Options {
+        rtol: 1e-11,
+        atol: 1e-13,
+        ..Options::default()
+    };
+    let mut x = VehicleFmu::initial_states(&s);
+    let (mut h, mut prev, mut changes, mut sliding) = (0.0, None, 0, 0);
+    let mut intervals = std::collections::BTreeSet::new();
+    for k in 0..200_000 {
+        let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
+        let (t0, t1) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
+        let o = integrate_from(rhs, t0, x, None, t1, h, &opts).unwrap();
+        (x, h) = (o.y, o.h_next);
+        let state = v.stall_state(x[0], x[1], u[0]).unwrap();
+        sliding += usize::from(state.is_none());
+        if prev.is_some_and(|p| p != state) {
+            changes += 1;
+            intervals.insert(k / 100);
+        }
+        prev = Some(state);
+    }
+    eprintln!(
+        "{changes} stall-state changes in 2 s, in {} of the 2000 communication intervals; sliding on a jump {:.1} % of the time",
+        intervals.len(),
+        sliding as f64 / 2000.0
+    );
+}

@@ -296,4 +296,23 @@ impl Vehicle {
     pub fn wings(&self, t1: f64, t1d: f64, t1dd: f64) -> [WingLoads; 2] {
         self.wing_loads(&self.frozen(t1), t1, t1d, t1dd)
     }
+
+    /// The stall state of the torque-driven crank at (t1, t1d) under `crank_torque` [N m], for
+    /// analyses of the discontinuities the integrator meets: the stalled strips of each wing
+    /// at the solved acceleration, or `None` where the acceleration sits on a strip's stall
+    /// jump (a Filippov sliding motion, where the count is that of neither side).
+    pub fn stall_state(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+    ) -> Result<Option<[u32; 2]>, ModelError> {
+        Ok(match self.solve_acceleration(t1, t1d, crank_torque)? {
+            Acceleration::Root(a) => {
+                let w = self.wings(t1, t1d, a);
+                Some([w[0].stalled_strips, w[1].stalled_strips])
+            }
+            Acceleration::Jump { .. } => None,
+        })
+    }
 }
