@@ -160,3 +160,75 @@ fn print_what_the_stall_flips_cost() {
         sliding as f64 / 2000.0
     );
 }
+
+/// What locating the stall flips could save (docs/performance.md, "Not reached"): the
+/// stall-state changes of a tight run (found at 10 us, then bisected to 1e-10 s), and the
+/// default integration with every step boundary forced onto them, as if an event-located
+/// integrator had found them for free: evaluations per doStep and the error after 2 s:
+/// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_ideal_event_location() {
+    use flapping_wing::model::Vehicle;
+    use flapping_wing_fmu::settings::{crank_torque_start, Settings};
+    use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
+    use fmi2_slave::Model;
+    let u = [crank_torque_start()];
+    let s = Settings::default();
+    let m = VehicleFmu::build(&s).unwrap();
+    let v = Vehicle::new(s.params.clone()).unwrap();
+    let tight = Options {
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Options::default()
+    };
+    let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
+    let state = |x: &[f64; 4]| v.stall_state(x[0], x[1], u[0]).unwrap();
+    // Changes of the stall state, bisected in time.
+    let dt = 1e-5;
+    let mut x = VehicleFmu::initial_states(&s);
+    let mut events = Vec::new();
+    let mut prev = state(&x);
+    for k in 0..200_000 {
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+        let x1 = integrate(rhs, t0, x, t1, 0.0, &tight).unwrap().y;
+        let now = state(&x1);
+        if now != prev {
+            let (mut lo, mut hi) = (t0, t1);
+            while hi - lo > 1e-10 {
+                let mid = 0.5 * (lo + hi);
+                let xm = integrate(rhs, t0, x, mid, 0.0, &tight).unwrap().y;
+                if state(&xm) == prev {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            events.push(0.5 * (lo + hi));
+        }
+        (x, prev) = (x1, now);
+    }
+    let angle_ref = x[0];
+    // The default integration with the step boundaries forced onto the changes.
+    let opts = Options::default();
+    let mut x = VehicleFmu::initial_states(&s);
+    let (mut h, mut f_end, mut evals, mut next) = (0.0, None, 0, 0);
+    for k in 0..2000 {
+        let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+        let mut t = t0;
+        while next < events.len() && events[next] < t1 {
+            let o = integrate_from(rhs, t, x, f_end, events[next], h, &opts).unwrap();
+            // The right-hand side changes at the event: no first stage carried over.
+            (x, h, f_end, t, evals) = (o.y, o.h_next, None, events[next], evals + o.evaluations);
+            next += 1;
+        }
+        let o = integrate_from(rhs, t, x, f_end, t1, h, &opts).unwrap();
+        (x, h, f_end, evals) = (o.y, o.h_next, o.f_end, evals + o.evaluations);
+    }
+    eprintln!(
+        "{} stall-state changes; with the steps forced onto them: {:.2} evaluations per doStep, crankAngle off by {:e} rad from the tight run",
+        events.len(),
+        evals as f64 / 2000.0,
+        x[0] - angle_ref
+    );
+}
