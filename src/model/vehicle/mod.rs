@@ -205,42 +205,34 @@ impl Vehicle {
         scratch: &mut Scratch,
     ) -> Result<(Rates, Acceleration), ModelError> {
         let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
-        let sums = |a: f64| scratch.strips.sums(a);
-        let at = match acc {
-            Acceleration::Root(a) => sums(a),
-            Acceleration::Jump { lo, hi, weight_hi } => {
-                let (s_lo, s_hi) = (sums(lo), sums(hi));
-                let l = |x: f64, y: f64| x + weight_hi * (y - x);
+        let at = acc.at(
+            |a| scratch.strips.sums(a),
+            |lo, hi, w| {
+                let l = |x: f64, y: f64| x + w * (y - x);
                 StripSums {
-                    torque: l(s_lo.torque, s_hi.torque),
-                    power: l(s_lo.power, s_hi.power),
+                    torque: l(lo.torque, hi.torque),
+                    power: l(lo.power, hi.power),
                 }
-            }
-        };
+            },
+        );
         let rates = Rates {
             crank_acceleration: acc.value(),
             load_torque: crank_torque,
             aero_power: at.power,
             aero_torque: at.torque,
         };
-        scratch.solved = Some((
-            SolveKey::new(self.id, t1, t1d, Some(crank_torque)),
-            Solved {
-                rates,
-                acceleration: acc,
-            },
-        ));
+        let solved = Solved {
+            rates,
+            acceleration: acc,
+        };
+        scratch.remember(self.solve_key(t1, t1d, Some(crank_torque)), solved);
         Ok((rates, acc))
     }
 
-    /// The rates and acceleration of the last evaluation on `scratch` if it was at exactly
-    /// these inputs (its strip coefficients are still in `scratch.strips`).
-    fn reuse(&self, scratch: &Scratch, t1: f64, t1d: f64, torque: Option<f64>) -> Option<Solved> {
-        let key = SolveKey::new(self.id, t1, t1d, torque);
-        match scratch.solved {
-            Some((k, solved)) if k == key => Some(solved),
-            _ => None,
-        }
+    /// The key of an evaluation of this vehicle at (t1, t1d), under `torque` or at
+    /// prescribed speed (`None`).
+    fn solve_key(&self, t1: f64, t1d: f64, torque: Option<f64>) -> SolveKey {
+        SolveKey::new(self.id, t1, t1d, torque)
     }
 
     /// The load torque and air power of the crank turning at the constant speed `t1d`
@@ -263,13 +255,11 @@ impl Vehicle {
             aero_power: sums.power,
             aero_torque: sums.torque,
         };
-        scratch.solved = Some((
-            SolveKey::new(self.id, t1, t1d, None),
-            Solved {
-                rates,
-                acceleration: Acceleration::Root(0.0),
-            },
-        ));
+        let solved = Solved {
+            rates,
+            acceleration: Acceleration::Root(0.0),
+        };
+        scratch.remember(self.solve_key(t1, t1d, None), solved);
         rates
     }
 

@@ -19,6 +19,22 @@ pub(super) struct Scratch {
     pub(super) solved: Option<(SolveKey, Solved)>,
 }
 
+impl Scratch {
+    /// Records that `solved` was computed on `strips` at `key`.
+    pub(super) fn remember(&mut self, key: SolveKey, solved: Solved) {
+        self.solved = Some((key, solved));
+    }
+
+    /// The last evaluation's result if it was at exactly `key` (its strip coefficients are
+    /// then still in `strips`).
+    pub(super) fn solved_at(&self, key: SolveKey) -> Option<Solved> {
+        match self.solved {
+            Some((k, solved)) if k == key => Some(solved),
+            _ => None,
+        }
+    }
+}
+
 /// The inputs of one evaluation, bit for bit: vehicle, t1, t1d and the crank torque (`None`
 /// at prescribed speed).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -170,41 +170,24 @@ impl Vehicle {
         t1d: f64,
         crank_torque: Option<f64>,
     ) -> Result<(Snapshot, Rates), ModelError> {
-        if let Some(torque) = crank_torque {
-            check_finite(t1, t1d, torque)?;
-        }
+        let Some(torque) = crank_torque else {
+            return Ok(self.prescribed_snapshot(t1, t1d));
+        };
+        check_finite(t1, t1d, torque)?;
         let fz = self.frozen(t1);
-        let cos_phi = [
-            fz.pose.flap_right.value.cos(),
-            fz.pose.flap_left.value.cos(),
-        ];
+        let cos_phi = Self::flap_cosines(&fz);
         with_scratch(|scratch| {
-            let reused = self.reuse(scratch, t1, t1d, crank_torque);
-            let (rates, forces) = match crank_torque {
-                Some(torque) => {
-                    let (r, acc) = match reused {
-                        Some(s) => (s.rates, s.acceleration),
-                        None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
-                    };
-                    let forces = |a: f64| scratch.strips.forces(a, cos_phi);
-                    let f = match acc {
-                        Acceleration::Root(a) => forces(a),
-                        Acceleration::Jump { lo, hi, weight_hi } => {
-                            let (f_lo, f_hi) = (forces(lo), forces(hi));
-                            let l = |x: f64, y: f64| x + weight_hi * (y - x);
-                            [0, 1].map(|w| (l(f_lo[w].0, f_hi[w].0), l(f_lo[w].1, f_hi[w].1)))
-                        }
-                    };
-                    (r, f)
-                }
-                None => {
-                    let r = match reused {
-                        Some(s) => s.rates,
-                        None => self.prescribed_on(&fz, t1, t1d, scratch),
-                    };
-                    (r, scratch.strips.forces(0.0, cos_phi))
-                }
+            let (rates, acc) = match scratch.solved_at(self.solve_key(t1, t1d, Some(torque))) {
+                Some(s) => (s.rates, s.acceleration),
+                None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
             };
+            let forces = acc.at(
+                |a| scratch.strips.forces(a, cos_phi),
+                |lo, hi, w| {
+                    let l = |x: f64, y: f64| x + w * (y - x);
+                    [0, 1].map(|i| (l(lo[i].0, hi[i].0), l(lo[i].1, hi[i].1)))
+                },
+            );
             Ok((self.snapshot_from(&fz, t1, t1d, &rates, forces), rates))
         })
     }
@@ -212,19 +195,29 @@ impl Vehicle {
     /// [`Self::snapshot_one_pass`] at the prescribed crank speed `t1d` (t1dd = 0), which
     /// cannot fail: [`Self::snapshot`] at t1dd = 0 with one strip pass, to rounding.
     pub fn snapshot_prescribed(&self, t1: f64, t1d: f64) -> Snapshot {
+        self.prescribed_snapshot(t1, t1d).0
+    }
+
+    /// The snapshot and rates at the prescribed crank speed `t1d`.
+    fn prescribed_snapshot(&self, t1: f64, t1d: f64) -> (Snapshot, Rates) {
         let fz = self.frozen(t1);
-        let cos_phi = [
-            fz.pose.flap_right.value.cos(),
-            fz.pose.flap_left.value.cos(),
-        ];
+        let cos_phi = Self::flap_cosines(&fz);
         with_scratch(|scratch| {
-            let rates = match self.reuse(scratch, t1, t1d, None) {
+            let rates = match scratch.solved_at(self.solve_key(t1, t1d, None)) {
                 Some(s) => s.rates,
                 None => self.prescribed_on(&fz, t1, t1d, scratch),
             };
             let forces = scratch.strips.forces(0.0, cos_phi);
-            self.snapshot_from(&fz, t1, t1d, &rates, forces)
+            (self.snapshot_from(&fz, t1, t1d, &rates, forces), rates)
         })
+    }
+
+    /// cos(phi) of both wings, by which the section lift enters the vertical lift.
+    fn flap_cosines(fz: &Frozen) -> [f64; 2] {
+        [
+            fz.pose.flap_right.value.cos(),
+            fz.pose.flap_left.value.cos(),
+        ]
     }
 
     /// The snapshot at (t1, t1d) from the rates and both wings' (lift, thrust) [N]; the load
@@ -278,12 +271,7 @@ impl Vehicle {
     }
 
     fn snapshot_solved(&self, t1: f64, t1d: f64, acc: Acceleration) -> Snapshot {
-        match acc {
-            Acceleration::Root(a) => self.snapshot(t1, t1d, a),
-            Acceleration::Jump { lo, hi, weight_hi } => self
-                .snapshot(t1, t1d, lo)
-                .blend(&self.snapshot(t1, t1d, hi), weight_hi),
-        }
+        acc.at(|a| self.snapshot(t1, t1d, a), |lo, hi, w| lo.blend(hi, w))
     }
 
     /// Kinematics, reflected inertia and springs at t1, for analyses and tests.

@@ -29,6 +29,15 @@ impl Acceleration {
             Acceleration::Jump { lo, hi, weight_hi } => lo + weight_hi * (hi - lo),
         }
     }
+
+    /// `f` at the solved acceleration: `f(a)` at a root; on a jump `blend(f(lo), f(hi), w)`
+    /// with the weight w of the `hi` side (the Filippov blend).
+    pub(super) fn at<T>(self, f: impl Fn(f64) -> T, blend: impl Fn(&T, &T, f64) -> T) -> T {
+        match self {
+            Acceleration::Root(a) => f(a),
+            Acceleration::Jump { lo, hi, weight_hi } => blend(&f(lo), &f(hi), weight_hi),
+        }
+    }
 }
 
 /// Most residual evaluations when solving for the crank acceleration.
