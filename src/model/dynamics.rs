@@ -5,7 +5,7 @@
 
 use nalgebra::Vector2;
 
-use super::kinematics::{Angle, Linkage, Pose};
+use super::kinematics::{perp, Angle, Linkage, Pose};
 use super::params::Params;
 
 /// Reflected inertia and gravity terms at one crank angle.
@@ -58,7 +58,6 @@ impl LinkInertia {
         // Crank: centre (l1/2) e(t1), rotating at t1d.
         let mut acc = Acc::default();
         let e1 = pose.crank_dir;
-        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
         acc.body(
             self.m1,
             self.m1 * l1 * l1 / 12.0,

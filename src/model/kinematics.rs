@@ -18,7 +18,12 @@ pub fn e(a: f64) -> Vector2<f64> {
 
 /// Its derivative e'(a) = (-sin a, cos a).
 pub fn e_perp(a: f64) -> Vector2<f64> {
-    Vector2::new(-a.sin(), a.cos())
+    perp(e(a))
+}
+
+/// `v` turned by +90 degrees: perp(e(a)) = e'(a).
+pub fn perp(v: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(-v.y, v.x)
 }
 
 /// An angle with its first and second derivatives with respect to the crank angle t1.
@@ -109,7 +114,6 @@ impl FourBar {
         let e3 = -e_phi;
         let t2 = e2.y.atan2(e2.x);
         let t3 = e3.y.atan2(e3.x);
-        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
 
         // Differentiated loop: l2 e'(t2) t2' + l3 e'(t3) t3' = -l1 e'(t1).
         let m = Matrix2::from_columns(&[self.l2 * perp(e2), self.l3 * perp(e3)]);

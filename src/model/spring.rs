@@ -3,7 +3,7 @@
 
 use nalgebra::Vector2;
 
-use super::kinematics::{Angle, Linkage, Pose};
+use super::kinematics::{perp, Angle, Linkage, Pose};
 use super::params::{Params, Spring, Torsion};
 
 /// State of one spring.
@@ -71,7 +71,7 @@ pub fn spring_state(
     (psi, e_psi): (Angle, Vector2<f64>),
 ) -> SpringState {
     let q = pivot + s.attachment * e_psi;
-    let dq = s.attachment * psi.d1 * Vector2::new(-e_psi.y, e_psi.x);
+    let dq = s.attachment * psi.d1 * perp(e_psi);
     let length = q.norm();
     let length_rate = if length > 0.0 {
         q.dot(&dq) / length

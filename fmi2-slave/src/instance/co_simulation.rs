@@ -16,7 +16,7 @@ impl<M: Model> Instance<M> {
         let t = table::<M>();
         let mut positions = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            let Some(i) = t.input_position(vr) else {
+            let Some(i) = self.index.input_position(vr) else {
                 let inputs: Vec<String> = t
                     .inputs()
                     .iter()
