@@ -2,8 +2,12 @@
 //! atol 1e-10): crankAngle and crankWork after the 2 s default experiment at 1 ms steps,
 //! torque-driven at the defaults, against the same run at tolerance 1e-12.
 
-use flapping_wing_fmu::VehicleFmu;
+use flapping_wing::model::Vehicle;
+use flapping_wing_fmu::settings::{crank_torque_start, Settings};
+use flapping_wing_fmu::{VehicleFmu, VehicleStates};
 use fmi2_slave::instance::{Instance, Quiet};
+use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
+use fmi2_slave::Model;
 
 /// crankAngle [rad] and crankWork [J] after 2 s of 1 ms steps.
 fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {
@@ -20,8 +24,8 @@ fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {
 }
 
 /// Measured (crankAngle 46.06 rad, crankWork 2.888 J after 2 s): default 1.09e-4 rad and
-/// 6.8e-6 J from the tight run; tolerance 1e-10 gives 5.5e-7 rad, 1e-6 gives 5.5e-4 rad, and
-/// 1e-12 and 1e-13 agree to 1.3e-8 rad (the stall flips are not located, so the error
+/// 6.8e-6 J from the tight run; tolerance 1e-10 gives 5.2e-7 rad, 1e-6 gives 5.5e-4 rad, and
+/// 1e-12 and 1e-13 agree to 8.7e-9 rad (the stall flips are not located, so the error
 /// shrinks about in proportion to the tolerance, not faster). The bounds leave a factor ~3.
 #[test]
 fn default_tolerance_is_within_3e_4_rad_and_2e_5_j_of_a_tight_run() {
@@ -65,150 +69,161 @@ fn print_convergence() {
     }
 }
 
+/// The default experiment's 2000 doSteps of 1 ms through the integrator alone, with the first
+/// stage carried across communication points (`carry`) or not: evaluations, accepted and
+/// rejected steps per doStep and the final state.
+fn integrator_run(s: &Settings, carry: bool) -> ([f64; 3], VehicleStates) {
+    let m = VehicleFmu::build(s).unwrap();
+    let u = [crank_torque_start()];
+    let mut x = VehicleFmu::initial_states(s);
+    let (mut h, mut f_end, mut counts) = (0.0, None, [0usize; 3]);
+    for k in 0..2000 {
+        let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+        let f0 = if carry { f_end } else { None };
+        let rhs = |t: f64, x: &VehicleStates| m.derivatives(t, x, &u);
+        let o = integrate_from(rhs, t0, x, f0, t1, h, &Options::default()).unwrap();
+        (x, h, f_end) = (o.y, o.h_next, o.f_end);
+        for (c, n) in counts
+            .iter_mut()
+            .zip([o.evaluations, o.accepted, o.rejected])
+        {
+            *c += n;
+        }
+    }
+    (counts.map(|c| c as f64 / 2000.0), x)
+}
+
 /// Right-hand-side evaluations and steps per 1 ms doStep of the default experiment, with and
 /// without the first stage carried across communication points (docs/performance.md):
 /// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn print_evaluations_per_do_step() {
-    use flapping_wing_fmu::settings::{crank_torque_start, Settings};
-    use fmi2_slave::Model;
-    let m = VehicleFmu::build(&Settings::default()).unwrap();
-    let u = [crank_torque_start()];
-    let opts = fmi2_slave::ode_solver::Options::default();
     for carry in [false, true] {
-        let mut x = VehicleFmu::initial_states(&Settings::default());
-        let (mut h, mut f_end, mut evals, mut acc, mut rej) = (0.0, None, 0, 0, 0);
-        for k in 0..2000 {
-            let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
-            let f0 = if carry { f_end } else { None };
-            let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
-            let o = fmi2_slave::ode_solver::integrate_from(rhs, t0, x, f0, t1, h, &opts).unwrap();
-            (x, h, f_end) = (o.y, o.h_next, o.f_end);
-            (evals, acc, rej) = (evals + o.evaluations, acc + o.accepted, rej + o.rejected);
-        }
+        let ([evals, acc, rej], _) = integrator_run(&Settings::default(), carry);
         eprintln!(
-            "carry first stage {carry}: {:.2} evaluations, {:.2} accepted, {:.2} rejected steps per doStep",
-            evals as f64 / 2000.0,
-            acc as f64 / 2000.0,
-            rej as f64 / 2000.0
+            "carry first stage {carry}: {evals:.2} evaluations, {acc:.2} accepted, {rej:.2} rejected steps per doStep"
         );
+    }
+}
+
+/// The tight run (tolerance 1e-12) of the default experiment sampled every 10 us, and where
+/// the stall state (`Vehicle::stall_state`) changes along it.
+struct StallChanges {
+    /// For each change, the sample interval it lies in: its index k (from t = k 1e-5 s) and
+    /// the state and stall state at its start.
+    changes: Vec<(usize, VehicleStates, Option<[u32; 2]>)>,
+    /// Samples at which the acceleration slides on a stall jump.
+    sliding: usize,
+    /// The state after 2 s.
+    end: VehicleStates,
+}
+
+/// The tight run's integrator options (tolerance 1e-12).
+fn tight() -> Options {
+    Options {
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Options::default()
+    }
+}
+
+/// The stall state of the default vehicle at `x`.
+fn stall_state(v: &Vehicle, x: &VehicleStates) -> Option<[u32; 2]> {
+    v.stall_state(x[0], x[1], crank_torque_start()).unwrap()
+}
+
+fn stall_changes() -> StallChanges {
+    let s = Settings::default();
+    let m = VehicleFmu::build(&s).unwrap();
+    let v = Vehicle::new(s.params.clone()).unwrap();
+    let u = [crank_torque_start()];
+    let rhs = |t: f64, x: &VehicleStates| m.derivatives(t, x, &u);
+    let opts = tight();
+    let mut x = VehicleFmu::initial_states(&s);
+    let mut prev = stall_state(&v, &x);
+    let (mut changes, mut sliding) = (Vec::new(), 0);
+    for k in 0..200_000 {
+        let (t0, t1) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
+        let x1 = integrate(rhs, t0, x, t1, 0.0, &opts).unwrap().y;
+        let now = stall_state(&v, &x1);
+        sliding += usize::from(now.is_none());
+        if now != prev {
+            changes.push((k, x, prev));
+        }
+        (x, prev) = (x1, now);
+    }
+    StallChanges {
+        changes,
+        sliding,
+        end: x,
     }
 }
 
 /// Where the evaluations per doStep go (docs/performance.md, "Accuracy of the default
 /// configuration"): with stall switched off the default experiment takes one Dormand-Prince
-/// step per doStep; with it, the number of stall-state changes along the trajectory (sampled
-/// every 10 us from a tolerance-1e-11 run) and the time spent sliding on a stall jump:
+/// step per doStep; with it, the number of stall-state changes along the tight run and the
+/// time spent sliding on a stall jump:
 /// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn print_what_the_stall_flips_cost() {
-    use flapping_wing::model::Vehicle;
-    use flapping_wing_fmu::settings::{crank_torque_start, Settings};
-    use fmi2_slave::ode_solver::{integrate_from, Options};
-    use fmi2_slave::Model;
-    let u = [crank_torque_start()];
     for stall in [true, false] {
         let mut s = Settings::default();
         if !stall {
             (s.params.aero.stall_angle_min, s.params.aero.stall_angle_max) = (-1000.0, 1000.0);
         }
-        let m = VehicleFmu::build(&s).unwrap();
-        let mut x = VehicleFmu::initial_states(&s);
-        let (mut h, mut f_end, mut evals) = (0.0, None, 0);
-        for k in 0..2000 {
-            let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
-            let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
-            let o = integrate_from(rhs, t0, x, f_end, t1, h, &Options::default()).unwrap();
-            (x, h, f_end, evals) = (o.y, o.h_next, o.f_end, evals + o.evaluations);
-        }
+        let ([evals, _, _], x) = integrator_run(&s, true);
         eprintln!(
-            "stall {}: {:.2} evaluations per doStep, crankAngle {} rad after 2 s",
+            "stall {}: {evals:.2} evaluations per doStep, crankAngle {} rad after 2 s",
             if stall { "on" } else { "off" },
-            evals as f64 / 2000.0,
             x[0]
         );
     }
-    let s = Settings::default();
-    let m = VehicleFmu::build(&s).unwrap();
-    let v = Vehicle::new(s.params.clone()).unwrap();
-    let opts = Options {
-        rtol: 1e-11,
-        atol: 1e-13,
-        ..Options::default()
-    };
-    let mut x = VehicleFmu::initial_states(&s);
-    let (mut h, mut prev, mut changes, mut sliding) = (0.0, None, 0, 0);
-    let mut intervals = std::collections::BTreeSet::new();
-    for k in 0..200_000 {
-        let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
-        let (t0, t1) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
-        let o = integrate_from(rhs, t0, x, None, t1, h, &opts).unwrap();
-        (x, h) = (o.y, o.h_next);
-        let state = v.stall_state(x[0], x[1], u[0]).unwrap();
-        sliding += usize::from(state.is_none());
-        if prev.is_some_and(|p| p != state) {
-            changes += 1;
-            intervals.insert(k / 100);
-        }
-        prev = Some(state);
-    }
+    let c = stall_changes();
+    let intervals: std::collections::BTreeSet<usize> =
+        c.changes.iter().map(|&(k, _, _)| k / 100).collect();
     eprintln!(
-        "{changes} stall-state changes in 2 s, in {} of the 2000 communication intervals; sliding on a jump {:.1} % of the time",
+        "{} stall-state changes in 2 s, in {} of the 2000 communication intervals; sliding on a jump {:.1} % of the time",
+        c.changes.len(),
         intervals.len(),
-        sliding as f64 / 2000.0
+        c.sliding as f64 / 2000.0
     );
 }
 
 /// What locating the stall flips could save (docs/performance.md, "Not reached"): the
-/// stall-state changes of a tight run (found at 10 us, then bisected to 1e-10 s), and the
-/// default integration with every step boundary forced onto them, as if an event-located
-/// integrator had found them for free: evaluations per doStep and the error after 2 s:
+/// stall-state changes of the tight run bisected to 1e-10 s, and the default integration with
+/// every step boundary forced onto them, as if an event-located integrator had found them for
+/// free: evaluations per doStep and the error after 2 s:
 /// `cargo test --release -p flapping-wing-fmu --test accuracy -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn print_ideal_event_location() {
-    use flapping_wing::model::Vehicle;
-    use flapping_wing_fmu::settings::{crank_torque_start, Settings};
-    use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
-    use fmi2_slave::Model;
-    let u = [crank_torque_start()];
     let s = Settings::default();
     let m = VehicleFmu::build(&s).unwrap();
     let v = Vehicle::new(s.params.clone()).unwrap();
-    let tight = Options {
-        rtol: 1e-12,
-        atol: 1e-14,
-        ..Options::default()
-    };
-    let rhs = |t: f64, x: &[f64; 4]| m.derivatives(t, x, &u);
-    let state = |x: &[f64; 4]| v.stall_state(x[0], x[1], u[0]).unwrap();
-    // Changes of the stall state, bisected in time.
-    let dt = 1e-5;
-    let mut x = VehicleFmu::initial_states(&s);
-    let mut events = Vec::new();
-    let mut prev = state(&x);
-    for k in 0..200_000 {
-        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-        let x1 = integrate(rhs, t0, x, t1, 0.0, &tight).unwrap().y;
-        let now = state(&x1);
-        if now != prev {
-            let (mut lo, mut hi) = (t0, t1);
+    let u = [crank_torque_start()];
+    let rhs = |t: f64, x: &VehicleStates| m.derivatives(t, x, &u);
+    let c = stall_changes();
+    let opts = tight();
+    let events: Vec<f64> = c
+        .changes
+        .iter()
+        .map(|&(k, x, prev)| {
+            let t0 = k as f64 * 1e-5;
+            let (mut lo, mut hi) = (t0, t0 + 1e-5);
             while hi - lo > 1e-10 {
                 let mid = 0.5 * (lo + hi);
-                let xm = integrate(rhs, t0, x, mid, 0.0, &tight).unwrap().y;
-                if state(&xm) == prev {
+                let xm = integrate(rhs, t0, x, mid, 0.0, &opts).unwrap().y;
+                if stall_state(&v, &xm) == prev {
                     lo = mid;
                 } else {
                     hi = mid;
                 }
             }
-            events.push(0.5 * (lo + hi));
-        }
-        (x, prev) = (x1, now);
-    }
-    let angle_ref = x[0];
+            0.5 * (lo + hi)
+        })
+        .collect();
     // The default integration with the step boundaries forced onto the changes.
     let opts = Options::default();
     let mut x = VehicleFmu::initial_states(&s);
@@ -229,6 +244,6 @@ fn print_ideal_event_location() {
         "{} stall-state changes; with the steps forced onto them: {:.2} evaluations per doStep, crankAngle off by {:e} rad from the tight run",
         events.len(),
         evals as f64 / 2000.0,
-        x[0] - angle_ref
+        x[0] - c.end[0]
     );
 }
