@@ -50,6 +50,14 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
+// Dense output of order 4 (Hairer's `CONTD5`, the coefficients of Shampine's interpolant).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
 /// Why a trial step produced nothing usable.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum StepFailure {
@@ -68,6 +76,26 @@ pub(crate) struct Trial<const N: usize> {
     pub k7: [f64; N],
     /// Local error estimate y5 - y4 (absolute, same units as y).
     pub err: [f64; N],
+    /// The step's dense output, see [`Dense::at`].
+    pub dense: Dense<N>,
+}
+
+/// The continuous extension of one accepted step from (t, y) to (t + h, y_new): Hairer's
+/// `CONTD5` coefficients, fourth order in the fraction of the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Dense<const N: usize> {
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> Dense<N> {
+    /// The solution at the fraction `theta` in [0, 1] of the step (y at 0, y_new at 1).
+    pub(crate) fn at(&self, theta: f64) -> [f64; N] {
+        let t1 = 1.0 - theta;
+        let r = &self.r;
+        std::array::from_fn(|i| {
+            r[0][i] + theta * (r[1][i] + t1 * (r[2][i] + theta * (r[3][i] + t1 * r[4][i])))
+        })
+    }
 }
 
 /// `y + h * sum(coef * k)` component-wise.
@@ -159,7 +187,30 @@ pub(crate) fn step<const N: usize, E: std::fmt::Display>(
             (E7, &k7),
         ],
     );
-    Ok(Trial { y_new, k7, err })
+    let r1: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
+    let r2: [f64; N] = std::array::from_fn(|i| h * k1[i] - r1[i]);
+    let r3: [f64; N] = std::array::from_fn(|i| r1[i] - h * k7[i] - r2[i]);
+    let r4 = combine(
+        &zero,
+        h,
+        &[
+            (D1, k1),
+            (D3, &k3),
+            (D4, &k4),
+            (D5, &k5),
+            (D6, &k6),
+            (D7, &k7),
+        ],
+    );
+    let dense = Dense {
+        r: [*y, r1, r2, r3, r4],
+    };
+    Ok(Trial {
+        y_new,
+        k7,
+        err,
+        dense,
+    })
 }
 
 /// `x / scale`, with `0 / 0 = 0` and `x / 0 = inf` (a pure relative tolerance at a zero state).

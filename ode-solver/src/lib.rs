@@ -9,10 +9,12 @@
 use thiserror::Error;
 
 mod dopri5;
+mod hybrid;
 #[cfg(test)]
 mod tests;
 
 use dopri5::{StepFailure, Tol};
+pub use hybrid::{integrate_hybrid, Held, Hybrid, HybridOutcome};
 
 /// Tolerances and limits of one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,461 @@
+//! Dormand-Prince 5(4) for a right-hand side with discrete modes (piecewise smooth, such as
+//! a stall state per strip), with the mode held within a step and its switches located.
+//!
+//! Within a step the system's mode is held, so the right-hand side the integrator sees is
+//! smooth and the error control does not pay for jumps. Each held evaluation reports a
+//! margin, positive while the held mode is consistent at (t, y) and continuous along the
+//! solution; a step whose end has a negative margin is cut at the margin's zero, located by
+//! the Illinois method on the step's dense output, and the integration goes on from there in
+//! the mode the system reports.
+
+use std::cell::Cell;
+
+use crate::dopri5::{self, StepFailure, Tol};
+use crate::{validate, Options, SolverError};
+
+/// One held evaluation of a [`Hybrid`] system.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Held<const N: usize> {
+    /// dy/dt with the mode held.
+    pub f: [f64; N],
+    /// Positive while the held mode is consistent at (t, y), zero where it switches;
+    /// continuous along a solution (units are the system's). NaN counts as negative.
+    pub margin: f64,
+    /// Whether `f` and the mode are exactly what [`Hybrid::mode_at`] gives at (t, y), bit
+    /// for bit (then no mode evaluation is needed after a step ending here).
+    pub exact: bool,
+}
+
+/// A right-hand side with modes.
+pub trait Hybrid<const N: usize> {
+    /// The discrete state.
+    type Mode: Clone;
+    /// The mode the system is in at (t, y), and dy/dt there (consistent: margin >= 0).
+    fn mode_at(&mut self, t: f64, y: &[f64; N]) -> Result<(Self::Mode, [f64; N]), String>;
+    /// dy/dt at (t, y) with `mode` held.
+    fn held(&mut self, t: f64, y: &[f64; N], mode: &Self::Mode) -> Result<Held<N>, String>;
+}
+
+/// Result of a successful [`integrate_hybrid`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct HybridOutcome<const N: usize, M> {
+    /// State at the end time.
+    pub y: [f64; N],
+    /// The mode at the end and dy/dt there, as [`Hybrid::mode_at`] gives them: pass them as
+    /// `start` of an integration that goes on from (t_end, y).
+    pub end: (M, [f64; N]),
+    /// Accepted steps (a step cut at a switch counts as one).
+    pub accepted: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Evaluations (held and mode).
+    pub evaluations: usize,
+    /// Located mode switches.
+    pub switches: usize,
+    /// The step size the controller proposes next.
+    pub h_next: f64,
+}
+
+/// Integrates the hybrid system from (t0, y0) to exactly t_end with Dormand-Prince 5(4) and
+/// the step control of [`crate::integrate`], holding the mode within each step and cutting a
+/// step at the first zero of the end margin (located on the dense output to within
+/// `max(rtol h, 8 ulp(t))`). `start` is the mode and dy/dt at (t0, y0) if known (from a
+/// previous call's [`HybridOutcome::end`]), else [`Hybrid::mode_at`] is asked.
+/// `max_evaluations` bounds the evaluations of the call.
+///
+/// # Errors
+///
+/// As [`crate::integrate`]; an evaluation error or the evaluation budget ends the call with
+/// [`SolverError::Rhs`] after the halvings of [`crate::RHS_RETRIES`] (the budget at once).
+#[allow(clippy::too_many_arguments)] // the arguments of `integrate_from`, the system and a budget
+pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
+    sys: &mut S,
+    t0: f64,
+    y0: [f64; N],
+    start: Option<(S::Mode, [f64; N])>,
+    t_end: f64,
+    h_start: f64,
+    opts: &Options,
+    max_evaluations: usize,
+) -> Result<HybridOutcome<N, S::Mode>, SolverError> {
+    validate(t0, &y0, t_end, opts)?;
+    let Options {
+        rtol,
+        atol,
+        h_min,
+        h_max,
+        max_steps,
+    } = *opts;
+    let tol = Tol { rtol, atol };
+    let evaluations = Cell::new(0usize);
+    let over_budget = || evaluations.get() >= max_evaluations;
+    let budget_error = |t: f64, y: &[f64; N]| SolverError::Rhs {
+        t,
+        message: format!("work budget exhausted ({max_evaluations} evaluations per step)"),
+        y: y.to_vec(),
+    };
+    let rhs_error = |t: f64, y: &[f64; N], message: String| SolverError::Rhs {
+        t,
+        message,
+        y: y.to_vec(),
+    };
+    let mode_at = |sys: &mut S, t: f64, y: &[f64; N]| {
+        if over_budget() {
+            return Err(budget_error(t, y));
+        }
+        evaluations.set(evaluations.get() + 1);
+        let (m, k) = sys.mode_at(t, y).map_err(|e| rhs_error(t, y, e))?;
+        if k.iter().all(|v| v.is_finite()) {
+            Ok((m, k))
+        } else {
+            Err(SolverError::NonFinite { t, y: y.to_vec() })
+        }
+    };
+    let (mut mode, mut k1) = match start {
+        Some(s) => s,
+        None => mode_at(sys, t0, &y0)?,
+    };
+    let given_h = h_start.is_finite() && h_start > 0.0;
+    if t_end == t0 {
+        return Ok(HybridOutcome {
+            y: y0,
+            end: (mode, k1),
+            accepted: 0,
+            rejected: 0,
+            evaluations: evaluations.get(),
+            switches: 0,
+            h_next: if given_h {
+                h_start.max(h_min).min(h_max)
+            } else {
+                0.0
+            },
+        });
+    }
+    // The margin and exactness of the last held evaluation.
+    let last = Cell::new((f64::INFINITY, true));
+    let held = |sys: &mut S, t: f64, y: &[f64; N], mode: &S::Mode| {
+        if over_budget() {
+            return Err("work budget exhausted".to_string());
+        }
+        evaluations.set(evaluations.get() + 1);
+        let h = sys.held(t, y, mode)?;
+        last.set((h.margin, h.exact));
+        Ok::<_, String>(h.f)
+    };
+
+    let span = t_end - t0;
+    let h_cap = h_max.min(span);
+    let mut h = if given_h {
+        h_start
+    } else {
+        let mut ev = 0;
+        let m = mode.clone();
+        dopri5::initial_step(
+            &mut |t, y: &[f64; N]| held(sys, t, y, &m),
+            t0,
+            &y0,
+            &k1,
+            tol,
+            h_cap,
+            &mut ev,
+        )
+    };
+    h = h.min(h_cap).max(h_min);
+
+    let (mut t, mut y) = (t0, y0);
+    let (mut accepted, mut rejected, mut switches) = (0usize, 0usize, 0usize);
+    let mut err_old = 1e-4_f64;
+    let mut after_rejection = false;
+    let mut rhs_failures = 0usize;
+    loop {
+        let steps = accepted + rejected;
+        if steps >= max_steps {
+            return Err(SolverError::TooManySteps {
+                t,
+                steps,
+                y: y.to_vec(),
+            });
+        }
+        let remaining = t_end - t;
+        let (h_step, last_step) = if remaining <= (crate::STRETCH * h).min(h_max) {
+            (remaining, true)
+        } else if remaining < 2.0 * h {
+            (0.5 * remaining, false)
+        } else {
+            (h, false)
+        };
+        let t_new = if last_step { t_end } else { t + h_step };
+        if t_new <= t {
+            return Err(SolverError::StepSizeTooSmall {
+                t,
+                h: h_step,
+                y: y.to_vec(),
+            });
+        }
+        let m = mode.clone();
+        let mut ev = 0;
+        let trial = dopri5::step(
+            &mut |tt, yy: &[f64; N]| held(sys, tt, yy, &m),
+            t,
+            &y,
+            &k1,
+            h_step,
+            t_new,
+            &mut ev,
+        );
+        let trial = match trial {
+            Ok(trial) => trial,
+            Err(failure) => {
+                if over_budget() {
+                    return Err(budget_error(t, &y));
+                }
+                rejected += 1;
+                after_rejection = true;
+                match failure {
+                    StepFailure::NonFinite => {
+                        h = crate::NON_FINITE_SHRINK * h_step;
+                        if h < h_min {
+                            return Err(SolverError::NonFinite { t, y: y.to_vec() });
+                        }
+                    }
+                    StepFailure::Rhs(message) => {
+                        rhs_failures += 1;
+                        h = 0.5 * h_step;
+                        if rhs_failures > crate::RHS_RETRIES || h < h_min {
+                            return Err(rhs_error(t, &y, message));
+                        }
+                    }
+                }
+                continue;
+            }
+        };
+        rhs_failures = 0;
+        let (margin_end, exact_end) = last.get();
+        let err = dopri5::error_norm(&trial.err, &y, &trial.y_new, tol);
+        if err > 1.0 {
+            rejected += 1;
+            after_rejection = true;
+            h = h_step * (crate::SAFETY / err.powf(crate::ALPHA)).max(crate::MIN_FACTOR);
+            if h.is_nan() || h < h_min {
+                return Err(SolverError::StepSizeTooSmall {
+                    t,
+                    h,
+                    y: y.to_vec(),
+                });
+            }
+            continue;
+        }
+        let growth = crate::SAFETY * err_old.powf(crate::BETA) / err.powf(crate::ALPHA);
+        let mut factor = growth.clamp(crate::MIN_FACTOR, crate::MAX_FACTOR);
+        if after_rejection {
+            factor = factor.min(1.0);
+        }
+        err_old = err.max(1e-4);
+        after_rejection = false;
+        accepted += 1;
+        if margin_end >= 0.0 {
+            let mut h_new = h_step * factor;
+            if h_step < h {
+                h_new = h_new.max(h.min(h_step * growth));
+            }
+            h = h_new.min(h_max);
+            t = t_new;
+            y = trial.y_new;
+            if exact_end {
+                k1 = trial.k7;
+            } else {
+                (mode, k1) = mode_at(sys, t, &y)?;
+            }
+        } else {
+            // The held mode ends inside the step: the first zero of the margin on the dense
+            // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0), Illinois.
+            let tol_t = (rtol * h_step).max(8.0 * f64::EPSILON * t.abs().max(t_new.abs()));
+            let (mut lo, mut hi) = (0.0_f64, h_step);
+            let (mut m_lo, mut m_hi) = (f64::NAN, margin_end);
+            let mut side = 0i8;
+            let mut y_hi = trial.y_new;
+            while hi - lo > tol_t {
+                let tau = if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi {
+                    let s = (lo * m_hi - hi * m_lo) / (m_hi - m_lo);
+                    if s > lo && s < hi {
+                        s
+                    } else {
+                        0.5 * (lo + hi)
+                    }
+                } else {
+                    0.5 * (lo + hi)
+                };
+                let yt = trial.dense.at(tau / h_step);
+                held(sys, t + tau, &yt, &mode).map_err(|e| rhs_error(t, &y, e))?;
+                let m = last.get().0;
+                if m >= 0.0 {
+                    (lo, m_lo) = (tau, m);
+                    if side == -1 {
+                        m_hi *= 0.5;
+                    }
+                    side = -1;
+                } else {
+                    (hi, m_hi, y_hi) = (tau, if m.is_nan() { f64::NEG_INFINITY } else { m }, yt);
+                    if side == 1 && m_lo.is_finite() {
+                        m_lo *= 0.5;
+                    }
+                    side = 1;
+                }
+            }
+            switches += 1;
+            let t_hi = if hi == h_step { t_new } else { t + hi };
+            if t_hi <= t {
+                return Err(SolverError::StepSizeTooSmall {
+                    t,
+                    h: hi,
+                    y: y.to_vec(),
+                });
+            }
+            h = h_step.min(h_max);
+            t = t_hi;
+            y = y_hi;
+            (mode, k1) = mode_at(sys, t, &y)?;
+            if t == t_end {
+                return Ok(HybridOutcome {
+                    y,
+                    end: (mode, k1),
+                    accepted,
+                    rejected,
+                    evaluations: evaluations.get(),
+                    switches,
+                    h_next: h,
+                });
+            }
+            continue;
+        }
+        if last_step {
+            return Ok(HybridOutcome {
+                y,
+                end: (mode, k1),
+                accepted,
+                rejected,
+                evaluations: evaluations.get(),
+                switches,
+                h_next: h,
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// dy/dt = 1 while y < 1 (mode `Up`), then -2 for ever (`Down`).
+    struct Ramp {
+        mode_calls: usize,
+    }
+
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum Dir {
+        Up,
+        Down,
+    }
+
+    impl Hybrid<1> for Ramp {
+        type Mode = Dir;
+        fn mode_at(&mut self, _t: f64, y: &[f64; 1]) -> Result<(Dir, [f64; 1]), String> {
+            self.mode_calls += 1;
+            Ok(if y[0] < 1.0 {
+                (Dir::Up, [1.0])
+            } else {
+                (Dir::Down, [-2.0])
+            })
+        }
+        fn held(&mut self, _t: f64, y: &[f64; 1], mode: &Dir) -> Result<Held<1>, String> {
+            Ok(match mode {
+                Dir::Up => Held {
+                    f: [1.0],
+                    margin: 1.0 - y[0],
+                    exact: y[0] < 1.0,
+                },
+                Dir::Down => Held {
+                    f: [-2.0],
+                    margin: f64::INFINITY,
+                    exact: true,
+                },
+            })
+        }
+    }
+
+    #[test]
+    fn a_switch_is_located_and_the_integration_goes_on_in_the_new_mode() {
+        let opts = Options::default();
+        let mut sys = Ramp { mode_calls: 0 };
+        let out = integrate_hybrid(&mut sys, 0.0, [0.0], None, 2.0, 0.3, &opts, 1000).unwrap();
+        // y = t to t = 1, then 1 - 2 (t - 1): y(2) = -1; the switch time is located to
+        // rtol * h (0.3e-8 here), which moves y(2) by 3 times that at most.
+        assert!((out.y[0] + 1.0).abs() < 1e-8, "{:?}", out);
+        assert_eq!(out.switches, 1);
+        assert_eq!(out.end.0, Dir::Down);
+        // Once at the start, once at the switch.
+        assert_eq!(sys.mode_calls, 2);
+    }
+
+    #[test]
+    fn without_switches_it_is_the_plain_integrator() {
+        struct Osc;
+        impl Hybrid<2> for Osc {
+            type Mode = ();
+            fn mode_at(&mut self, _t: f64, y: &[f64; 2]) -> Result<((), [f64; 2]), String> {
+                Ok(((), [y[1], -y[0]]))
+            }
+            fn held(&mut self, _t: f64, y: &[f64; 2], _m: &()) -> Result<Held<2>, String> {
+                Ok(Held {
+                    f: [y[1], -y[0]],
+                    margin: 1.0,
+                    exact: true,
+                })
+            }
+        }
+        let opts = Options::default();
+        let f = |_t: f64, y: &[f64; 2]| Ok::<_, String>([y[1], -y[0]]);
+        let plain = crate::integrate(f, 0.0, [1.0, 0.0], 5.0, 0.0, &opts).unwrap();
+        let hybrid = integrate_hybrid(&mut Osc, 0.0, [1.0, 0.0], None, 5.0, 0.0, &opts, 10_000)
+            .unwrap();
+        assert_eq!(plain.y, hybrid.y);
+        assert_eq!(plain.accepted, hybrid.accepted);
+        assert_eq!(plain.rejected, hybrid.rejected);
+        // The plain integrator evaluates the start and the initial-step probe too.
+        assert_eq!(plain.evaluations, hybrid.evaluations);
+        assert!((hybrid.y[0] - 5.0_f64.cos()).abs() < 1e-7);
+    }
+
+    #[test]
+    fn the_dense_output_is_fourth_order() {
+        // y' = y: the interpolant at mid-step has an error O(h^5).
+        let err = |h: f64| {
+            let k1 = [1.0];
+            let mut ev = 0;
+            let tr = dopri5::step(
+                &mut |_t, y: &[f64; 1]| Ok::<_, String>([y[0]]),
+                0.0,
+                &[1.0],
+                &k1,
+                h,
+                h,
+                &mut ev,
+            )
+            .unwrap();
+            (tr.dense.at(0.5)[0] - (0.5 * h).exp()).abs()
+        };
+        let (e1, e2) = (err(0.2), err(0.1));
+        let order = (e1 / e2).log2();
+        assert!(order > 4.7 && order < 5.5, "order {order} ({e1:e}, {e2:e})");
+        assert!(e2 < 1e-8);
+    }
+
+    #[test]
+    fn the_budget_ends_the_call_with_an_error() {
+        let mut sys = Ramp { mode_calls: 0 };
+        let e = integrate_hybrid(&mut sys, 0.0, [0.0], None, 2.0, 1e-3, &Options::default(), 50)
+            .unwrap_err();
+        assert!(matches!(e, SolverError::Rhs { .. }), "{e}");
+        assert!(e.to_string().contains("budget"), "{e}");
+    }
+}
