@@ -21,6 +21,7 @@
 
 pub mod names;
 pub mod settings;
+pub mod stepping;
 pub mod variables;
 
 pub use fmi2_slave::types;
@@ -63,6 +64,8 @@ pub struct VehicleFmu {
     vehicle: Vehicle,
     /// `Some(2 pi f)` with prescribed speed, `None` when torque-driven.
     prescribed_speed: Option<f64>,
+    /// The stall state where the last co-simulation step ended.
+    carry: std::cell::Cell<Option<stepping::Carry>>,
 }
 
 impl VehicleFmu {
@@ -120,6 +123,7 @@ impl Model for VehicleFmu {
             prescribed_speed: settings
                 .prescribed_speed
                 .then(|| settings.prescribed_crank_speed()),
+            carry: std::cell::Cell::new(None),
         })
     }
 
@@ -160,6 +164,37 @@ impl Model for VehicleFmu {
             aero_work: x[3],
             derivatives,
         })
+    }
+
+    /// Dormand-Prince with the stall state of every strip held within a step and its
+    /// switches located (see `stepping`).
+    fn step(
+        &self,
+        t: f64,
+        x: &VehicleStates,
+        f0: Option<VehicleStates>,
+        t_end: f64,
+        u: &[f64],
+        h_start: f64,
+        opts: &fmi2_slave::ode_solver::Options,
+        budget: u64,
+    ) -> Option<Result<fmi2_slave::StepResult<VehicleStates>, fmi2_slave::ode_solver::SolverError>>
+    {
+        // Torque-driven, the located integration converges to a solution 1.04e-7 rad from
+        // the layer's integrator's after the 2 s default experiment (both converged to
+        // 1e-9; docs/performance.md, "Round 4"), over the 1e-7 the speed work must keep:
+        // until that is explained, only the prescribed speed takes it.
+        let (prescribed, torque_driven) = stepping::LOCATED.get();
+        if !(if self.prescribed_speed.is_some() {
+            prescribed
+        } else {
+            torque_driven
+        }) {
+            return None;
+        }
+        Some(stepping::step(
+            self, t, x, f0, t_end, u[0], h_start, opts, budget,
+        ))
     }
 
     /// [`VEHICLE_WORK_BUDGET`] strips' worth of right-hand-side evaluations.

@@ -4,6 +4,7 @@
 
 use flapping_wing::model::Vehicle;
 use flapping_wing_fmu::settings::{crank_torque_start, Settings};
+use flapping_wing_fmu::stepping::{Located, LOCATED};
 use flapping_wing_fmu::{VehicleFmu, VehicleStates};
 use fmi2_slave::instance::{Instance, Quiet};
 use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
@@ -246,4 +247,64 @@ fn print_ideal_event_location() {
         evals as f64 / 2000.0,
         x[0] - c.end[0]
     );
+}
+
+/// crankAngle [rad] and crankWork [J] after the 2 s default experiment at `tolerance`, at
+/// the prescribed speed or torque-driven, with the located integration for the drives in
+/// `located` (prescribed speed, torque-driven) and the FMI layer's otherwise.
+fn experiment(prescribed: bool, tolerance: Option<f64>, located: Located) -> (f64, f64) {
+    LOCATED.set(located);
+    let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
+    i.setup_experiment(tolerance, 0.0, Some(2.0)).unwrap();
+    i.set_boolean(&[200], &[prescribed]).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    for k in 0..2000 {
+        i.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let mut out = [0.0; 2];
+    i.get_real(&[50, 74], &mut out).unwrap();
+    LOCATED.set((true, false));
+    (out[0], out[1])
+}
+
+/// The prescribed-speed crank takes the located integration: its crank work (the quadrature
+/// of loadTorque * crankSpeed, which jumps where a strip's stall state flips) after the 2 s
+/// default experiment at the default tolerance is within 1e-9 J of the tolerance-1e-12 run
+/// (measured 6.5e-11 J), and that agrees with the FMI layer's integrator at tolerance 1e-12
+/// to 2e-9 J (measured 4.8e-10 J).
+#[test]
+fn prescribed_speed_located_is_within_1e_9_j_of_a_tight_run() {
+    let (angle, work) = experiment(true, None, (true, false));
+    let (angle_ref, work_ref) = experiment(true, Some(1e-12), (true, false));
+    let (_, work_layer) = experiment(true, Some(1e-12), (false, false));
+    eprintln!(
+        "crankWork {work} vs {work_ref} ({:e} J), layer {work_layer} ({:e} J)",
+        work - work_ref,
+        work_ref - work_layer
+    );
+    // 2 s at 2 pi f from the start angle: the angle is exact.
+    assert!((angle - angle_ref).abs() < 1e-12, "{angle} vs {angle_ref}");
+    assert!(work > 1.0, "the crank does work: {work} J");
+    assert!((work - work_ref).abs() < 1e-9, "{work} vs {work_ref}");
+    assert!(
+        (work_ref - work_layer).abs() < 2e-9,
+        "{work_ref} vs {work_layer}"
+    );
+}
+
+/// Torque-driven, the located integration and the FMI layer's converge to solutions 1.04e-7
+/// rad apart after the 2 s default experiment (docs/performance.md, "Round 4"):
+/// `cargo test --release -p flapping-wing-fmu --test accuracy print_located_vs_layer --
+/// --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_located_vs_layer() {
+    for tol in [None, Some(1e-10), Some(1e-12), Some(1e-13)] {
+        let (a, w) = experiment(false, tol, (true, true));
+        let (a_layer, w_layer) = experiment(false, tol, (true, false));
+        eprintln!(
+            "{tol:?}: located {a:.12} rad {w:.12} J, layer {a_layer:.12} rad {w_layer:.12} J"
+        );
+    }
 }

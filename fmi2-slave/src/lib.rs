@@ -50,5 +50,5 @@ mod tests;
 #[cfg(test)]
 mod toy;
 
-pub use model::{guid, Model, States};
+pub use model::{guid, Model, States, StepResult};
 pub use ode_solver;

@@ -146,11 +146,39 @@ pub trait Model: Sized + 'static {
         DEFAULT_RHS_BUDGET
     }
 
+    /// The co-simulation step of a model that integrates itself (for example holding a
+    /// discrete state within each step and locating its switches): from (t, x) to `t_end`
+    /// with the inputs `u` held, `f0` = f(t, x) if the layer knows it, `h_start` the
+    /// proposed first step, the tolerances and step limit of `opts` and at most `budget`
+    /// evaluations. Returns the state at `t_end`, the proposed next step and
+    /// f(t_end, x_end) if known, which must be what [`Model::derivatives`] gives there bit
+    /// for bit (the next step starts from it). `None` (the default): the layer integrates
+    /// [`Model::derivatives`] with [`ode_solver::integrate_from`]. Inputs with derivatives
+    /// set by fmi2SetRealInputDerivatives always take the layer's integrator.
+    #[allow(clippy::too_many_arguments)] // the arguments of `ode_solver::integrate_from` and a budget
+    fn step(
+        &self,
+        _t: f64,
+        _x: &Self::States,
+        _f0: Option<Self::States>,
+        _t_end: f64,
+        _u: &[f64],
+        _h_start: f64,
+        _opts: &ode_solver::Options,
+        _budget: u64,
+    ) -> Option<Result<StepResult<Self::States>, ode_solver::SolverError>> {
+        None
+    }
+
     /// A short description of the initial state for the log at fmi2ExitInitializationMode.
     fn describe(&self, x: &Self::States) -> String {
         format!("states {:?}", x.as_slice())
     }
 }
+
+/// What a [`Model::step`] returns: the state at the end, the proposed next step size [s] and
+/// f(t_end, x_end) if known.
+pub type StepResult<S> = (S, f64, Option<S>);
 
 /// The default of [`Model::rhs_budget`]: 600 000 evaluations (100 000 Dormand-Prince steps).
 pub const DEFAULT_RHS_BUDGET: u64 = 600_000;

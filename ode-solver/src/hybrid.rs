@@ -13,6 +13,9 @@ use std::cell::Cell;
 use crate::dopri5::{self, StepFailure, Tol};
 use crate::{validate, Options, SolverError};
 
+/// Most evaluations locating one switch.
+const LOCATE_ITERATIONS: usize = 40;
+
 /// One held evaluation of a [`Hybrid`] system.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Held<const N: usize> {
@@ -29,7 +32,7 @@ pub struct Held<const N: usize> {
 /// A right-hand side with modes.
 pub trait Hybrid<const N: usize> {
     /// The discrete state.
-    type Mode: Clone;
+    type Mode: Clone + std::fmt::Debug;
     /// The mode the system is in at (t, y), and dy/dt there (consistent: margin >= 0).
     fn mode_at(&mut self, t: f64, y: &[f64; N]) -> Result<(Self::Mode, [f64; N]), String>;
     /// dy/dt at (t, y) with `mode` held.
@@ -269,12 +272,16 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         } else {
             // The held mode ends inside the step: the first zero of the margin on the dense
             // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0), Illinois.
-            let tol_t = (rtol * h_step).max(8.0 * f64::EPSILON * t.abs().max(t_new.abs()));
+            let tol_t = (rtol * h_step).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
             let (mut lo, mut hi) = (0.0_f64, h_step);
             let (mut m_lo, mut m_hi) = (f64::NAN, margin_end);
             let mut side = 0i8;
             let mut y_hi = trial.y_new;
-            while hi - lo > tol_t {
+            // Illinois converges superlinearly on a smooth margin; the cap covers a margin
+            // that rounding makes noisy at its zero.
+            let mut iterations = 0;
+            while hi - lo > tol_t && iterations < LOCATE_ITERATIONS {
+                iterations += 1;
                 let tau = if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi {
                     let s = (lo * m_hi - hi * m_lo) / (m_hi - m_lo);
                     if s > lo && s < hi {
@@ -416,8 +423,8 @@ mod tests {
         let opts = Options::default();
         let f = |_t: f64, y: &[f64; 2]| Ok::<_, String>([y[1], -y[0]]);
         let plain = crate::integrate(f, 0.0, [1.0, 0.0], 5.0, 0.0, &opts).unwrap();
-        let hybrid = integrate_hybrid(&mut Osc, 0.0, [1.0, 0.0], None, 5.0, 0.0, &opts, 10_000)
-            .unwrap();
+        let hybrid =
+            integrate_hybrid(&mut Osc, 0.0, [1.0, 0.0], None, 5.0, 0.0, &opts, 10_000).unwrap();
         assert_eq!(plain.y, hybrid.y);
         assert_eq!(plain.accepted, hybrid.accepted);
         assert_eq!(plain.rejected, hybrid.rejected);
@@ -453,8 +460,17 @@ mod tests {
     #[test]
     fn the_budget_ends_the_call_with_an_error() {
         let mut sys = Ramp { mode_calls: 0 };
-        let e = integrate_hybrid(&mut sys, 0.0, [0.0], None, 2.0, 1e-3, &Options::default(), 50)
-            .unwrap_err();
+        let e = integrate_hybrid(
+            &mut sys,
+            0.0,
+            [0.0],
+            None,
+            2.0,
+            1e-3,
+            &Options::default(),
+            50,
+        )
+        .unwrap_err();
         assert!(matches!(e, SolverError::Rhs { .. }), "{e}");
         assert!(e.to_string().contains("budget"), "{e}");
     }

@@ -14,4 +14,4 @@ pub mod vehicle;
 
 pub use error::{ModelError, ParamError};
 pub use params::Params;
-pub use vehicle::{LoadTorque, Rates, Snapshot, Vehicle};
+pub use vehicle::{HeldRates, LoadTorque, Rates, Snapshot, StallMode, Vehicle};

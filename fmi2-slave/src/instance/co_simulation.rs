@@ -96,8 +96,18 @@ impl<M: Model> Instance<M> {
         // The right-hand side at the start is the last stage of the previous step when
         // nothing changed since (the model is rebuilt only with the cache cleared).
         let f0 = self.fsal.get(now, &self.core.x, u0);
-        let result =
-            M::States::integrate_from(rhs, now, self.core.x, f0, t_end, self.core.h_next, &opts);
+        let own = held
+            .then(|| {
+                let x = &self.core.x;
+                model.step(now, x, f0, t_end, u0, self.core.h_next, &opts, budget)
+            })
+            .flatten();
+        let result = match own {
+            Some(result) => result,
+            None => {
+                M::States::integrate_from(rhs, now, self.core.x, f0, t_end, self.core.h_next, &opts)
+            }
+        };
         match result {
             Ok((x, h_next, f_end)) => {
                 self.core.x = x;

@@ -82,11 +82,33 @@ pub struct StripBlocks {
     sam: f64,
 }
 
-/// (dN, dFx) of the strips of block `b` at acceleration `a` (see the module documentation).
+/// Lanes whose leading-edge angle `le` is within the stall limits (attached flow); a NaN
+/// (padding) lane is not.
 #[inline(always)]
-fn forces(s: &StripBlocks, b: &Block, a: f64x4) -> (f64x4, f64x4) {
-    let le = b.le0 + b.le1 * a;
-    let attached = le.simd_ge(f64x4::splat(s.stall_min)) & le.simd_le(f64x4::splat(s.stall_max));
+fn attached(s: &StripBlocks, le: f64x4) -> f64x4 {
+    le.simd_ge(f64x4::splat(s.stall_min)) & le.simd_le(f64x4::splat(s.stall_max))
+}
+
+/// The lane mask of bit pattern `bits` (bit l set: lane l all ones).
+#[inline(always)]
+fn mask_of(bits: u8) -> f64x4 {
+    let lane = |l: u8| f64::from_bits(0u64.wrapping_sub(u64::from((bits >> l) & 1)));
+    f64x4::new([lane(0), lane(1), lane(2), lane(3)])
+}
+
+/// Block `i`'s stall bits `bit` with the lanes of `flip[i]` flipped.
+#[inline(always)]
+fn flipped(bit: u8, i: usize, flip: Option<&[u8]>) -> u8 {
+    match flip {
+        Some(f) => bit ^ f[i],
+        None => bit,
+    }
+}
+
+/// (dN, dFx) of the strips of block `b` at acceleration `a`, attached where `att` is set
+/// (see the module documentation).
+#[inline(always)]
+fn forces(s: &StripBlocks, b: &Block, a: f64x4, att: f64x4) -> (f64x4, f64x4) {
     let e = b.e0 + b.e1 * a;
     let g = b.g0 + b.g1 * a;
     let q = f64x4::splat(s.w) * (b.vx2 + g * g).sqrt();
@@ -95,10 +117,17 @@ fn forces(s: &StripBlocks, b: &Block, a: f64x4) -> (f64x4, f64x4) {
     let n_att = (e + f64x4::splat(s.alpha0)) * q + dn_apparent;
     let c_att = (f64x4::splat(s.eta) * sd * sd + f64x4::splat(s.alpha0) * e) * q - b.friction;
     let n_sep = b.sep + f64x4::splat(s.sam) * dn_apparent;
-    (
-        attached.select(n_att, n_sep),
-        attached.select(c_att, f64x4::ZERO),
-    )
+    (att.select(n_att, n_sep), att.select(c_att, f64x4::ZERO))
+}
+
+/// One block's share of Q_aero at `a`, attached where `att` is set.
+#[inline(always)]
+fn block_torque(b: &Block, a: f64x4, att: f64x4) -> f64x4 {
+    let e = b.e0 + b.e1 * a;
+    let g = b.g0 + b.g1 * a;
+    let v = (g * g + b.vx2).sqrt();
+    let attached = ((b.t2 * e + b.t1) * e + b.t0) * v + (b.l0 + b.l1 * a);
+    att.select(attached, b.s0 + b.s1 * a)
 }
 
 /// The sum of the four lanes, in a fixed order.
@@ -231,34 +260,108 @@ impl StripBlocks {
     /// Q_aero [N m], the generalised aerodynamic torque on the crank, at crank acceleration
     /// `a` (the residual's strip sum).
     pub fn torque(&self, a: f64) -> f64 {
-        let (lo, hi) = (f64x4::splat(self.stall_min), f64x4::splat(self.stall_max));
-        let a = f64x4::splat(a);
+        let av = f64x4::splat(a);
         let mut acc = f64x4::ZERO;
         for b in &self.blocks {
-            let le = b.le0 + b.le1 * a;
-            let e = b.e0 + b.e1 * a;
-            let g = b.g0 + b.g1 * a;
-            let v = (g * g + b.vx2).sqrt();
-            let attached = ((b.t2 * e + b.t1) * e + b.t0) * v + (b.l0 + b.l1 * a);
-            let separated = b.s0 + b.s1 * a;
-            // Ordered comparisons: a NaN (padding) lane is separated.
-            acc += (le.simd_ge(lo) & le.simd_le(hi)).select(attached, separated);
+            let att = attached(self, b.le0 + b.le1 * av);
+            acc += block_torque(b, av, att);
         }
         lane_sum(acc)
     }
 
     /// Q_aero and the air power at crank acceleration `a`.
     pub fn sums(&self, a: f64) -> StripSums {
+        self.sums_by(a, |_, le| attached(self, le))
+    }
+
+    /// [`Self::sums`] with the attached strips given by `mask(block, le)`.
+    #[inline(always)]
+    fn sums_by(&self, a: f64, mask: impl Fn(usize, f64x4) -> f64x4) -> StripSums {
         let av = f64x4::splat(a);
-        let mut power = f64x4::ZERO;
-        for b in &self.blocks {
-            let (dn, dfx) = forces(self, b, av);
+        let (mut power, mut torque) = (f64x4::ZERO, f64x4::ZERO);
+        for (i, b) in self.blocks.iter().enumerate() {
+            let att = mask(i, b.le0 + b.le1 * av);
+            let (dn, dfx) = forces(self, b, av, att);
             power += b.p0 * dn + b.p1 * dfx;
+            torque += block_torque(b, av, att);
         }
         StripSums {
-            torque: self.torque(a),
+            torque: lane_sum(torque),
             power: lane_sum(power),
         }
+    }
+
+    /// The blocks (right wing's, then left wing's).
+    pub fn block_count(&self) -> usize {
+        self.blocks.len()
+    }
+
+    /// The stall state at acceleration `a`: per block, bit l set where lane l is attached
+    /// (written to `out[..block_count]`).
+    pub fn attached_bits(&self, a: f64, out: &mut [u8]) {
+        let av = f64x4::splat(a);
+        for (o, b) in out.iter_mut().zip(&self.blocks) {
+            *o = attached(self, b.le0 + b.le1 * av).to_bitmask() as u8;
+        }
+    }
+
+    /// The stall limits of the leading-edge angle [rad]: (stall_min, stall_max).
+    pub fn limits(&self) -> (f64, f64) {
+        (self.stall_min, self.stall_max)
+    }
+
+    /// Q_aero [N m] at acceleration `a` with the stall state held at `bits` (see
+    /// [`Self::attached_bits`]; `flip` as in [`Self::sums_held`]), and whether that is
+    /// the stall state at `a` (then Q_aero is [`Self::torque`]'s, bit for bit).
+    pub fn torque_held(&self, a: f64, bits: &[u8], flip: Option<&[u8]>) -> (f64, bool) {
+        let av = f64x4::splat(a);
+        let mut acc = f64x4::ZERO;
+        let mut differ = 0u32;
+        for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
+            let bit = flipped(bit, i, flip);
+            let true_bits = attached(self, b.le0 + b.le1 * av).to_bitmask();
+            differ |= true_bits ^ u32::from(bit);
+            acc += block_torque(b, av, mask_of(bit));
+        }
+        (lane_sum(acc), differ == 0)
+    }
+
+    /// The margin [rad] of the stall state `bits` at acceleration `a`: the least distance
+    /// of a strip's leading-edge angle from the limit at which it would leave its held state,
+    /// negative where a strip is on the wrong side; the lanes set in `skip` (per block) are
+    /// left out (+inf without strips).
+    pub fn margin_held(&self, a: f64, bits: &[u8], skip: Option<&[u8]>) -> f64 {
+        let av = f64x4::splat(a);
+        let (lo, hi) = (f64x4::splat(self.stall_min), f64x4::splat(self.stall_max));
+        let mut margin = f64x4::splat(f64::INFINITY);
+        for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
+            let le = b.le0 + b.le1 * av;
+            // Inside the limits: min(le - lo, hi - le); outside: max(lo - le, le - hi). A
+            // NaN (padding) lane gives NaN, which min ignores.
+            let inside = (le - lo).min(hi - le);
+            let mut m = mask_of(bit).select(inside, -inside);
+            if let Some(skip) = skip {
+                m = mask_of(skip[i]).select(f64x4::splat(f64::NAN), m);
+            }
+            margin = margin.min(m);
+        }
+        let m = margin.to_array();
+        m[0].min(m[1]).min(m[2].min(m[3]))
+    }
+
+    /// [`Self::sums`] with the stall state held at `bits`, with the lanes set in `flip`
+    /// (per block) flipped.
+    pub fn sums_held(&self, a: f64, bits: &[u8], flip: Option<&[u8]>) -> StripSums {
+        self.sums_by(a, |i, _| mask_of(flipped(bits[i], i, flip)))
+    }
+
+    /// The leading-edge angle [rad] of block `blk`'s lane `lane` as (le0, le1): le0 + le1 a.
+    pub fn leading_edge(&self, blk: usize, lane: u8) -> (f64, f64) {
+        let b = &self.blocks[blk];
+        (
+            b.le0.to_array()[lane as usize],
+            b.le1.to_array()[lane as usize],
+        )
     }
 
     /// Lift and thrust [N] of each wing (right, left) at crank acceleration `a`, with the flap
@@ -269,7 +372,7 @@ impl StripBlocks {
         let wing = |blocks: &[Block], cos_phi: f64| {
             let (mut lift, mut thrust) = (f64x4::ZERO, f64x4::ZERO);
             for b in blocks {
-                let (dn, dfx) = forces(self, b, av);
+                let (dn, dfx) = forces(self, b, av, attached(self, b.le0 + b.le1 * av));
                 lift += dn * b.cos_t + dfx * b.sin_t;
                 thrust += dfx * b.cos_t - dn * b.sin_t;
             }

@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 use super::params::{MomentProjection, Params};
 
 mod blocks;
-pub use blocks::StripBlocks;
+pub use blocks::{StripBlocks, LANES};
 
 /// The motion of one wing at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -15,10 +15,12 @@ use super::kinematics::{Linkage, Pose};
 use super::params::Params;
 use super::spring::{wing_springs, SpringState};
 
+mod held;
 mod scratch;
 mod snapshot;
 mod solve;
 
+pub use held::{HeldRates, StallMode};
 use scratch::{with_scratch, Scratch, SolveKey, Solved, NEXT_VEHICLE_ID};
 pub use snapshot::{LoadTorque, Snapshot};
 use solve::{solve_residual, Acceleration};
@@ -272,8 +274,12 @@ impl Vehicle {
 
     /// The load-torque residual at crank acceleration `a` from the folded strip coefficients.
     fn residual_at(&self, fz: &Frozen, strips: &StripBlocks, t1d: f64, torque: f64, a: f64) -> f64 {
+        self.residual_from(fz, t1d, torque, a, strips.torque(a))
+    }
+
+    /// The load-torque residual at crank acceleration `a` with Q_aero = `q_aero` [N m].
+    fn residual_from(&self, fz: &Frozen, t1d: f64, torque: f64, a: f64, q_aero: f64) -> f64 {
         let r = &fz.reflected;
-        let q_aero = strips.torque(a);
         let q_spring = fz.spring_torque();
         let inertia = (r.d + self.params.drive.inertia) * a + r.c * t1d * t1d;
         inertia + r.g + -q_aero + -q_spring - torque
