@@ -18,7 +18,12 @@ fn vehicles() -> Vec<Vehicle> {
 /// The drives sampled: prescribed speed, and torque-driven at a few torques and speeds.
 fn drives(v: &Vehicle) -> Vec<(f64, Option<f64>)> {
     let w = 2.0 * PI * v.params().drive.frequency;
-    vec![(w, None), (w, Some(0.0)), (0.7 * w, Some(0.02)), (1.3 * w, Some(-0.01))]
+    vec![
+        (w, None),
+        (w, Some(0.0)),
+        (0.7 * w, Some(0.02)),
+        (1.3 * w, Some(-0.01)),
+    ]
 }
 
 fn close(a: &Rates, b: &Rates, rel: f64) -> bool {
@@ -42,7 +47,10 @@ fn held_in_the_reference_state_the_rates_are_the_reference_rates() {
                 let (mode, reference) = v.stall_mode(t1, t1d, torque).unwrap();
                 let held = v.rates_held(t1, t1d, torque, &mode).unwrap();
                 total += 1;
-                assert!(held.margin >= 0.0, "{t1} {t1d} {torque:?}: {held:?} {mode:?}");
+                assert!(
+                    held.margin >= 0.0,
+                    "{t1} {t1d} {torque:?}: {held:?} {mode:?}"
+                );
                 if held.exact {
                     exact += 1;
                     assert_eq!(held.rates, reference, "{t1} {t1d} {torque:?}");
@@ -95,7 +103,10 @@ fn held_across_a_flip_the_rates_are_smooth_and_the_margin_changes_sign() {
                     continue;
                 }
                 flips += 1;
-                assert!(held_dev < 0.01 * jump, "{t1}: held {held_dev:e}, jump {jump:e}");
+                assert!(
+                    held_dev < 0.01 * jump,
+                    "{t1}: held {held_dev:e}, jump {jump:e}"
+                );
             }
         }
     }
