@@ -272,16 +272,19 @@ fn experiment(prescribed: bool, tolerance: Option<f64>, located: Located) -> (f6
 /// of loadTorque * crankSpeed, which jumps where a strip's stall state flips) after the 2 s
 /// default experiment at the default tolerance is within 1e-9 J of the tolerance-1e-12 run
 /// (measured 6.5e-11 J), and that agrees with the FMI layer's integrator at tolerance 1e-12
-/// to 2e-9 J (measured 4.8e-10 J).
+/// to 2e-9 J (measured 4.8e-10 J; the layer's integrator at the default tolerance is 7.4e-6 J
+/// off).
 #[test]
 fn prescribed_speed_located_is_within_1e_9_j_of_a_tight_run() {
     let (angle, work) = experiment(true, None, (true, false));
     let (angle_ref, work_ref) = experiment(true, Some(1e-12), (true, false));
     let (_, work_layer) = experiment(true, Some(1e-12), (false, false));
+    let (_, work_layer_default) = experiment(true, None, (false, false));
     eprintln!(
-        "crankWork {work} vs {work_ref} ({:e} J), layer {work_layer} ({:e} J)",
+        "crankWork {work} vs {work_ref} ({:e} J), layer {work_layer} ({:e} J), layer default {:e} J off",
         work - work_ref,
-        work_ref - work_layer
+        work_ref - work_layer,
+        work_layer_default - work_layer
     );
     // 2 s at 2 pi f from the start angle: the angle is exact.
     assert!((angle - angle_ref).abs() < 1e-12, "{angle} vs {angle_ref}");
