@@ -96,7 +96,9 @@ def test_agrees_with_the_fmpy_jacobi_master_bit_for_bit(coupled):
 def test_one_ulp_of_drive_inertia_is_what_moved_the_crank_speed(coupled, tmp_path):
     """The package with the old OSP file's decimal 1.07325e-4 (one ulp above the drive's
     N^2 J_rotor): libcosim still equals the fmpy master given the same value, and the final
-    crank speed moves by the 6e-7 relative that the earlier comparison had put down to libcosim."""
+    crank speed moves, by 7e-13 relative. (Before the FMU located the stall flips it moved by
+    the 6e-7 that the earlier comparison had put down to libcosim: the integrator's steps
+    straddled the flips, and one ulp changed which.)"""
     from cosim import libcosim_run
 
     table, _, _ = coupled
@@ -105,4 +107,4 @@ def test_one_ulp_of_drive_inertia_is_what_moved_the_crank_speed(coupled, tmp_pat
     jac, _ = fmpy_master.run(variant, "jacobi")
     assert np.array_equal(lib["vehicle.crankSpeed"], jac["vehicle.crankSpeed"])
     moved = lib["vehicle.crankSpeed"][-1] / table["vehicle.crankSpeed"][-1] - 1
-    assert 1e-7 < abs(moved) < 5e-6, moved
+    assert 0 < abs(moved) < 1e-10, moved

@@ -180,10 +180,6 @@ impl Model for VehicleFmu {
         budget: u64,
     ) -> Option<Result<fmi2_slave::StepResult<VehicleStates>, fmi2_slave::ode_solver::SolverError>>
     {
-        // Torque-driven, the located integration converges to a solution 1.04e-7 rad from
-        // the layer's integrator's after the 2 s default experiment (both converged to
-        // 1e-9; docs/performance.md, "Round 4"), over the 1e-7 the speed work must keep:
-        // until that is explained, only the prescribed speed takes it.
         let (prescribed, torque_driven) = stepping::LOCATED.get();
         if !(if self.prescribed_speed.is_some() {
             prescribed

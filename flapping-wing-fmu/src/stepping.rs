@@ -9,7 +9,7 @@
 
 use std::cell::Cell;
 
-use flapping_wing::model::{StallMode, Vehicle};
+use flapping_wing::model::{Hints, Limit, StallMode, Vehicle};
 use flapping_wing::solver::{integrate_hybrid, Held, Hybrid, Options, SolverError};
 
 use crate::{VehicleFmu, VehicleStates};
@@ -20,8 +20,8 @@ pub type Located = (bool, bool);
 thread_local! {
     /// Which drives of this thread's instances take the located integration, for the
     /// comparison of both integrations (tests/accuracy.rs); the others take the FMI layer's.
-    /// Default: prescribed speed only (see `VehicleFmu::step`).
-    pub static LOCATED: Cell<Located> = const { Cell::new((true, false)) };
+    /// Default: both.
+    pub static LOCATED: Cell<Located> = const { Cell::new((true, true)) };
 }
 
 /// The vehicle under a held motor torque, or at the prescribed speed, as a hybrid system.
@@ -30,9 +30,24 @@ struct Crank<'a> {
     /// `Some(w)` at prescribed speed.
     prescribed_speed: Option<f64>,
     torque: f64,
+    /// What the margin of the last held evaluation was of.
+    binding: Option<Limit>,
+    /// While locating the end of a held state: what ended it.
+    focus: Option<Limit>,
+    /// The crank acceleration of the last evaluation [rad/s^2].
+    last: Option<f64>,
 }
 
 impl Crank<'_> {
+    /// The held evaluation's hints: the focus, and the last acceleration (the held root is
+    /// continued from it).
+    fn hints(&self) -> Hints {
+        Hints {
+            focus: self.focus,
+            acceleration: self.last,
+        }
+    }
+
     fn drive(&self, x: &VehicleStates) -> (f64, Option<f64>) {
         match self.prescribed_speed {
             Some(w) => (w, None),
@@ -44,25 +59,39 @@ impl Crank<'_> {
 impl Hybrid<4> for Crank<'_> {
     type Mode = StallMode;
 
-    fn mode_at(
-        &mut self,
-        _t: f64,
-        x: &VehicleStates,
-    ) -> Result<(StallMode, VehicleStates), String> {
+    /// Leading-edge angles are tenths of a radian: a switch is located to rtol * 0.1 rad
+    /// (1e-9 rad at the default rtol 1e-8, ~1e-11 s).
+    const MARGIN_SCALE: f64 = 0.1;
+
+    fn mode_at(&mut self, _t: f64, x: &VehicleStates) -> Result<(StallMode, Held<4>), String> {
         let (t1d, torque) = self.drive(x);
-        let (mode, r) = self
+        let (mode, h) = self
             .vehicle
             .stall_mode(x[0], t1d, torque)
             .map_err(|e| e.to_string())?;
-        Ok((mode, VehicleFmu::state_rates(t1d, torque, &r)))
+        self.last = Some(h.rates.crank_acceleration);
+        Ok((
+            mode,
+            Held {
+                f: VehicleFmu::state_rates(t1d, torque, &h.rates),
+                margin: h.margin,
+                exact: true,
+            },
+        ))
+    }
+
+    fn locating(&mut self, on: bool) {
+        self.focus = if on { self.binding } else { None };
     }
 
     fn held(&mut self, _t: f64, x: &VehicleStates, mode: &StallMode) -> Result<Held<4>, String> {
         let (t1d, torque) = self.drive(x);
         let h = self
             .vehicle
-            .rates_held(x[0], t1d, torque, mode)
+            .rates_held(x[0], t1d, torque, mode, self.hints())
             .map_err(|e| e.to_string())?;
+        self.binding = h.binding;
+        self.last = Some(h.rates.crank_acceleration);
         Ok(Held {
             f: VehicleFmu::state_rates(t1d, torque, &h.rates),
             margin: h.margin,
@@ -76,6 +105,7 @@ impl Hybrid<4> for Crank<'_> {
 pub(crate) struct Carry {
     key: [u64; 6],
     mode: StallMode,
+    margin: f64,
 }
 
 fn key(t: f64, x: &VehicleStates, u: f64) -> [u64; 6] {
@@ -100,10 +130,13 @@ pub(crate) fn step(
         vehicle: &fmu.vehicle,
         prescribed_speed: fmu.prescribed_speed,
         torque: u,
+        binding: None,
+        focus: None,
+        last: f0.map(|k| k[1]),
     };
     let carried: &Cell<Option<Carry>> = &fmu.carry;
     let start = match (f0, carried.get()) {
-        (Some(k), Some(c)) if c.key == key(t, x, u) => Some((c.mode, k)),
+        (Some(k), Some(c)) if c.key == key(t, x, u) => Some((c.mode, k, c.margin)),
         _ => None,
     };
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
@@ -111,6 +144,7 @@ pub(crate) fn step(
     carried.set(Some(Carry {
         key: key(t_end, &out.y, u),
         mode: out.end.0,
+        margin: out.end_margin,
     }));
     Ok((out.y, out.h_next, Some(out.end.1)))
 }

@@ -24,12 +24,14 @@ fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {
     (out[0], out[1])
 }
 
-/// Measured (crankAngle 46.06 rad, crankWork 2.888 J after 2 s): default 1.09e-4 rad and
-/// 6.8e-6 J from the tight run; tolerance 1e-10 gives 5.2e-7 rad, 1e-6 gives 5.5e-4 rad, and
-/// 1e-12 and 1e-13 agree to 8.7e-9 rad (the stall flips are not located, so the error
-/// shrinks about in proportion to the tolerance, not faster). The bounds leave a factor ~3.
+/// The co-simulation step holds every strip's stall state within a step and locates the
+/// flips (flapping-wing-fmu/src/stepping.rs). Measured (crankAngle 46.06 rad, crankWork
+/// 2.888 J after 2 s): default 3.8e-8 rad and 2.4e-9 J from the tight run; tolerance 1e-10
+/// gives 5.2e-9 rad, and 1e-12 and 1e-13 agree to 2.6e-11 rad. The FMI layer's integrator
+/// (which does not locate the flips; `print_located_vs_layer`) was 1.09e-4 rad and 6.8e-6 J
+/// off at the default tolerance. The bounds leave a factor ~8.
 #[test]
-fn default_tolerance_is_within_3e_4_rad_and_2e_5_j_of_a_tight_run() {
+fn default_tolerance_is_within_3e_7_rad_and_2e_8_j_of_a_tight_run() {
     let (angle, work) = default_experiment(None);
     let (angle_ref, work_ref) = default_experiment(Some(1e-12));
     eprintln!(
@@ -41,15 +43,16 @@ fn default_tolerance_is_within_3e_4_rad_and_2e_5_j_of_a_tight_run() {
         angle > 40.0 && work > 2.0,
         "the default run flaps: {angle} rad, {work} J"
     );
-    assert!((angle - angle_ref).abs() < 3e-4, "{angle} vs {angle_ref}");
+    assert!((angle - angle_ref).abs() < 3e-7, "{angle} vs {angle_ref}");
     // The physics does not change with the speed work, only the cost: the tight run agrees
     // with the tight run of the code before it (round 2 of issue 8, 46.05944362743573 rad
-    // through fmpy at tolerance 1e-12) to 1e-7 rad (measured 1.2e-8).
+    // through fmpy at tolerance 1e-12) to 1e-7 rad (measured 4.6e-9; the layer's integrator
+    // converges to 46.0594436230, 1.4e-10 from this one).
     assert!(
         (angle_ref - 46.05944362743573).abs() < 1e-7,
         "tight run {angle_ref} rad moved from the previous code's 46.05944362743573 rad"
     );
-    assert!((work - work_ref).abs() < 2e-5, "{work} vs {work_ref}");
+    assert!((work - work_ref).abs() < 2e-8, "{work} vs {work_ref}");
 }
 
 /// The tolerances' convergence table of the doc comment above:
@@ -296,8 +299,8 @@ fn prescribed_speed_located_is_within_1e_9_j_of_a_tight_run() {
     );
 }
 
-/// Torque-driven, the located integration and the FMI layer's converge to solutions 1.04e-7
-/// rad apart after the 2 s default experiment (docs/performance.md, "Round 4"):
+/// Torque-driven, the located integration and the FMI layer's integrator after the 2 s
+/// default experiment at several tolerances (docs/performance.md, "Round 4"):
 /// `cargo test --release -p flapping-wing-fmu --test accuracy print_located_vs_layer --
 /// --ignored --nocapture`.
 #[test]

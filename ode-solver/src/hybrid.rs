@@ -13,6 +13,30 @@ use std::cell::Cell;
 use crate::dopri5::{self, StepFailure, Tol};
 use crate::{validate, Options, SolverError};
 
+/// The nodes of the Dormand-Prince stages 2 to 7 (fractions of the step).
+const STAGE_NODES: [f64; 6] = [0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+
+/// The first stage node with a negative margin before the end of the step, and where the
+/// margin crosses zero by the secant between the stage before it and that one, as
+/// fractions of the step (`m1`: the margin at the start).
+fn stage_guess(m1: f64, stage_margins: &[f64; 6]) -> (Option<f64>, Option<f64>) {
+    let (mut c0, mut m0) = (0.0, m1);
+    for (&c, &m) in STAGE_NODES.iter().zip(stage_margins) {
+        if m < 0.0 {
+            let node = (c < 1.0).then_some(c);
+            if m0.is_nan() || m0 < 0.0 || c <= c0 {
+                return (node, Some(0.5 * (c0 + c)));
+            }
+            let g = c0 + (c - c0) * m0 / (m0 - m);
+            return (node, g.is_finite().then_some(g));
+        }
+        if m.is_finite() {
+            (c0, m0) = (c, m);
+        }
+    }
+    (None, None)
+}
+
 /// Most evaluations locating one switch.
 const LOCATE_ITERATIONS: usize = 40;
 
@@ -33,8 +57,18 @@ pub struct Held<const N: usize> {
 pub trait Hybrid<const N: usize> {
     /// The discrete state.
     type Mode: Clone + std::fmt::Debug;
-    /// The mode the system is in at (t, y), and dy/dt there (consistent: margin >= 0).
-    fn mode_at(&mut self, t: f64, y: &[f64; N]) -> Result<(Self::Mode, [f64; N]), String>;
+    /// The mode the system is in at (t, y), and dy/dt and the margin there (consistent:
+    /// margin >= 0).
+    fn mode_at(&mut self, t: f64, y: &[f64; N]) -> Result<(Self::Mode, Held<N>), String>;
+    /// The size of the margin at which it is resolved like a state: the location of a
+    /// switch stops at a point with a margin in [-rtol MARGIN_SCALE, 0) (0: only the time
+    /// tolerance stops it).
+    const MARGIN_SCALE: f64 = 0.0;
+    /// Called with `true` before the evaluations that locate the end of the held mode (all
+    /// on the last step's dense output, after the step's last stage), with `false` after:
+    /// a system may report then the margin of what ended the mode at the last stage, as long
+    /// as it stays negative past any end of the mode.
+    fn locating(&mut self, _on: bool) {}
     /// dy/dt at (t, y) with `mode` held.
     fn held(&mut self, t: f64, y: &[f64; N], mode: &Self::Mode) -> Result<Held<N>, String>;
 }
@@ -47,6 +81,8 @@ pub struct HybridOutcome<const N: usize, M> {
     /// The mode at the end and dy/dt there, as [`Hybrid::mode_at`] gives them: pass them as
     /// `start` of an integration that goes on from (t_end, y).
     pub end: (M, [f64; N]),
+    /// The margin of that mode at the end.
+    pub end_margin: f64,
     /// Accepted steps (a step cut at a switch counts as one).
     pub accepted: usize,
     /// Rejected steps.
@@ -62,8 +98,10 @@ pub struct HybridOutcome<const N: usize, M> {
 /// Integrates the hybrid system from (t0, y0) to exactly t_end with Dormand-Prince 5(4) and
 /// the step control of [`crate::integrate`], holding the mode within each step and cutting a
 /// step at the first zero of the end margin (located on the dense output to within
-/// `max(rtol h, 8 ulp(t))`). `start` is the mode and dy/dt at (t0, y0) if known (from a
-/// previous call's [`HybridOutcome::end`]), else [`Hybrid::mode_at`] is asked.
+/// `max(rtol h, 64 ulp(t))`, or to a margin in `[-S::MARGIN_TOLERANCE, 0)`). `start` is the
+/// mode, dy/dt and the margin at (t0, y0) if known (from a previous call's
+/// [`HybridOutcome::end`] and [`HybridOutcome::end_margin`]; NaN if not known), else
+/// [`Hybrid::mode_at`] is asked.
 /// `max_evaluations` bounds the evaluations of the call.
 ///
 /// # Errors
@@ -75,7 +113,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
     sys: &mut S,
     t0: f64,
     y0: [f64; N],
-    start: Option<(S::Mode, [f64; N])>,
+    start: Option<(S::Mode, [f64; N], f64)>,
     t_end: f64,
     h_start: f64,
     opts: &Options,
@@ -108,14 +146,15 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         }
         evaluations.set(evaluations.get() + 1);
         let (m, k) = sys.mode_at(t, y).map_err(|e| rhs_error(t, y, e))?;
-        if k.iter().all(|v| v.is_finite()) {
-            Ok((m, k))
+        if k.f.iter().all(|v| v.is_finite()) {
+            Ok((m, k.f, k.margin))
         } else {
             Err(SolverError::NonFinite { t, y: y.to_vec() })
         }
     };
-    let (mut mode, mut k1) = match start {
-        Some(s) => s,
+    // The mode, dy/dt and the margin (NaN: not known) at the start of the next step.
+    let (mut mode, mut k1, mut m1) = match start {
+        Some(start) => start,
         None => mode_at(sys, t0, &y0)?,
     };
     let given_h = h_start.is_finite() && h_start > 0.0;
@@ -123,6 +162,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         return Ok(HybridOutcome {
             y: y0,
             end: (mode, k1),
+            end_margin: m1,
             accepted: 0,
             rejected: 0,
             evaluations: evaluations.get(),
@@ -197,8 +237,18 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         }
         let m = mode.clone();
         let mut ev = 0;
+        // The margins of the stages, in the order of evaluation (stages 2 to 7).
+        let mut stage_margins = [f64::NAN; 6];
+        let mut stage = 0;
         let trial = dopri5::step(
-            &mut |tt, yy: &[f64; N]| held(sys, tt, yy, &m),
+            &mut |tt, yy: &[f64; N]| {
+                let f = held(sys, tt, yy, &m);
+                if let Some(s) = stage_margins.get_mut(stage) {
+                    *s = last.get().0;
+                }
+                stage += 1;
+                f
+            },
             t,
             &y,
             &k1,
@@ -265,24 +315,38 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             t = t_new;
             y = trial.y_new;
             if exact_end {
-                k1 = trial.k7;
+                (k1, m1) = (trial.k7, margin_end);
             } else {
-                (mode, k1) = mode_at(sys, t, &y)?;
+                (mode, k1, m1) = mode_at(sys, t, &y)?;
             }
         } else {
             // The held mode ends inside the step: the first zero of the margin on the dense
             // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0), Illinois.
-            let tol_t = (rtol * h_step).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
+            let tol_t = (rtol * h_step.max(h)).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
             let (mut lo, mut hi) = (0.0_f64, h_step);
-            let (mut m_lo, mut m_hi) = (f64::NAN, margin_end);
+            let (mut m_lo, mut m_hi) = (m1, margin_end);
             let mut side = 0i8;
+            let mut run = 0;
+            // The first points: the first stage with a margin < 0 (so that the bracket holds
+            // the first end of the held mode, not a later one), then the secant between it and
+            // the stage before (stage states are close to the solution).
+            let (neg, guess) = stage_guess(m1, &stage_margins);
+            let mut firsts = [neg, guess].map(|c| c.map(|c| c * h_step));
+            let mut next_first = 0;
             let mut y_hi = trial.y_new;
             // Illinois converges superlinearly on a smooth margin; the cap covers a margin
             // that rounding makes noisy at its zero.
             let mut iterations = 0;
+            sys.locating(true);
             while hi - lo > tol_t && iterations < LOCATE_ITERATIONS {
                 iterations += 1;
-                let tau = if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi {
+                // Illinois; after two points in a row on the same side, the midpoint (a
+                // margin with a kink or a jump, e.g. where another strip becomes the least).
+                let first = firsts.get_mut(next_first).and_then(Option::take);
+                next_first += 1;
+                let tau = if let Some(g) = first.filter(|&g| g > lo && g < hi) {
+                    g
+                } else if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi && run < 2 {
                     let s = (lo * m_hi - hi * m_lo) / (m_hi - m_lo);
                     if s > lo && s < hi {
                         s
@@ -290,25 +354,37 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                         0.5 * (lo + hi)
                     }
                 } else {
+                    run = 0;
                     0.5 * (lo + hi)
                 };
                 let yt = trial.dense.at(tau / h_step);
                 held(sys, t + tau, &yt, &mode).map_err(|e| rhs_error(t, &y, e))?;
                 let m = last.get().0;
+                if m < 0.0 && m >= -rtol * S::MARGIN_SCALE {
+                    (hi, y_hi) = (tau, yt);
+                    break;
+                }
                 if m >= 0.0 {
                     (lo, m_lo) = (tau, m);
                     if side == -1 {
                         m_hi *= 0.5;
+                        run += 1;
+                    } else {
+                        run = 0;
                     }
                     side = -1;
                 } else {
                     (hi, m_hi, y_hi) = (tau, if m.is_nan() { f64::NEG_INFINITY } else { m }, yt);
-                    if side == 1 && m_lo.is_finite() {
+                    if side == 1 {
                         m_lo *= 0.5;
+                        run += 1;
+                    } else {
+                        run = 0;
                     }
                     side = 1;
                 }
             }
+            sys.locating(false);
             switches += 1;
             let t_hi = if hi == h_step { t_new } else { t + hi };
             if t_hi <= t {
@@ -321,11 +397,12 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             h = h_step.min(h_max);
             t = t_hi;
             y = y_hi;
-            (mode, k1) = mode_at(sys, t, &y)?;
+            (mode, k1, m1) = mode_at(sys, t, &y)?;
             if t == t_end {
                 return Ok(HybridOutcome {
                     y,
                     end: (mode, k1),
+                    end_margin: m1,
                     accepted,
                     rejected,
                     evaluations: evaluations.get(),
@@ -339,6 +416,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             return Ok(HybridOutcome {
                 y,
                 end: (mode, k1),
+                end_margin: m1,
                 accepted,
                 rejected,
                 evaluations: evaluations.get(),
@@ -366,13 +444,10 @@ mod tests {
 
     impl Hybrid<1> for Ramp {
         type Mode = Dir;
-        fn mode_at(&mut self, _t: f64, y: &[f64; 1]) -> Result<(Dir, [f64; 1]), String> {
+        fn mode_at(&mut self, t: f64, y: &[f64; 1]) -> Result<(Dir, Held<1>), String> {
             self.mode_calls += 1;
-            Ok(if y[0] < 1.0 {
-                (Dir::Up, [1.0])
-            } else {
-                (Dir::Down, [-2.0])
-            })
+            let mode = if y[0] < 1.0 { Dir::Up } else { Dir::Down };
+            Ok((mode, self.held(t, y, &mode)?))
         }
         fn held(&mut self, _t: f64, y: &[f64; 1], mode: &Dir) -> Result<Held<1>, String> {
             Ok(match mode {
@@ -409,8 +484,8 @@ mod tests {
         struct Osc;
         impl Hybrid<2> for Osc {
             type Mode = ();
-            fn mode_at(&mut self, _t: f64, y: &[f64; 2]) -> Result<((), [f64; 2]), String> {
-                Ok(((), [y[1], -y[0]]))
+            fn mode_at(&mut self, t: f64, y: &[f64; 2]) -> Result<((), Held<2>), String> {
+                Ok(((), self.held(t, y, &())?))
             }
             fn held(&mut self, _t: f64, y: &[f64; 2], _m: &()) -> Result<Held<2>, String> {
                 Ok(Held {

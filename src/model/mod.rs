@@ -14,4 +14,4 @@ pub mod vehicle;
 
 pub use error::{ModelError, ParamError};
 pub use params::Params;
-pub use vehicle::{HeldRates, LoadTorque, Rates, Snapshot, StallMode, Vehicle};
+pub use vehicle::{HeldRates, Hints, Limit, LoadTorque, Rates, Snapshot, StallMode, Vehicle};

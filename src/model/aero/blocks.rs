@@ -326,27 +326,69 @@ impl StripBlocks {
         (lane_sum(acc), differ == 0)
     }
 
+    /// Q_aero [N m] and dQ_aero/da [N m s^2] at acceleration `a` with the stall state held
+    /// at `bits`.
+    pub fn torque_slope_held(&self, a: f64, bits: &[u8]) -> (f64, f64) {
+        let av = f64x4::splat(a);
+        let (mut q, mut dq) = (f64x4::ZERO, f64x4::ZERO);
+        for (b, &bit) in self.blocks.iter().zip(bits) {
+            let att = mask_of(bit);
+            let e = b.e0 + b.e1 * av;
+            let g = b.g0 + b.g1 * av;
+            let v = (g * g + b.vx2).sqrt();
+            let poly = (b.t2 * e + b.t1) * e + b.t0;
+            let attached = poly * v + (b.l0 + b.l1 * av);
+            let slope =
+                g * b.g1 / v * poly + v * (f64x4::splat(2.0) * b.t2 * e + b.t1) * b.e1 + b.l1;
+            q += att.select(attached, b.s0 + b.s1 * av);
+            dq += att.select(slope, b.s1);
+        }
+        (lane_sum(q), lane_sum(dq))
+    }
+
     /// The margin [rad] of the stall state `bits` at acceleration `a`: the least distance
     /// of a strip's leading-edge angle from the limit at which it would leave its held state,
     /// negative where a strip is on the wrong side; the lanes set in `skip` (per block) are
-    /// left out (+inf without strips).
-    pub fn margin_held(&self, a: f64, bits: &[u8], skip: Option<&[u8]>) -> f64 {
+    /// left out (+inf without strips). With the (block, lane) of the least.
+    pub fn margin_held(&self, a: f64, bits: &[u8], skip: Option<&[u8]>) -> (f64, (usize, u8)) {
         let av = f64x4::splat(a);
-        let (lo, hi) = (f64x4::splat(self.stall_min), f64x4::splat(self.stall_max));
         let mut margin = f64x4::splat(f64::INFINITY);
+        let mut at = f64x4::ZERO;
         for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
-            let le = b.le0 + b.le1 * av;
-            // Inside the limits: min(le - lo, hi - le); outside: max(lo - le, le - hi). A
-            // NaN (padding) lane gives NaN, which min ignores.
-            let inside = (le - lo).min(hi - le);
-            let mut m = mask_of(bit).select(inside, -inside);
+            let mut m = self.lanes_margin(b, av, bit);
             if let Some(skip) = skip {
                 m = mask_of(skip[i]).select(f64x4::splat(f64::NAN), m);
             }
-            margin = margin.min(m);
+            // Ordered: a NaN (padding, skipped) lane never counts as less.
+            let less = m.simd_lt(margin);
+            margin = less.select(m, margin);
+            at = less.select(f64x4::splat(i as f64), at);
         }
-        let m = margin.to_array();
-        m[0].min(m[1]).min(m[2].min(m[3]))
+        let (m, at) = (margin.to_array(), at.to_array());
+        let mut best = 0;
+        for l in 1..LANES {
+            if m[l] < m[best] {
+                best = l;
+            }
+        }
+        (m[best], (at[best] as usize, best as u8))
+    }
+
+    /// The margin [rad] of block `blk`'s lane `lane` in the stall state `bits` at `a` (see
+    /// [`Self::margin_held`]).
+    pub fn lane_margin(&self, a: f64, bits: &[u8], blk: usize, lane: u8) -> f64 {
+        let m = self.lanes_margin(&self.blocks[blk], f64x4::splat(a), bits[blk]);
+        m.to_array()[usize::from(lane)]
+    }
+
+    /// Per lane of `b`, the margin of the stall bits `bit` at `a`: inside the limits
+    /// min(le - lo, hi - le), outside max(lo - le, le - hi); NaN for a padding lane.
+    #[inline(always)]
+    fn lanes_margin(&self, b: &Block, a: f64x4, bit: u8) -> f64x4 {
+        let (lo, hi) = (f64x4::splat(self.stall_min), f64x4::splat(self.stall_max));
+        let le = b.le0 + b.le1 * a;
+        let inside = (le - lo).min(hi - le);
+        mask_of(bit).select(inside, -inside)
     }
 
     /// [`Self::sums`] with the stall state held at `bits`, with the lanes set in `flip`

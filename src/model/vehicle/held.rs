@@ -5,10 +5,10 @@
 
 use std::fmt;
 
-use super::scratch::{with_scratch, Solved};
+use super::scratch::{with_scratch, Scratch, Solved};
 use super::solve::{solve_residual, Acceleration};
 use super::{check_finite, Rates, Vehicle};
-use crate::model::aero::LANES;
+use crate::model::aero::{StripBlocks, LANES};
 use crate::model::error::ModelError;
 use crate::model::ranges::MAX_STRIPS;
 
@@ -17,6 +17,120 @@ use crate::model::ranges::MAX_STRIPS;
 /// the other side beyond rounding (at leading-edge angle rates of 10-100 rad/s, 1e-12 s
 /// after the limit).
 const MARGIN_SLACK: f64 = 1e-10;
+
+/// The margin of a held state the reference solve does not reach: negative where the held
+/// state ends (a strip past its limit), -inf where it is still a solution but the reference
+/// picks another root of the torque balance (a discrete switch, located by bisection).
+fn root_change(held_margin: f64) -> f64 {
+    if held_margin >= 0.0 {
+        f64::NEG_INFINITY
+    } else {
+        held_margin
+    }
+}
+
+/// What a margin is of: a strip of the strip blocks (its block, right wing's then left
+/// wing's, and lane), or the weight of a sliding motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    /// A strip's leading-edge angle against its stall limits.
+    Strip {
+        /// Block of strips.
+        block: u16,
+        /// Lane in the block.
+        lane: u8,
+    },
+    /// A sliding motion's weight of the side above the jump against 0 ...
+    WeightLow,
+    /// ... and against 1.
+    WeightHigh,
+}
+
+/// The margin of the stall bits `bits` at `a` on `strips` without the lanes of `skip`, and
+/// the strip it is of. Focused on a strip, the margin is that strip's while no strip is
+/// past its limit (then the least, as without focus).
+fn strips_margin(
+    strips: &StripBlocks,
+    a: f64,
+    bits: &[u8],
+    skip: Option<&[u8]>,
+    focus: Option<Limit>,
+) -> (f64, Option<Limit>) {
+    let (m, (block, lane)) = strips.margin_held(a, bits, skip);
+    let binding = m.is_finite().then_some(Limit::Strip {
+        block: block as u16,
+        lane,
+    });
+    match focus {
+        Some(Limit::Strip { block, lane }) if m >= 0.0 => (
+            strips.lane_margin(a, bits, usize::from(block), lane),
+            binding,
+        ),
+        _ => (m, binding),
+    }
+}
+
+/// The margin of a sliding motion with the weight `w` of the side above the jump at `a`:
+/// the least of w, 1 - w and the other strips' margins, and what it is of. Focused on a
+/// strip, that strip's margin while w is in [0, 1] and no strip is past its limit; focused
+/// on the weight, the weight's while no strip is past its limit.
+fn sliding_margin(
+    strips: &StripBlocks,
+    a: f64,
+    w: f64,
+    bits: &[u8],
+    flip: &[u8],
+    focus: Option<Limit>,
+) -> (f64, Option<Limit>) {
+    let weight = w.min(1.0 - w);
+    let (others, binding) = strips_margin(strips, a, bits, Some(flip), focus);
+    let binding = if others <= weight {
+        binding
+    } else if w <= 1.0 - w {
+        Some(Limit::WeightLow)
+    } else {
+        Some(Limit::WeightHigh)
+    };
+    match focus {
+        Some(Limit::Strip { .. }) if weight >= 0.0 => (others, binding),
+        Some(Limit::WeightLow) if others >= 0.0 && 1.0 - w >= 0.0 => (w, binding),
+        Some(Limit::WeightHigh) if others >= 0.0 && w >= 0.0 => (1.0 - w, binding),
+        _ => (weight.min(others), binding),
+    }
+}
+
+/// The margin of `mode`, the state of the solved acceleration `acc` on `strips`, with the
+/// slack, and its strip (`focus` as in [`strips_margin`]).
+fn margin_of(
+    strips: &StripBlocks,
+    acc: Acceleration,
+    mode: &StallMode,
+    focus: Option<Limit>,
+) -> (f64, Option<Limit>) {
+    let n = usize::from(mode.blocks);
+    let bits = &mode.bits[..n];
+    let (m, binding) = match acc {
+        Acceleration::Root(a) => strips_margin(strips, a, bits, None, focus),
+        Acceleration::Jump { weight_hi: w, .. } => {
+            sliding_margin(strips, acc.value(), w, bits, &mode.flip[..n], focus)
+        }
+    };
+    (m + MARGIN_SLACK, binding)
+}
+
+/// Most Newton steps of a held solve before it falls back to the secant and bracket.
+const NEWTON_ITERATIONS: usize = 12;
+
+/// What a held evaluation may start from.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Hints {
+    /// The margin is this limit's while no other is passed: the end of the held state is
+    /// then found on a smooth function even where another limit is nearer at first.
+    pub focus: Option<Limit>,
+    /// A crank acceleration near the held state's root [rad/s^2] (from a nearby evaluation):
+    /// the held root is continued from it, where the torque balance has several.
+    pub acceleration: Option<f64>,
+}
 
 /// Most strip blocks of both wings.
 const MAX_BLOCKS: usize = 2 * (MAX_STRIPS as usize).div_ceil(LANES);
@@ -64,6 +178,45 @@ impl StallMode {
         }
     }
 
+    /// The stall state of the solved acceleration `acc` on `strips`.
+    fn of(strips: &StripBlocks, acc: Acceleration) -> Self {
+        let n = strips.block_count();
+        let mut mode = Self::empty(n);
+        match acc {
+            Acceleration::Root(a) => strips.attached_bits(a, &mut mode.bits[..n]),
+            Acceleration::Jump { lo, hi, .. } => {
+                let mut above = [0u8; MAX_BLOCKS];
+                strips.attached_bits(lo, &mut mode.bits[..n]);
+                strips.attached_bits(hi, &mut above[..n]);
+                for ((f, b), a) in mode.flip.iter_mut().zip(&mode.bits).zip(&above).take(n) {
+                    *f = b ^ a;
+                }
+                let first = (0..n).find(|&i| mode.flip[i] != 0);
+                if let Some(block) = first {
+                    let lane = (mode.bits[block] ^ above[block]).trailing_zeros() as u8;
+                    let (le0, le1) = strips.leading_edge(block, lane);
+                    let le = le0 + le1 * lo;
+                    let (min, max) = strips.limits();
+                    mode.sliding = Some(Slide {
+                        block: block as u16,
+                        lane,
+                        upper: (le - max).abs() < (le - min).abs(),
+                    });
+                }
+            }
+        }
+        mode
+    }
+
+    /// The same stall state (comparing only the blocks in use).
+    fn same(&self, o: &Self) -> bool {
+        let n = usize::from(self.blocks);
+        self.blocks == o.blocks
+            && self.sliding == o.sliding
+            && self.bits[..n] == o.bits[..n]
+            && self.flip[..n] == o.flip[..n]
+    }
+
     /// Whether the crank acceleration sits on a strip's stall limit.
     pub fn is_sliding(&self) -> bool {
         self.sliding.is_some()
@@ -83,79 +236,76 @@ pub struct HeldRates {
     /// Whether `rates` and the stall state are those of [`Vehicle::stall_mode`] at the same
     /// point, bit for bit.
     pub exact: bool,
+    /// What the margin is of.
+    pub binding: Option<Limit>,
 }
 
 impl Vehicle {
     /// The stall state the reference solve gives at (t1, t1d), torque-driven under
     /// `Some(crank_torque)` [N m] or at the prescribed speed t1d under `None`, with the
-    /// rates there ([`Self::rates_torque_driven`], [`Self::rates_prescribed`]).
+    /// rates there ([`Self::rates_torque_driven`], [`Self::rates_prescribed`]) and the
+    /// state's margin (`exact` is true).
     pub fn stall_mode(
         &self,
         t1: f64,
         t1d: f64,
         torque: Option<f64>,
-    ) -> Result<(StallMode, Rates), ModelError> {
+    ) -> Result<(StallMode, HeldRates), ModelError> {
+        let fz = self.frozen(t1);
         let Some(torque) = torque else {
-            let fz = self.frozen(t1);
             return Ok(with_scratch(|scratch| {
                 let rates = self.prescribed_on(&fz, t1, t1d, scratch);
-                let mut mode = StallMode::empty(scratch.strips.block_count());
-                let n = usize::from(mode.blocks);
-                scratch.strips.attached_bits(0.0, &mut mode.bits[..n]);
-                (mode, rates)
+                let mode = StallMode::of(&scratch.strips, Acceleration::Root(0.0));
+                let (margin, binding) =
+                    margin_of(&scratch.strips, Acceleration::Root(0.0), &mode, None);
+                (
+                    mode,
+                    HeldRates {
+                        rates,
+                        margin,
+                        exact: true,
+                        binding,
+                    },
+                )
             }));
         };
         check_finite(t1, t1d, torque)?;
-        let fz = self.frozen(t1);
         with_scratch(|scratch| {
             let (rates, acc) = self.rates_on(&fz, t1, t1d, torque, scratch)?;
-            let strips = &scratch.strips;
-            let n = strips.block_count();
-            let mut mode = StallMode::empty(n);
-            match acc {
-                Acceleration::Root(a) => strips.attached_bits(a, &mut mode.bits[..n]),
-                Acceleration::Jump { lo, hi, .. } => {
-                    let mut above = [0u8; MAX_BLOCKS];
-                    strips.attached_bits(lo, &mut mode.bits[..n]);
-                    strips.attached_bits(hi, &mut above[..n]);
-                    for ((f, b), a) in mode.flip.iter_mut().zip(&mode.bits).zip(&above).take(n) {
-                        *f = b ^ a;
-                    }
-                    let first = (0..n).find(|&i| mode.flip[i] != 0);
-                    if let Some(block) = first {
-                        let lane = (mode.bits[block] ^ above[block]).trailing_zeros() as u8;
-                        let (le0, le1) = strips.leading_edge(block, lane);
-                        let le = le0 + le1 * lo;
-                        let (min, max) = strips.limits();
-                        mode.sliding = Some(Slide {
-                            block: block as u16,
-                            lane,
-                            upper: (le - max).abs() < (le - min).abs(),
-                        });
-                    }
-                }
-            }
-            Ok((mode, rates))
+            let mode = StallMode::of(&scratch.strips, acc);
+            let (margin, binding) = margin_of(&scratch.strips, acc, &mode, None);
+            Ok((
+                mode,
+                HeldRates {
+                    rates,
+                    margin,
+                    exact: true,
+                    binding,
+                },
+            ))
         })
     }
 
     /// The rates at (t1, t1d) as [`Self::stall_mode`] takes them, with the stall state held
     /// at `mode` (from [`Self::stall_mode`] of this vehicle): smooth in (t1, t1d) while the
-    /// margin is positive, and continued past the margin's zero.
+    /// margin is positive, and continued past the margin's zero (see [`Hints`]).
     pub fn rates_held(
         &self,
         t1: f64,
         t1d: f64,
         torque: Option<f64>,
         mode: &StallMode,
+        hints: Hints,
     ) -> Result<HeldRates, ModelError> {
+        let focus = hints.focus;
         let fz = self.frozen(t1);
         if let Some(u) = torque {
             check_finite(t1, t1d, u)?;
         }
         with_scratch(|scratch| {
             self.fill_coefficients(&fz, t1, t1d, scratch);
-            let strips = &scratch.strips;
+            let Scratch { strips, breaks, .. } = &mut *scratch;
+            let strips: &StripBlocks = strips;
             let n = strips.block_count();
             if n != usize::from(mode.blocks) {
                 return Err(ModelError::NonFinite {
@@ -165,6 +315,33 @@ impl Vehicle {
             }
             let bits = &mode.bits[..n];
             let r = &fz.reflected;
+            if let Some(u) = torque {
+                // The reference solve first: where it lands in the held state, its rates
+                // are the held ones, exactly.
+                let acc = solve_residual(
+                    |x| self.residual_at(&fz, strips, t1d, u, x),
+                    |out| strips.breakpoints(out),
+                    t1d,
+                    u,
+                    breaks,
+                )?;
+                let reached = StallMode::of(strips, acc);
+                if reached.same(mode) {
+                    let rates = Self::solved_rates(strips, acc, u);
+                    let (margin, binding) = margin_of(strips, acc, mode, focus);
+                    let solved = Solved {
+                        rates,
+                        acceleration: acc,
+                    };
+                    scratch.remember(self.solve_key(t1, t1d, torque), solved);
+                    return Ok(HeldRates {
+                        rates,
+                        margin,
+                        exact: true,
+                        binding,
+                    });
+                }
+            }
             let (held, acc) = match (torque, mode.sliding) {
                 (None, _) => {
                     let (_, agrees) = strips.torque_held(0.0, bits, None);
@@ -175,37 +352,49 @@ impl Vehicle {
                         aero_power: sums.power,
                         aero_torque: sums.torque,
                     };
-                    let margin = strips.margin_held(0.0, bits, None);
+                    let (margin, binding) = strips_margin(strips, 0.0, bits, None, focus);
                     let held = HeldRates {
                         rates,
                         margin,
                         exact: agrees,
+                        binding,
                     };
                     (held, Acceleration::Root(0.0))
                 }
                 (Some(u), None) => {
-                    // The reference solve's iterations on the held residual: where each
-                    // iterate's stall state is the held one and the secant phase converges,
-                    // the reference takes exactly these steps.
-                    let mut agrees = true;
-                    let mut bracketed = false;
-                    let residual = |a: f64| {
-                        let (q, same) = strips.torque_held(a, bits, None);
-                        (self.residual_from(&fz, t1d, u, a, q), same)
+                    // The held state's root, continued from the hint by Newton's method
+                    // on the held (smooth) residual; else the reference solve's method.
+                    let newton = hints.acceleration.and_then(|a0| {
+                        let d = r.d + self.params.drive.inertia;
+                        let mut a = a0;
+                        for _ in 0..NEWTON_ITERATIONS {
+                            let (q, dq) = strips.torque_slope_held(a, bits);
+                            let res = self.residual_from(&fz, t1d, u, a, q);
+                            let slope = d - dq;
+                            if !(slope > 0.0 && res.is_finite()) {
+                                return None;
+                            }
+                            let step = res / slope;
+                            a -= step;
+                            if step.abs() <= 1e-13 * (1.0 + a.abs()) {
+                                return Some(a);
+                            }
+                        }
+                        None
+                    });
+                    let acc = match newton {
+                        Some(a) => Acceleration::Root(a),
+                        None => solve_residual(
+                            |a| {
+                                let (q, _) = strips.torque_held(a, bits, None);
+                                self.residual_from(&fz, t1d, u, a, q)
+                            },
+                            |_| {},
+                            t1d,
+                            u,
+                            &mut Vec::new(),
+                        )?,
                     };
-                    let agree = std::cell::Cell::new(true);
-                    let acc = solve_residual(
-                        |a| {
-                            let (r, same) = residual(a);
-                            agree.set(agree.get() && same);
-                            r
-                        },
-                        |_| bracketed = true,
-                        t1d,
-                        u,
-                        &mut Vec::new(),
-                    )?;
-                    agrees &= agree.get() && !bracketed;
                     let a = acc.value();
                     let sums = strips.sums_held(a, bits, None);
                     let rates = Rates {
@@ -214,10 +403,12 @@ impl Vehicle {
                         aero_power: sums.power,
                         aero_torque: sums.torque,
                     };
+                    let (margin, binding) = strips_margin(strips, a, bits, None, focus);
                     let held = HeldRates {
                         rates,
-                        margin: strips.margin_held(a, bits, None),
-                        exact: agrees && matches!(acc, Acceleration::Root(_)),
+                        margin: root_change(margin),
+                        exact: false,
+                        binding,
                     };
                     (held, Acceleration::Root(a))
                 }
@@ -243,16 +434,17 @@ impl Vehicle {
                         aero_power: l(s_lo.power, s_hi.power),
                         aero_torque: l(s_lo.torque, s_hi.torque),
                     };
-                    let others = strips.margin_held(a, bits, Some(flip));
-                    let margin = if w.is_finite() {
-                        w.min(1.0 - w).min(others)
+                    let (margin, binding) = if w.is_finite() {
+                        let (m, b) = sliding_margin(strips, a, w, bits, flip, focus);
+                        (root_change(m), b)
                     } else {
-                        f64::NEG_INFINITY
+                        (f64::NEG_INFINITY, None)
                     };
                     let held = HeldRates {
                         rates,
                         margin,
                         exact: false,
+                        binding,
                     };
                     (held, Acceleration::Root(a))
                 }

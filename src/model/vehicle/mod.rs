@@ -20,7 +20,7 @@ mod scratch;
 mod snapshot;
 mod solve;
 
-pub use held::{HeldRates, StallMode};
+pub use held::{HeldRates, Hints, Limit, StallMode};
 use scratch::{with_scratch, Scratch, SolveKey, Solved, NEXT_VEHICLE_ID};
 pub use snapshot::{LoadTorque, Snapshot};
 use solve::{solve_residual, Acceleration};
@@ -207,8 +207,20 @@ impl Vehicle {
         scratch: &mut Scratch,
     ) -> Result<(Rates, Acceleration), ModelError> {
         let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
+        let rates = Self::solved_rates(&scratch.strips, acc, crank_torque);
+        let solved = Solved {
+            rates,
+            acceleration: acc,
+        };
+        scratch.remember(self.solve_key(t1, t1d, Some(crank_torque)), solved);
+        Ok((rates, acc))
+    }
+
+    /// The rates of the solved acceleration `acc` on `strips` under the motor torque `u`
+    /// (the Filippov blend on a jump).
+    fn solved_rates(strips: &StripBlocks, acc: Acceleration, u: f64) -> Rates {
         let at = acc.at(
-            |a| scratch.strips.sums(a),
+            |a| strips.sums(a),
             |lo, hi, w| {
                 let l = |x: f64, y: f64| x + w * (y - x);
                 StripSums {
@@ -217,18 +229,12 @@ impl Vehicle {
                 }
             },
         );
-        let rates = Rates {
+        Rates {
             crank_acceleration: acc.value(),
-            load_torque: crank_torque,
+            load_torque: u,
             aero_power: at.power,
             aero_torque: at.torque,
-        };
-        let solved = Solved {
-            rates,
-            acceleration: acc,
-        };
-        scratch.remember(self.solve_key(t1, t1d, Some(crank_torque)), solved);
-        Ok((rates, acc))
+        }
     }
 
     /// The key of an evaluation of this vehicle at (t1, t1d), under `torque` or at
