@@ -5,6 +5,13 @@
 use flapping_wing::model::{Hints, Params, Vehicle};
 use std::f64::consts::PI;
 
+/// Held evaluations with the reference solve (as at a step's end).
+const REFERENCE: Hints = Hints {
+    focus: None,
+    acceleration: None,
+    reference: true,
+};
+
 fn vehicles() -> Vec<Vehicle> {
     let mut stalls = Params::default();
     stalls.aero.twist_rate *= 3.0;
@@ -38,9 +45,7 @@ fn held_in_the_reference_state_the_rates_are_the_reference_rates() {
                 let (mode, reference) = v.stall_mode(t1, t1d, torque).unwrap();
                 assert!(reference.margin >= 0.0, "{reference:?}");
                 let reference = reference.rates;
-                let held = v
-                    .rates_held(t1, t1d, torque, &mode, Hints::default())
-                    .unwrap();
+                let held = v.rates_held(t1, t1d, torque, &mode, REFERENCE).unwrap();
                 total += 1;
                 assert!(
                     held.margin >= 0.0,
@@ -77,12 +82,8 @@ fn held_across_a_flip_the_rates_are_smooth_and_the_margin_changes_sign() {
                     continue;
                 }
                 // The held rates one step earlier give the slope.
-                let before = v
-                    .rates_held(t0 - d, t1d, torque, &m0, Hints::default())
-                    .unwrap();
-                let after = v
-                    .rates_held(t1, t1d, torque, &m0, Hints::default())
-                    .unwrap();
+                let before = v.rates_held(t0 - d, t1d, torque, &m0, REFERENCE).unwrap();
+                let after = v.rates_held(t1, t1d, torque, &m0, REFERENCE).unwrap();
                 let predicted = 2.0 * r0.aero_torque - before.rates.aero_torque;
                 let jump = (r1.aero_torque - predicted).abs();
                 let held_dev = (after.rates.aero_torque - predicted).abs();

@@ -10,7 +10,7 @@
 use std::cell::Cell;
 
 use flapping_wing::model::{Hints, Limit, StallMode, Vehicle};
-use flapping_wing::solver::{integrate_hybrid, Held, Hybrid, Options, SolverError};
+use flapping_wing::solver::{integrate_hybrid, Held, Hybrid, Options, Purpose, SolverError};
 
 use crate::{VehicleFmu, VehicleStates};
 
@@ -34,18 +34,32 @@ struct Crank<'a> {
     binding: Option<Limit>,
     /// While locating the end of a held state: what ended it.
     focus: Option<Limit>,
-    /// The crank acceleration of the last evaluation [rad/s^2].
-    last: Option<f64>,
+    /// Time [s] and crank acceleration [rad/s^2] of the last two evaluations (latest last).
+    last: [Option<(f64, f64)>; 2],
 }
 
 impl Crank<'_> {
-    /// The held evaluation's hints: the focus, and the last acceleration (the held root is
-    /// continued from it).
-    fn hints(&self) -> Hints {
+    /// The held evaluation's hints at time `t`: the focus, and the acceleration extrapolated
+    /// from the last two evaluations (the held root is continued from it).
+    fn hints(&self, t: f64, purpose: Purpose) -> Hints {
+        let acceleration = match self.last {
+            [Some((t0, a0)), Some((t1, a1))]
+                if t1 != t0 && (t - t1).abs() <= 10.0 * (t1 - t0).abs() =>
+            {
+                Some(a1 + (a1 - a0) / (t1 - t0) * (t - t1))
+            }
+            [_, last] => last.map(|(_, a)| a),
+        };
         Hints {
             focus: self.focus,
-            acceleration: self.last,
+            acceleration,
+            reference: purpose != Purpose::Stage,
         }
+    }
+
+    /// Records the acceleration `a` of an evaluation at `t`.
+    fn remember(&mut self, t: f64, a: f64) {
+        self.last = [self.last[1], Some((t, a))];
     }
 
     fn drive(&self, x: &VehicleStates) -> (f64, Option<f64>) {
@@ -63,13 +77,13 @@ impl Hybrid<4> for Crank<'_> {
     /// (1e-9 rad at the default rtol 1e-8, ~1e-11 s).
     const MARGIN_SCALE: f64 = 0.1;
 
-    fn mode_at(&mut self, _t: f64, x: &VehicleStates) -> Result<(StallMode, Held<4>), String> {
+    fn mode_at(&mut self, t: f64, x: &VehicleStates) -> Result<(StallMode, Held<4>), String> {
         let (t1d, torque) = self.drive(x);
         let (mode, h) = self
             .vehicle
             .stall_mode(x[0], t1d, torque)
             .map_err(|e| e.to_string())?;
-        self.last = Some(h.rates.crank_acceleration);
+        self.remember(t, h.rates.crank_acceleration);
         Ok((
             mode,
             Held {
@@ -84,14 +98,20 @@ impl Hybrid<4> for Crank<'_> {
         self.focus = if on { self.binding } else { None };
     }
 
-    fn held(&mut self, _t: f64, x: &VehicleStates, mode: &StallMode) -> Result<Held<4>, String> {
+    fn held(
+        &mut self,
+        t: f64,
+        x: &VehicleStates,
+        mode: &StallMode,
+        purpose: Purpose,
+    ) -> Result<Held<4>, String> {
         let (t1d, torque) = self.drive(x);
         let h = self
             .vehicle
-            .rates_held(x[0], t1d, torque, mode, self.hints())
+            .rates_held(x[0], t1d, torque, mode, self.hints(t, purpose))
             .map_err(|e| e.to_string())?;
         self.binding = h.binding;
-        self.last = Some(h.rates.crank_acceleration);
+        self.remember(t, h.rates.crank_acceleration);
         Ok(Held {
             f: VehicleFmu::state_rates(t1d, torque, &h.rates),
             margin: h.margin,
@@ -132,7 +152,7 @@ pub(crate) fn step(
         torque: u,
         binding: None,
         focus: None,
-        last: f0.map(|k| k[1]),
+        last: [None, f0.map(|k| (t, k[1]))],
     };
     let carried: &Cell<Option<Carry>> = &fmu.carry;
     let start = match (f0, carried.get()) {

@@ -40,6 +40,19 @@ fn stage_guess(m1: f64, stage_margins: &[f64; 6]) -> (Option<f64>, Option<f64>) 
 /// Most evaluations locating one switch.
 const LOCATE_ITERATIONS: usize = 40;
 
+/// Why [`integrate_hybrid`] asks for a held evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Purpose {
+    /// A stage inside a step (or the first-step heuristic): only `f` and an indicative
+    /// margin are used.
+    Stage,
+    /// The last stage, at the end of the step: the margin decides whether the held mode
+    /// lasted, and an exact result carries over.
+    StepEnd,
+    /// Locating the end of the held mode.
+    Locate,
+}
+
 /// One held evaluation of a [`Hybrid`] system.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Held<const N: usize> {
@@ -70,7 +83,17 @@ pub trait Hybrid<const N: usize> {
     /// as it stays negative past any end of the mode.
     fn locating(&mut self, _on: bool) {}
     /// dy/dt at (t, y) with `mode` held.
-    fn held(&mut self, t: f64, y: &[f64; N], mode: &Self::Mode) -> Result<Held<N>, String>;
+    ///
+    /// `Purpose::Stage` evaluations (inside a step) may leave out what only decides the
+    /// margin's sign far from a switch (a check the system makes at step ends and while
+    /// locating anyway), as long as `f` is the held mode's.
+    fn held(
+        &mut self,
+        t: f64,
+        y: &[f64; N],
+        mode: &Self::Mode,
+        purpose: Purpose,
+    ) -> Result<Held<N>, String>;
 }
 
 /// Result of a successful [`integrate_hybrid`].
@@ -176,12 +199,12 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
     }
     // The margin and exactness of the last held evaluation.
     let last = Cell::new((f64::INFINITY, true));
-    let held = |sys: &mut S, t: f64, y: &[f64; N], mode: &S::Mode| {
+    let held = |sys: &mut S, t: f64, y: &[f64; N], mode: &S::Mode, purpose: Purpose| {
         if over_budget() {
             return Err("work budget exhausted".to_string());
         }
         evaluations.set(evaluations.get() + 1);
-        let h = sys.held(t, y, mode)?;
+        let h = sys.held(t, y, mode, purpose)?;
         last.set((h.margin, h.exact));
         Ok::<_, String>(h.f)
     };
@@ -194,7 +217,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         let mut ev = 0;
         let m = mode.clone();
         dopri5::initial_step(
-            &mut |t, y: &[f64; N]| held(sys, t, y, &m),
+            &mut |t, y: &[f64; N]| held(sys, t, y, &m, Purpose::Stage),
             t0,
             &y0,
             &k1,
@@ -242,7 +265,13 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         let mut stage = 0;
         let trial = dopri5::step(
             &mut |tt, yy: &[f64; N]| {
-                let f = held(sys, tt, yy, &m);
+                // Stage 7 (the sixth evaluation) is at the end of the step.
+                let purpose = if stage == 5 {
+                    Purpose::StepEnd
+                } else {
+                    Purpose::Stage
+                };
+                let f = held(sys, tt, yy, &m, purpose);
                 if let Some(s) = stage_margins.get_mut(stage) {
                     *s = last.get().0;
                 }
@@ -358,7 +387,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                     0.5 * (lo + hi)
                 };
                 let yt = trial.dense.at(tau / h_step);
-                held(sys, t + tau, &yt, &mode).map_err(|e| rhs_error(t, &y, e))?;
+                held(sys, t + tau, &yt, &mode, Purpose::Locate).map_err(|e| rhs_error(t, &y, e))?;
                 let m = last.get().0;
                 if m < 0.0 && m >= -rtol * S::MARGIN_SCALE {
                     (hi, y_hi) = (tau, yt);
@@ -447,9 +476,15 @@ mod tests {
         fn mode_at(&mut self, t: f64, y: &[f64; 1]) -> Result<(Dir, Held<1>), String> {
             self.mode_calls += 1;
             let mode = if y[0] < 1.0 { Dir::Up } else { Dir::Down };
-            Ok((mode, self.held(t, y, &mode)?))
+            Ok((mode, self.held(t, y, &mode, Purpose::StepEnd)?))
         }
-        fn held(&mut self, _t: f64, y: &[f64; 1], mode: &Dir) -> Result<Held<1>, String> {
+        fn held(
+            &mut self,
+            _t: f64,
+            y: &[f64; 1],
+            mode: &Dir,
+            _p: Purpose,
+        ) -> Result<Held<1>, String> {
             Ok(match mode {
                 Dir::Up => Held {
                     f: [1.0],
@@ -485,9 +520,15 @@ mod tests {
         impl Hybrid<2> for Osc {
             type Mode = ();
             fn mode_at(&mut self, t: f64, y: &[f64; 2]) -> Result<((), Held<2>), String> {
-                Ok(((), self.held(t, y, &())?))
+                Ok(((), self.held(t, y, &(), Purpose::StepEnd)?))
             }
-            fn held(&mut self, _t: f64, y: &[f64; 2], _m: &()) -> Result<Held<2>, String> {
+            fn held(
+                &mut self,
+                _t: f64,
+                y: &[f64; 2],
+                _m: &(),
+                _p: Purpose,
+            ) -> Result<Held<2>, String> {
                 Ok(Held {
                     f: [y[1], -y[0]],
                     margin: 1.0,

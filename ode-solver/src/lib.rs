@@ -14,7 +14,7 @@ mod hybrid;
 mod tests;
 
 use dopri5::{StepFailure, Tol};
-pub use hybrid::{integrate_hybrid, Held, Hybrid, HybridOutcome};
+pub use hybrid::{integrate_hybrid, Held, Hybrid, HybridOutcome, Purpose};
 
 /// Tolerances and limits of one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]

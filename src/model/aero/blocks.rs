@@ -374,6 +374,21 @@ impl StripBlocks {
         (m[best], (at[best] as usize, best as u8))
     }
 
+    /// [`Self::margin_held`] without the strip it is of.
+    pub fn margin_only(&self, a: f64, bits: &[u8], skip: Option<&[u8]>) -> f64 {
+        let av = f64x4::splat(a);
+        let mut margin = f64x4::splat(f64::INFINITY);
+        for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
+            let mut m = self.lanes_margin(b, av, bit);
+            if let Some(skip) = skip {
+                m = mask_of(skip[i]).select(f64x4::splat(f64::NAN), m);
+            }
+            margin = margin.min(m);
+        }
+        let m = margin.to_array();
+        m[0].min(m[1]).min(m[2].min(m[3]))
+    }
+
     /// The margin [rad] of block `blk`'s lane `lane` in the stall state `bits` at `a` (see
     /// [`Self::margin_held`]).
     pub fn lane_margin(&self, a: f64, bits: &[u8], blk: usize, lane: u8) -> f64 {

@@ -61,6 +61,18 @@ fn strips_margin(
         block: block as u16,
         lane,
     });
+    focused(strips, a, bits, m, binding, focus)
+}
+
+/// The margin `m` of the stall bits `bits` at `a`, or the `focus` strip's while `m >= 0`.
+fn focused(
+    strips: &StripBlocks,
+    a: f64,
+    bits: &[u8],
+    m: f64,
+    binding: Option<Limit>,
+    focus: Option<Limit>,
+) -> (f64, Option<Limit>) {
     match focus {
         Some(Limit::Strip { block, lane }) if m >= 0.0 => (
             strips.lane_margin(a, bits, usize::from(block), lane),
@@ -118,6 +130,10 @@ fn margin_of(
     (m + MARGIN_SLACK, binding)
 }
 
+/// A held solve's Newton step below this (relative) ends it; the error after it is of
+/// order its square.
+const NEWTON_STOP: f64 = 1e-7;
+
 /// Most Newton steps of a held solve before it falls back to the secant and bracket.
 const NEWTON_ITERATIONS: usize = 12;
 
@@ -130,6 +146,11 @@ pub struct Hints {
     /// A crank acceleration near the held state's root [rad/s^2] (from a nearby evaluation):
     /// the held root is continued from it, where the torque balance has several.
     pub acceleration: Option<f64>,
+    /// Torque-driven: whether to run the reference solve too, which makes the rates exact
+    /// where it lands in the held state and tells a change of root (-inf margin). Without
+    /// it (inside an integration step) only the held root is solved for, from
+    /// `acceleration`, and the margin is the strips'.
+    pub reference: bool,
 }
 
 /// Most strip blocks of both wings.
@@ -315,7 +336,7 @@ impl Vehicle {
             }
             let bits = &mode.bits[..n];
             let r = &fz.reflected;
-            if let Some(u) = torque {
+            if let Some(u) = torque.filter(|_| hints.reference) {
                 // The reference solve first: where it lands in the held state, its rates
                 // are the held ones, exactly.
                 let acc = solve_residual(
@@ -376,7 +397,9 @@ impl Vehicle {
                             }
                             let step = res / slope;
                             a -= step;
-                            if step.abs() <= 1e-13 * (1.0 + a.abs()) {
+                            // Quadratic convergence: the error after a step this small
+                            // is rounding.
+                            if step.abs() <= NEWTON_STOP * (1.0 + a.abs()) {
                                 return Some(a);
                             }
                         }
@@ -403,10 +426,20 @@ impl Vehicle {
                         aero_power: sums.power,
                         aero_torque: sums.torque,
                     };
-                    let (margin, binding) = strips_margin(strips, a, bits, None, focus);
+                    // What the margin is of only matters where a step ends.
+                    let (margin, binding) = if hints.reference {
+                        strips_margin(strips, a, bits, None, focus)
+                    } else {
+                        let m = strips.margin_only(a, bits, None);
+                        focused(strips, a, bits, m, None, focus)
+                    };
                     let held = HeldRates {
                         rates,
-                        margin: root_change(margin),
+                        margin: if hints.reference {
+                            root_change(margin)
+                        } else {
+                            margin
+                        },
                         exact: false,
                         binding,
                     };
@@ -436,7 +469,7 @@ impl Vehicle {
                     };
                     let (margin, binding) = if w.is_finite() {
                         let (m, b) = sliding_margin(strips, a, w, bits, flip, focus);
-                        (root_change(m), b)
+                        (if hints.reference { root_change(m) } else { m }, b)
                     } else {
                         (f64::NEG_INFINITY, None)
                     };
