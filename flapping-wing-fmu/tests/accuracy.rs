@@ -53,6 +53,14 @@ fn default_tolerance_is_within_3e_7_rad_and_2e_8_j_of_a_tight_run() {
         "tight run {angle_ref} rad moved from the previous code's 46.05944362743573 rad"
     );
     assert!((work - work_ref).abs() < 2e-8, "{work} vs {work_ref}");
+    // The tight run is converged: tolerance 1e-13 agrees to 1e-9 rad (measured 2.6e-11). A
+    // locator that finds a later end of a held stall state than the first (where a strip's
+    // margin dips below zero and back between stages) fails this by 2e-8.
+    let (angle_13, _) = default_experiment(Some(1e-13));
+    assert!(
+        (angle_13 - angle_ref).abs() < 1e-9,
+        "tolerance 1e-13: {angle_13} vs 1e-12: {angle_ref}"
+    );
 }
 
 /// The tolerances' convergence table of the doc comment above:
