@@ -292,7 +292,21 @@ impl Vehicle {
         };
         check_finite(t1, t1d, torque)?;
         with_scratch(|scratch| {
-            let (rates, acc) = self.rates_on(&fz, t1, t1d, torque, scratch)?;
+            // The reference solve of a held evaluation right before at the same point (where
+            // a located switch ends) is this one's: the same strips, the same solve.
+            let key = self.solve_key(t1, t1d, Some(torque));
+            let (rates, acc) = match scratch.reference_at(key) {
+                Some(acc) => {
+                    let rates = Self::solved_rates(&scratch.strips, acc, torque);
+                    let solved = Solved {
+                        rates,
+                        acceleration: acc,
+                    };
+                    scratch.remember(key, solved);
+                    (rates, acc)
+                }
+                None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
+            };
             let mode = StallMode::of(&scratch.strips, acc);
             let (margin, binding) = margin_of(&scratch.strips, acc, &mode, None);
             Ok((
@@ -325,7 +339,12 @@ impl Vehicle {
         }
         with_scratch(|scratch| {
             self.fill_coefficients(&fz, t1, t1d, scratch);
-            let Scratch { strips, breaks, .. } = &mut *scratch;
+            let Scratch {
+                strips,
+                breaks,
+                reference,
+                ..
+            } = &mut *scratch;
             let strips: &StripBlocks = strips;
             let n = strips.block_count();
             if n != usize::from(mode.blocks) {
@@ -347,6 +366,7 @@ impl Vehicle {
                     breaks,
                 )?;
                 let reached = StallMode::of(strips, acc);
+                *reference = Some((self.solve_key(t1, t1d, torque), acc));
                 if reached.same(mode) {
                     let rates = Self::solved_rates(strips, acc, u);
                     let (margin, binding) = margin_of(strips, acc, mode, focus);

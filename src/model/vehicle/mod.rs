@@ -274,6 +274,7 @@ impl Vehicle {
     /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
     fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
         scratch.solved = None;
+        scratch.reference = None;
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
         scratch.strips.build(&self.aero, &motions);
     }

@@ -17,12 +17,23 @@ pub(super) struct Scratch {
     /// Where `strips` were computed and what was solved on them: the outputs read right
     /// after a step are at the state of its last evaluation, and reuse it.
     pub(super) solved: Option<(SolveKey, Solved)>,
+    /// The reference solve's acceleration on `strips` at the key, where a held evaluation
+    /// made it and its stall state differed (the rates are then not in `solved`).
+    pub(super) reference: Option<(SolveKey, Acceleration)>,
 }
 
 impl Scratch {
     /// Records that `solved` was computed on `strips` at `key`.
     pub(super) fn remember(&mut self, key: SolveKey, solved: Solved) {
         self.solved = Some((key, solved));
+    }
+
+    /// The reference solve's acceleration on `strips` if they are at exactly `key`.
+    pub(super) fn reference_at(&self, key: SolveKey) -> Option<Acceleration> {
+        match self.reference {
+            Some((k, acc)) if k == key => Some(acc),
+            _ => None,
+        }
     }
 
     /// The last evaluation's result if it was at exactly `key` (its strip coefficients are
