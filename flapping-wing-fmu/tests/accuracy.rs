@@ -10,18 +10,10 @@ use fmi2_slave::instance::{Instance, Quiet};
 use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
 use fmi2_slave::Model;
 
-/// crankAngle [rad] and crankWork [J] after 2 s of 1 ms steps.
+/// crankAngle [rad] and crankWork [J] after 2 s of 1 ms steps, torque-driven, as the FMU
+/// integrates by default.
 fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {
-    let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
-    i.setup_experiment(tolerance, 0.0, Some(2.0)).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.exit_initialization_mode().unwrap();
-    for k in 0..2000 {
-        i.do_step(k as f64 * 1e-3, 1e-3).unwrap();
-    }
-    let mut out = [0.0; 2];
-    i.get_real(&[50, 74], &mut out).unwrap();
-    (out[0], out[1])
+    experiment(false, tolerance, LOCATED.get())
 }
 
 /// The co-simulation step holds every strip's stall state within a step and locates the
@@ -264,7 +256,7 @@ fn print_ideal_event_location() {
 /// the prescribed speed or torque-driven, with the located integration for the drives in
 /// `located` (prescribed speed, torque-driven) and the FMI layer's otherwise.
 fn experiment(prescribed: bool, tolerance: Option<f64>, located: Located) -> (f64, f64) {
-    LOCATED.set(located);
+    let before = LOCATED.replace(located);
     let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
     i.setup_experiment(tolerance, 0.0, Some(2.0)).unwrap();
     i.set_boolean(&[200], &[prescribed]).unwrap();
@@ -275,14 +267,14 @@ fn experiment(prescribed: bool, tolerance: Option<f64>, located: Located) -> (f6
     }
     let mut out = [0.0; 2];
     i.get_real(&[50, 74], &mut out).unwrap();
-    LOCATED.set((true, false));
+    LOCATED.set(before);
     (out[0], out[1])
 }
 
 /// The prescribed-speed crank takes the located integration: its crank work (the quadrature
 /// of loadTorque * crankSpeed, which jumps where a strip's stall state flips) after the 2 s
 /// default experiment at the default tolerance is within 1e-9 J of the tolerance-1e-12 run
-/// (measured 6.5e-11 J), and that agrees with the FMI layer's integrator at tolerance 1e-12
+/// (measured 6.0e-11 J), and that agrees with the FMI layer's integrator at tolerance 1e-12
 /// to 2e-9 J (measured 4.8e-10 J; the layer's integrator at the default tolerance is 7.4e-6 J
 /// off).
 #[test]

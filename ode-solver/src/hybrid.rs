@@ -10,7 +10,8 @@
 
 use std::cell::Cell;
 
-use crate::dopri5::{self, StepFailure, Tol};
+use crate::control::{Control, Trial};
+use crate::dopri5::{self, Tol};
 use crate::{validate, Options, SolverError};
 
 /// The nodes of the Dormand-Prince stages 2 to 7 (fractions of the step).
@@ -148,7 +149,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         atol,
         h_min,
         h_max,
-        max_steps,
+        ..
     } = *opts;
     let tol = Tol { rtol, atol };
     let evaluations = Cell::new(0usize);
@@ -229,35 +230,12 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
     h = h.min(h_cap).max(h_min);
 
     let (mut t, mut y) = (t0, y0);
-    let (mut accepted, mut rejected, mut switches) = (0usize, 0usize, 0usize);
-    let mut err_old = 1e-4_f64;
-    let mut after_rejection = false;
-    let mut rhs_failures = 0usize;
+    let mut switches = 0usize;
+    let mut control = Control::new(h, opts);
     loop {
-        let steps = accepted + rejected;
-        if steps >= max_steps {
-            return Err(SolverError::TooManySteps {
-                t,
-                steps,
-                y: y.to_vec(),
-            });
-        }
-        let remaining = t_end - t;
-        let (h_step, last_step) = if remaining <= (crate::STRETCH * h).min(h_max) {
-            (remaining, true)
-        } else if remaining < 2.0 * h {
-            (0.5 * remaining, false)
-        } else {
-            (h, false)
-        };
-        let t_new = if last_step { t_end } else { t + h_step };
-        if t_new <= t {
-            return Err(SolverError::StepSizeTooSmall {
-                t,
-                h: h_step,
-                y: y.to_vec(),
-            });
-        }
+        let Trial {
+            h: h_step, t_new, ..
+        } = control.next(t, t_end).map_err(|s| s.at(t, &y))?;
         let m = mode.clone();
         let mut ev = 0;
         // The margins of the stages, in the order of evaluation (stages 2 to 7).
@@ -291,56 +269,18 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                 if over_budget() {
                     return Err(budget_error(t, &y));
                 }
-                rejected += 1;
-                after_rejection = true;
-                match failure {
-                    StepFailure::NonFinite => {
-                        h = crate::NON_FINITE_SHRINK * h_step;
-                        if h < h_min {
-                            return Err(SolverError::NonFinite { t, y: y.to_vec() });
-                        }
-                    }
-                    StepFailure::Rhs(message) => {
-                        rhs_failures += 1;
-                        h = 0.5 * h_step;
-                        if rhs_failures > crate::RHS_RETRIES || h < h_min {
-                            return Err(rhs_error(t, &y, message));
-                        }
-                    }
-                }
+                control.failed(failure, h_step).map_err(|s| s.at(t, &y))?;
                 continue;
             }
         };
-        rhs_failures = 0;
         let (margin_end, exact_end) = last.get();
         let err = dopri5::error_norm(&trial.err, &y, &trial.y_new, tol);
-        if err > 1.0 {
-            rejected += 1;
-            after_rejection = true;
-            h = h_step * (crate::SAFETY / err.powf(crate::ALPHA)).max(crate::MIN_FACTOR);
-            if h.is_nan() || h < h_min {
-                return Err(SolverError::StepSizeTooSmall {
-                    t,
-                    h,
-                    y: y.to_vec(),
-                });
-            }
+        // The step the controller had proposed for this trial (the scale of the locating).
+        let h_proposed = control.h;
+        if !control.judge(err, h_step).map_err(|s| s.at(t, &y))? {
             continue;
         }
-        let growth = crate::SAFETY * err_old.powf(crate::BETA) / err.powf(crate::ALPHA);
-        let mut factor = growth.clamp(crate::MIN_FACTOR, crate::MAX_FACTOR);
-        if after_rejection {
-            factor = factor.min(1.0);
-        }
-        err_old = err.max(1e-4);
-        after_rejection = false;
-        accepted += 1;
         if margin_end >= 0.0 {
-            let mut h_new = h_step * factor;
-            if h_step < h {
-                h_new = h_new.max(h.min(h_step * growth));
-            }
-            h = h_new.min(h_max);
             t = t_new;
             y = trial.y_new;
             if exact_end {
@@ -351,7 +291,8 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         } else {
             // The held mode ends inside the step: the first zero of the margin on the dense
             // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0), Illinois.
-            let tol_t = (rtol * h_step.max(h)).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
+            let tol_t =
+                (rtol * h_step.max(h_proposed)).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
             let (mut lo, mut hi) = (0.0_f64, h_step);
             let (mut m_lo, mut m_hi) = (m1, margin_end);
             let mut side = 0i8;
@@ -423,34 +364,22 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                     y: y.to_vec(),
                 });
             }
-            h = h_step.min(h_max);
+            // The next step starts at the switch with the step just taken, not grown.
+            control.h = h_step.min(h_max);
             t = t_hi;
             y = y_hi;
             (mode, k1, m1) = mode_at(sys, t, &y)?;
-            if t == t_end {
-                return Ok(HybridOutcome {
-                    y,
-                    end: (mode, k1),
-                    end_margin: m1,
-                    accepted,
-                    rejected,
-                    evaluations: evaluations.get(),
-                    switches,
-                    h_next: h,
-                });
-            }
-            continue;
         }
-        if last_step {
+        if t == t_end {
             return Ok(HybridOutcome {
                 y,
                 end: (mode, k1),
                 end_margin: m1,
-                accepted,
-                rejected,
+                accepted: control.accepted,
+                rejected: control.rejected,
                 evaluations: evaluations.get(),
                 switches,
-                h_next: h,
+                h_next: control.h,
             });
         }
     }

@@ -8,11 +8,13 @@
 
 use thiserror::Error;
 
+mod control;
 mod dopri5;
 mod hybrid;
 #[cfg(test)]
 mod tests;
 
+use control::Control;
 use dopri5::{StepFailure, Tol};
 pub use hybrid::{integrate_hybrid, Held, Hybrid, HybridOutcome, Purpose};
 
@@ -220,7 +222,7 @@ pub fn integrate_from<const N: usize, E: std::fmt::Display>(
         atol,
         h_min,
         h_max,
-        max_steps,
+        ..
     } = *opts;
 
     let tol = Tol { rtol, atol };
@@ -254,113 +256,33 @@ pub fn integrate_from<const N: usize, E: std::fmt::Display>(
     };
     h = h.min(h_cap).max(h_min);
 
-    let mut t = t0;
-    let mut y = y0;
-    let mut accepted = 0usize;
-    let mut rejected = 0usize;
-    // Previous accepted error norm, for the PI term (Hairer's initial value).
-    let mut err_old = 1e-4_f64;
-    let mut after_rejection = false;
-    let mut rhs_failures = 0usize;
-
+    let (mut t, mut y) = (t0, y0);
+    let mut control = Control::new(h, opts);
     loop {
-        let steps = accepted + rejected;
-        if steps >= max_steps {
-            return Err(SolverError::TooManySteps {
-                t,
-                steps,
-                y: y.to_vec(),
-            });
-        }
-        let remaining = t_end - t;
-        let (h_step, last) = if remaining <= (STRETCH * h).min(h_max) {
-            (remaining, true)
-        } else if remaining < 2.0 * h {
-            (0.5 * remaining, false)
-        } else {
-            (h, false)
-        };
-        let t_new = if last { t_end } else { t + h_step };
-        if t_new <= t {
-            return Err(SolverError::StepSizeTooSmall {
-                t,
-                h: h_step,
-                y: y.to_vec(),
-            });
-        }
-
-        let trial = match dopri5::step(&mut f, t, &y, &k1, h_step, t_new, &mut evaluations) {
-            Ok(trial) => trial,
-            Err(StepFailure::NonFinite) => {
-                rejected += 1;
-                after_rejection = true;
-                h = NON_FINITE_SHRINK * h_step;
-                if h < h_min {
-                    return Err(SolverError::NonFinite { t, y: y.to_vec() });
-                }
-                continue;
-            }
-            Err(StepFailure::Rhs(message)) => {
-                rejected += 1;
-                rhs_failures += 1;
-                after_rejection = true;
-                h = 0.5 * h_step;
-                if rhs_failures > RHS_RETRIES || h < h_min {
-                    return Err(SolverError::Rhs {
-                        t,
-                        message,
-                        y: y.to_vec(),
-                    });
-                }
+        let trial = control.next(t, t_end).map_err(|s| s.at(t, &y))?;
+        let step = match dopri5::step(&mut f, t, &y, &k1, trial.h, trial.t_new, &mut evaluations) {
+            Ok(step) => step,
+            Err(failure) => {
+                control.failed(failure, trial.h).map_err(|s| s.at(t, &y))?;
                 continue;
             }
         };
-        rhs_failures = 0;
-
-        let err = dopri5::error_norm(&trial.err, &y, &trial.y_new, tol);
-        if err <= 1.0 {
-            // Unlimited PI growth factor; err = 0 gives +inf, limited below.
-            let growth = SAFETY * err_old.powf(BETA) / err.powf(ALPHA);
-            let mut factor = growth.clamp(MIN_FACTOR, MAX_FACTOR);
-            if after_rejection {
-                factor = factor.min(1.0);
-            }
-            let mut h_new = h_step * factor;
-            if h_step < h {
-                // The step was cut to fit the interval: its small error says nothing against
-                // the step the controller had intended, so do not cap the growth below it.
-                h_new = h_new.max(h.min(h_step * growth));
-            }
-            h = h_new.min(h_max);
-            err_old = err.max(1e-4);
-            after_rejection = false;
-            accepted += 1;
-            t = t_new;
-            y = trial.y_new;
-            k1 = trial.k7;
-            if last {
-                return Ok(Outcome {
-                    y,
-                    accepted,
-                    rejected,
-                    evaluations,
-                    h_next: h,
-                    f_end: Some(k1),
-                });
-            }
-        } else {
-            rejected += 1;
-            after_rejection = true;
-            // Hairer: on rejection only the I part, at least the minimum factor.
-            let factor = (SAFETY / err.powf(ALPHA)).max(MIN_FACTOR);
-            h = h_step * factor;
-            if h.is_nan() || h < h_min {
-                return Err(SolverError::StepSizeTooSmall {
-                    t,
-                    h,
-                    y: y.to_vec(),
-                });
-            }
+        let err = dopri5::error_norm(&step.err, &y, &step.y_new, tol);
+        if !control.judge(err, trial.h).map_err(|s| s.at(t, &y))? {
+            continue;
+        }
+        t = trial.t_new;
+        y = step.y_new;
+        k1 = step.k7;
+        if trial.last {
+            return Ok(Outcome {
+                y,
+                accepted: control.accepted,
+                rejected: control.rejected,
+                evaluations,
+                h_next: control.h,
+                f_end: Some(k1),
+            });
         }
     }
 }
@@ -368,21 +290,6 @@ pub fn integrate_from<const N: usize, E: std::fmt::Display>(
 /// Consecutive halvings of a trial step whose right-hand side returned an error before
 /// [`integrate`] gives up with [`SolverError::Rhs`].
 pub const RHS_RETRIES: usize = 4;
-
-/// Safety factor of the step-size controller.
-const SAFETY: f64 = 0.9;
-/// Smallest factor a step may shrink by (after a rejection due to the error test).
-const MIN_FACTOR: f64 = 0.2;
-/// Largest factor a step may grow by.
-const MAX_FACTOR: f64 = 10.0;
-/// Exponent of the current error in the PI controller (Hairer: 0.2 - 0.75 * BETA).
-const ALPHA: f64 = 0.2 - 0.75 * BETA;
-/// Exponent of the previous error in the PI controller (Hairer's `BETA`).
-const BETA: f64 = 0.04;
-/// Step cut after a non-finite trial step.
-const NON_FINITE_SHRINK: f64 = 0.25;
-/// A remainder up to this many trial steps is taken in one step.
-const STRETCH: f64 = 1.01;
 
 fn invalid(msg: String) -> Result<(), SolverError> {
     Err(SolverError::InvalidRequest(msg))

@@ -153,6 +153,23 @@ pub struct Hints {
     pub reference: bool,
 }
 
+/// The reference solve's state at its solution `acc` on `strips`, with its `rates`.
+fn reference_state(
+    strips: &StripBlocks,
+    acc: Acceleration,
+    rates: Rates,
+) -> (StallMode, HeldRates) {
+    let mode = StallMode::of(strips, acc);
+    let (margin, binding) = margin_of(strips, acc, &mode, None);
+    let held = HeldRates {
+        rates,
+        margin,
+        exact: true,
+        binding,
+    };
+    (mode, held)
+}
+
 /// Most strip blocks of both wings.
 const MAX_BLOCKS: usize = 2 * (MAX_STRIPS as usize).div_ceil(LANES);
 
@@ -276,18 +293,7 @@ impl Vehicle {
         let Some(torque) = torque else {
             return Ok(with_scratch(|scratch| {
                 let rates = self.prescribed_on(&fz, t1, t1d, scratch);
-                let mode = StallMode::of(&scratch.strips, Acceleration::Root(0.0));
-                let (margin, binding) =
-                    margin_of(&scratch.strips, Acceleration::Root(0.0), &mode, None);
-                (
-                    mode,
-                    HeldRates {
-                        rates,
-                        margin,
-                        exact: true,
-                        binding,
-                    },
-                )
+                reference_state(&scratch.strips, Acceleration::Root(0.0), rates)
             }));
         };
         check_finite(t1, t1d, torque)?;
@@ -307,17 +313,7 @@ impl Vehicle {
                 }
                 None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
             };
-            let mode = StallMode::of(&scratch.strips, acc);
-            let (margin, binding) = margin_of(&scratch.strips, acc, &mode, None);
-            Ok((
-                mode,
-                HeldRates {
-                    rates,
-                    margin,
-                    exact: true,
-                    binding,
-                },
-            ))
+            Ok(reference_state(&scratch.strips, acc, rates))
         })
     }
 
