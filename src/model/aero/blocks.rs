@@ -71,8 +71,9 @@ pub struct StripBlocks {
     blocks: Vec<Block>,
     /// Blocks per wing.
     per_wing: usize,
-    /// sin and cos of the strips' pitch by block (shared by both wings).
-    pitch: Vec<(f64x4, f64x4)>,
+    /// The wing-independent terms of each block (both wings share the crank angle and
+    /// speed, hence the pitch and the feathering).
+    shared: Vec<Shared>,
     stall_min: f64,
     stall_max: f64,
     /// 2 pi q_per_v, alpha0, eta_s, separated apparent-mass factor.
@@ -103,6 +104,25 @@ fn flipped(bit: u8, i: usize, flip: Option<&[u8]>) -> u8 {
         Some(f) => bit ^ f[i],
         None => bit,
     }
+}
+
+/// The terms of a block of strips that both wings share at one (t1, t1d).
+#[derive(Debug, Clone, Copy)]
+struct Shared {
+    /// Spanwise position y [m] (0 in padding lanes).
+    y: f64x4,
+    /// 0, or NaN in padding lanes (added to the leading-edge angle: never attached).
+    pad: f64x4,
+    sin_t: f64x4,
+    cos_t: f64x4,
+    /// sin and cos of theta - theta_a.
+    sin_rel: f64x4,
+    cos_rel: f64x4,
+    /// Feathering angle, its rate and its acceleration's parts (at t1dd = 0 and per t1dd).
+    theta_d: f64x4,
+    theta_dot: f64x4,
+    td0: f64x4,
+    td1: f64x4,
 }
 
 /// (dN, dFx) of the strips of block `b` at acceleration `a`, attached where `att` is set
@@ -171,35 +191,51 @@ impl StripBlocks {
         let sin_h = 0.5 * sin_d / cos_h;
         let (sin_b, cos_b) = m.sin_cos_theta_bar;
         let (mut sin_t, mut cos_t) = (sin_b * cos_h + cos_b * sin_h, cos_b * cos_h - sin_b * sin_h);
-        self.pitch.clear();
+        let sp = f64x4::splat;
+        let lane = f64x4::new([0.5, 1.5, 2.5, 3.5]);
+        self.shared.clear();
         for blk in 0..self.per_wing {
             let (mut st, mut ct) = ([0.0; LANES], [1.0; LANES]);
             for l in 0..LANES.min(n - blk * LANES) {
                 (st[l], ct[l]) = (sin_t, cos_t);
                 (sin_t, cos_t) = (sin_t * cos_d + cos_t * sin_d, cos_t * cos_d - sin_t * sin_d);
             }
-            self.pitch.push((f64x4::new(st), f64x4::new(ct)));
+            let (sin_t, cos_t) = (f64x4::new(st), f64x4::new(ct));
+            let first = (blk * LANES) as f64;
+            // Lanes past the last strip: y = 0 and a NaN leading-edge angle.
+            let real = (sp(first) + lane).simd_lt(sp(n as f64));
+            let y = real.select((sp(first) + lane) * sp(dy), f64x4::ZERO);
+            let tw_y = sp(m.twist_rate) * y;
+            self.shared.push(Shared {
+                y,
+                pad: real.select(f64x4::ZERO, sp(f64::NAN)),
+                sin_t,
+                cos_t,
+                sin_rel: sin_t * sp(cos_ta) - cos_t * sp(sin_ta),
+                cos_rel: cos_t * sp(cos_ta) + sin_t * sp(sin_ta),
+                theta_d: -(tw_y * sp(c1)),
+                theta_dot: tw_y * sp(s1 * w),
+                td0: tw_y * sp(c1 * w * w),
+                td1: tw_y * sp(s1),
+            });
         }
         self.blocks.clear();
-        let sp = f64x4::splat;
         let (cv, uv, inv_u) = (sp(c), sp(u), sp(1.0 / u));
-        let lane = f64x4::new([0.5, 1.5, 2.5, 3.5]);
         for mo in motions {
             let gain = mo.flap_gain;
-            for (blk, &(sin_t, cos_t)) in self.pitch.iter().enumerate() {
-                let first = (blk * LANES) as f64;
-                // Lanes past the last strip: y = 0 and a NaN leading-edge angle.
-                let real = (sp(first) + lane).simd_lt(sp(n as f64));
-                let y = real.select((sp(first) + lane) * sp(dy), f64x4::ZERO);
-                let pad = real.select(f64x4::ZERO, sp(f64::NAN));
-                let tw_y = sp(m.twist_rate) * y;
-                let theta_d = -(tw_y * sp(c1));
-                let theta_dot = tw_y * sp(s1 * w);
-                let td0 = tw_y * sp(c1 * w * w);
-                let td1 = tw_y * sp(s1);
-                // sin and cos of theta - theta_a.
-                let sin_rel = sin_t * sp(cos_ta) - cos_t * sp(sin_ta);
-                let cos_rel = cos_t * sp(cos_ta) + sin_t * sp(sin_ta);
+            for sh in &self.shared {
+                let Shared {
+                    y,
+                    pad,
+                    sin_t,
+                    cos_t,
+                    sin_rel,
+                    cos_rel,
+                    theta_d,
+                    theta_dot,
+                    td0,
+                    td1,
+                } = *sh;
                 let hdot = -(y * sp(mo.flap_rate));
                 let hddot0 = -(y * sp(mo.flap_acceleration - gain * mo.crank_acceleration));
                 let hddot1 = -(y * sp(gain));
