@@ -346,6 +346,15 @@ impl StripBlocks {
         (self.stall_min, self.stall_max)
     }
 
+    /// Whether `bits` is the stall state at acceleration `a` (see [`Self::attached_bits`]).
+    pub fn is_state_at(&self, a: f64, bits: &[u8]) -> bool {
+        let av = f64x4::splat(a);
+        self.blocks
+            .iter()
+            .zip(bits)
+            .all(|(b, &bit)| attached(self, b.le0 + b.le1 * av).to_bitmask() == u32::from(bit))
+    }
+
     /// Q_aero [N m] at acceleration `a` with the stall state held at `bits` (see
     /// [`Self::attached_bits`]; `flip` as in [`Self::sums_held`]), and whether that is
     /// the stall state at `a` (then Q_aero is [`Self::torque`]'s, bit for bit).

@@ -381,7 +381,7 @@ impl Vehicle {
             }
             let (held, acc) = match (torque, mode.sliding) {
                 (None, _) => {
-                    let (_, agrees) = strips.torque_held(0.0, bits, None);
+                    let agrees = strips.is_state_at(0.0, bits);
                     let sums = strips.sums_held(0.0, bits, None);
                     let rates = Rates {
                         crank_acceleration: 0.0,
