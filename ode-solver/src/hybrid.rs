@@ -519,4 +519,59 @@ mod tests {
         assert!(matches!(e, SolverError::Rhs { .. }), "{e}");
         assert!(e.to_string().contains("budget"), "{e}");
     }
+
+    /// y' = 1 with a margin that is negative on (0.25, 0.5) and after 0.95 (and positive
+    /// at the stage nodes 0.2, 0.8 and 8/9 of a unit step): the end of the held mode is the
+    /// first zero, 0.25, not a later one.
+    #[test]
+    fn the_first_end_of_a_held_mode_is_located() {
+        struct Dips {
+            switched_at: Option<f64>,
+        }
+        impl Hybrid<1> for Dips {
+            type Mode = bool;
+            fn mode_at(&mut self, t: f64, y: &[f64; 1]) -> Result<(bool, Held<1>), String> {
+                if t > 0.0 && self.switched_at.is_none() {
+                    self.switched_at = Some(t);
+                }
+                let mode = t == 0.0;
+                Ok((mode, self.held(t, y, &mode, Purpose::StepEnd)?))
+            }
+            fn held(
+                &mut self,
+                _t: f64,
+                y: &[f64; 1],
+                mode: &bool,
+                _p: Purpose,
+            ) -> Result<Held<1>, String> {
+                let x = y[0];
+                let margin = if *mode {
+                    -(x - 0.25) * (x - 0.5) * (x - 0.95)
+                } else {
+                    f64::INFINITY
+                };
+                Ok(Held {
+                    f: [1.0],
+                    margin,
+                    exact: true,
+                })
+            }
+        }
+        let mut sys = Dips { switched_at: None };
+        let out = integrate_hybrid(
+            &mut sys,
+            0.0,
+            [0.0],
+            None,
+            1.0,
+            1.0,
+            &Options::default(),
+            1000,
+        )
+        .unwrap();
+        let t = sys.switched_at.expect("the held mode ended");
+        assert!((t - 0.25).abs() < 1e-7, "switched at {t}");
+        assert_eq!(out.switches, 1);
+        assert!((out.y[0] - 1.0).abs() < 1e-12);
+    }
 }
