@@ -216,9 +216,9 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         h_start
     } else {
         let mut ev = 0;
-        let m = mode.clone();
+        let m = &mode;
         dopri5::initial_step(
-            &mut |t, y: &[f64; N]| held(sys, t, y, &m, Purpose::Stage),
+            &mut |t, y: &[f64; N]| held(sys, t, y, m, Purpose::Stage),
             t0,
             &y0,
             &k1,
@@ -236,7 +236,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         let Trial {
             h: h_step, t_new, ..
         } = control.next(t, t_end).map_err(|s| s.at(t, &y))?;
-        let m = mode.clone();
+        let m = &mode;
         let mut ev = 0;
         // The margins of the stages, in the order of evaluation (stages 2 to 7).
         let mut stage_margins = [f64::NAN; 6];
@@ -249,7 +249,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                 } else {
                     Purpose::Stage
                 };
-                let f = held(sys, tt, yy, &m, purpose);
+                let f = held(sys, tt, yy, m, purpose);
                 if let Some(s) = stage_margins.get_mut(stage) {
                     *s = last.get().0;
                 }
