@@ -10,6 +10,7 @@ const REFERENCE: Hints = Hints {
     focus: None,
     acceleration: None,
     reference: true,
+    margin_only: false,
 };
 
 fn vehicles() -> Vec<Vehicle> {

@@ -54,6 +54,9 @@ impl Crank<'_> {
             focus: self.focus,
             acceleration,
             reference: purpose != Purpose::Stage,
+            // Torque-driven, locating needs the margin only (not for the prescribed speed,
+            // whose held evaluation is the reference's anyway).
+            margin_only: matches!(purpose, Purpose::Locate) && self.prescribed_speed.is_none(),
         }
     }
 

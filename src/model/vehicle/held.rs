@@ -151,6 +151,9 @@ pub struct Hints {
     /// it (inside an integration step) only the held root is solved for, from
     /// `acceleration`, and the margin is the strips'.
     pub reference: bool,
+    /// Only the crank acceleration and the margin are wanted (locating a switch): the air
+    /// power and Q_aero of the rates are NaN.
+    pub margin_only: bool,
 }
 
 /// The reference solve's state at its solution `acc` on `strips`, with its `rates`.
@@ -168,6 +171,17 @@ fn reference_state(
         binding,
     };
     (mode, held)
+}
+
+/// The rates of a margin-only evaluation: the acceleration `a`, the motor torque `u`, NaN
+/// for what was not computed.
+fn margin_only_rates(a: f64, u: f64) -> Rates {
+    Rates {
+        crank_acceleration: a,
+        load_torque: u,
+        aero_power: f64::NAN,
+        aero_torque: f64::NAN,
+    }
 }
 
 /// Most strip blocks of both wings.
@@ -364,13 +378,18 @@ impl Vehicle {
                 let reached = StallMode::of(strips, acc);
                 *reference = Some((self.solve_key(t1, t1d, torque), acc));
                 if reached.same(mode) {
-                    let rates = Self::solved_rates(strips, acc, u);
                     let (margin, binding) = margin_of(strips, acc, mode, focus);
-                    let solved = Solved {
-                        rates,
-                        acceleration: acc,
+                    let rates = if hints.margin_only {
+                        margin_only_rates(acc.value(), u)
+                    } else {
+                        let rates = Self::solved_rates(strips, acc, u);
+                        let solved = Solved {
+                            rates,
+                            acceleration: acc,
+                        };
+                        scratch.remember(self.solve_key(t1, t1d, torque), solved);
+                        rates
                     };
-                    scratch.remember(self.solve_key(t1, t1d, torque), solved);
                     return Ok(HeldRates {
                         rates,
                         margin,
@@ -435,12 +454,16 @@ impl Vehicle {
                         )?,
                     };
                     let a = acc.value();
-                    let sums = strips.sums_held(a, bits, None);
-                    let rates = Rates {
-                        crank_acceleration: a,
-                        load_torque: u,
-                        aero_power: sums.power,
-                        aero_torque: sums.torque,
+                    let rates = if hints.margin_only {
+                        margin_only_rates(a, u)
+                    } else {
+                        let sums = strips.sums_held(a, bits, None);
+                        Rates {
+                            crank_acceleration: a,
+                            load_torque: u,
+                            aero_power: sums.power,
+                            aero_torque: sums.torque,
+                        }
                     };
                     // What the margin is of only matters where a step ends.
                     let (margin, binding) = if hints.reference {
