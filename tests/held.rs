@@ -107,3 +107,19 @@ fn held_across_a_flip_the_rates_are_smooth_and_the_margin_changes_sign() {
     eprintln!("{flips} flips, {other_roots} changes of root");
     assert!(flips > 10, "{flips} flips");
 }
+
+/// A stall state held on a vehicle with another strip count is refused, not misread.
+#[test]
+fn a_stall_state_of_another_strip_count_is_refused() {
+    let v = vehicles();
+    let (mode, _) = v[1].stall_mode(0.3, 20.0, Some(0.05)).unwrap();
+    let e = v[0]
+        .rates_held(0.3, 20.0, Some(0.05), &mode, REFERENCE)
+        .unwrap_err();
+    // 7 strips per wing are 2 blocks of 4 per wing; the defaults' 20 are 5.
+    assert!(
+        e.to_string()
+            .contains("stall state of 4 strip blocks held on a vehicle of 10"),
+        "{e}"
+    );
+}

@@ -63,4 +63,12 @@ pub enum ModelError {
         /// Size of the last update.
         last_change: f64,
     },
+    /// A held stall state of another strip count than the vehicle's.
+    #[error("stall state of {got} strip blocks held on a vehicle of {expected}")]
+    StallStateMismatch {
+        /// The vehicle's blocks of strips.
+        expected: usize,
+        /// The stall state's.
+        got: usize,
+    },
 }

@@ -358,9 +358,9 @@ impl Vehicle {
             let strips: &StripBlocks = strips;
             let n = strips.block_count();
             if n != usize::from(mode.blocks) {
-                return Err(ModelError::NonFinite {
-                    what: "stall state of another strip count",
-                    value: f64::from(mode.blocks),
+                return Err(ModelError::StallStateMismatch {
+                    expected: n,
+                    got: usize::from(mode.blocks),
                 });
             }
             let bits = &mode.bits[..n];
@@ -433,7 +433,7 @@ impl Vehicle {
                             let step = res / slope;
                             a -= step;
                             // Quadratic convergence: the error after a step this small
-                            // is rounding.
+                            // is of the order of its square, rounding.
                             if step.abs() <= NEWTON_STOP * (1.0 + a.abs()) {
                                 return Some(a);
                             }
