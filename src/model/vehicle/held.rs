@@ -7,7 +7,7 @@ use std::fmt;
 
 use super::scratch::{with_scratch, Scratch, Solved};
 use super::solve::{solve_residual, Acceleration};
-use super::{check_finite, Rates, Vehicle};
+use super::{check_finite, Frozen, Rates, Vehicle};
 use crate::model::aero::{StripBlocks, LANES};
 use crate::model::error::ModelError;
 use crate::model::ranges::MAX_STRIPS;
@@ -364,7 +364,6 @@ impl Vehicle {
                 });
             }
             let bits = &mode.bits[..n];
-            let r = &fz.reflected;
             if let Some(u) = torque.filter(|_| hints.reference) {
                 // The reference solve first: where it lands in the held state, its rates
                 // are the held ones, exactly.
@@ -398,141 +397,183 @@ impl Vehicle {
                     });
                 }
             }
-            let (held, acc) = match (torque, mode.sliding) {
-                (None, _) => {
-                    let agrees = strips.is_state_at(0.0, bits);
-                    let sums = strips.sums_held(0.0, bits, None);
-                    let rates = Rates {
-                        crank_acceleration: 0.0,
-                        load_torque: r.c * t1d * t1d + r.g + -sums.torque + -fz.spring_torque(),
-                        aero_power: sums.power,
-                        aero_torque: sums.torque,
-                    };
-                    let (margin, binding) = strips_margin(strips, 0.0, bits, None, focus);
-                    let held = HeldRates {
-                        rates,
-                        margin,
-                        exact: agrees,
-                        binding,
-                    };
-                    (held, Acceleration::Root(0.0))
-                }
-                (Some(u), None) => {
-                    // The held state's root, continued from the hint by Newton's method
-                    // on the held (smooth) residual; else the reference solve's method.
-                    let newton = hints.acceleration.and_then(|a0| {
-                        let d = r.d + self.params.drive.inertia;
-                        let mut a = a0;
-                        for _ in 0..NEWTON_ITERATIONS {
-                            let (q, dq) = strips.torque_slope_held(a, bits);
-                            let res = self.residual_from(&fz, t1d, u, a, q);
-                            let slope = d - dq;
-                            if !(slope > 0.0 && res.is_finite()) {
-                                return None;
-                            }
-                            let step = res / slope;
-                            a -= step;
-                            // Quadratic convergence: the error after a step this small
-                            // is of the order of its square, rounding.
-                            if step.abs() <= NEWTON_STOP * (1.0 + a.abs()) {
-                                return Some(a);
-                            }
-                        }
-                        None
-                    });
-                    let acc = match newton {
-                        Some(a) => Acceleration::Root(a),
-                        None => solve_residual(
-                            |a| {
-                                let (q, _) = strips.torque_held(a, bits, None);
-                                self.residual_from(&fz, t1d, u, a, q)
-                            },
-                            |_| {},
-                            t1d,
-                            u,
-                            &mut Vec::new(),
-                        )?,
-                    };
-                    let a = acc.value();
-                    let rates = if hints.margin_only {
-                        margin_only_rates(a, u)
-                    } else {
-                        let sums = strips.sums_held(a, bits, None);
-                        Rates {
-                            crank_acceleration: a,
-                            load_torque: u,
-                            aero_power: sums.power,
-                            aero_torque: sums.torque,
-                        }
-                    };
-                    // What the margin is of only matters where a step ends.
-                    let (margin, binding) = if hints.reference {
-                        strips_margin(strips, a, bits, None, focus)
-                    } else {
-                        let m = strips.margin_only(a, bits, None);
-                        focused(strips, a, bits, m, None, focus)
-                    };
-                    let held = HeldRates {
-                        rates,
-                        margin: if hints.reference {
-                            root_change(margin)
-                        } else {
-                            margin
-                        },
-                        exact: false,
-                        binding,
-                    };
-                    (held, Acceleration::Root(a))
-                }
-                (Some(u), Some(s)) => {
-                    let (le0, le1) = strips.leading_edge(usize::from(s.block), s.lane);
-                    let (min, max) = strips.limits();
-                    let a = ((if s.upper { max } else { min }) - le0) / le1;
-                    let flip = &mode.flip[..n];
-                    let side = |f: Option<&[u8]>| {
-                        let (q, _) = strips.torque_held(a, bits, f);
-                        (
-                            self.residual_from(&fz, t1d, u, a, q),
-                            strips.sums_held(a, bits, f),
-                        )
-                    };
-                    let ((r_lo, s_lo), (r_hi, s_hi)) = (side(None), side(Some(flip)));
-                    // The weight of the side above the jump: (1 - w) r_lo + w r_hi = 0.
-                    let w = r_lo / (r_lo - r_hi);
-                    let l = |x: f64, y: f64| x + w * (y - x);
-                    let rates = Rates {
-                        crank_acceleration: a,
-                        load_torque: u,
-                        aero_power: l(s_lo.power, s_hi.power),
-                        aero_torque: l(s_lo.torque, s_hi.torque),
-                    };
-                    let (margin, binding) = if w.is_finite() {
-                        let (m, b) = sliding_margin(strips, a, w, bits, flip, focus);
-                        (if hints.reference { root_change(m) } else { m }, b)
-                    } else {
-                        (f64::NEG_INFINITY, None)
-                    };
-                    let held = HeldRates {
-                        rates,
-                        margin,
-                        exact: false,
-                        binding,
-                    };
-                    (held, Acceleration::Root(a))
-                }
+            let held = match (torque, mode.sliding) {
+                (None, _) => self.held_prescribed(&fz, strips, t1d, bits, focus),
+                (Some(u), None) => self.held_root(&fz, strips, t1d, u, bits, hints)?,
+                (Some(u), Some(s)) => self.held_sliding(&fz, strips, t1d, u, mode, s, hints),
             };
             let held = HeldRates {
                 margin: held.margin + MARGIN_SLACK,
                 ..held
             };
             if held.exact {
+                // Only at prescribed speed (the torque-driven exact case returned above).
                 let solved = Solved {
                     rates: held.rates,
-                    acceleration: acc,
+                    acceleration: Acceleration::Root(0.0),
                 };
                 scratch.remember(self.solve_key(t1, t1d, torque), solved);
             }
             Ok(held)
         })
+    }
+
+    /// The held rates at prescribed speed (t1dd = 0) in the stall bits `bits`.
+    fn held_prescribed(
+        &self,
+        fz: &Frozen,
+        strips: &StripBlocks,
+        t1d: f64,
+        bits: &[u8],
+        focus: Option<Limit>,
+    ) -> HeldRates {
+        let r = &fz.reflected;
+        let agrees = strips.is_state_at(0.0, bits);
+        let sums = strips.sums_held(0.0, bits, None);
+        let rates = Rates {
+            crank_acceleration: 0.0,
+            load_torque: r.c * t1d * t1d + r.g + -sums.torque + -fz.spring_torque(),
+            aero_power: sums.power,
+            aero_torque: sums.torque,
+        };
+        let (margin, binding) = strips_margin(strips, 0.0, bits, None, focus);
+        HeldRates {
+            rates,
+            margin,
+            exact: agrees,
+            binding,
+        }
+    }
+
+    /// The held rates of the torque-driven crank under `u` [N m] in the stall bits `bits`:
+    /// the held root, continued from the hint by Newton's method on the held (smooth)
+    /// residual; else the reference solve's method on it.
+    fn held_root(
+        &self,
+        fz: &Frozen,
+        strips: &StripBlocks,
+        t1d: f64,
+        u: f64,
+        bits: &[u8],
+        hints: Hints,
+    ) -> Result<HeldRates, ModelError> {
+        let (r, focus) = (&fz.reflected, hints.focus);
+        // The held state's root, continued from the hint by Newton's method
+        // on the held (smooth) residual; else the reference solve's method.
+        let newton = hints.acceleration.and_then(|a0| {
+            let d = r.d + self.params.drive.inertia;
+            let mut a = a0;
+            for _ in 0..NEWTON_ITERATIONS {
+                let (q, dq) = strips.torque_slope_held(a, bits);
+                let res = self.residual_from(fz, t1d, u, a, q);
+                let slope = d - dq;
+                if !(slope > 0.0 && res.is_finite()) {
+                    return None;
+                }
+                let step = res / slope;
+                a -= step;
+                // Quadratic convergence: the error after a step this small
+                // is of the order of its square, rounding.
+                if step.abs() <= NEWTON_STOP * (1.0 + a.abs()) {
+                    return Some(a);
+                }
+            }
+            None
+        });
+        let acc = match newton {
+            Some(a) => Acceleration::Root(a),
+            None => solve_residual(
+                |a| {
+                    let (q, _) = strips.torque_held(a, bits, None);
+                    self.residual_from(fz, t1d, u, a, q)
+                },
+                |_| {},
+                t1d,
+                u,
+                &mut Vec::new(),
+            )?,
+        };
+        let a = acc.value();
+        let rates = if hints.margin_only {
+            margin_only_rates(a, u)
+        } else {
+            let sums = strips.sums_held(a, bits, None);
+            Rates {
+                crank_acceleration: a,
+                load_torque: u,
+                aero_power: sums.power,
+                aero_torque: sums.torque,
+            }
+        };
+        // What the margin is of only matters where a step ends.
+        let (margin, binding) = if hints.reference {
+            strips_margin(strips, a, bits, None, focus)
+        } else {
+            let m = strips.margin_only(a, bits, None);
+            focused(strips, a, bits, m, None, focus)
+        };
+        let held = HeldRates {
+            rates,
+            margin: if hints.reference {
+                root_change(margin)
+            } else {
+                margin
+            },
+            exact: false,
+            binding,
+        };
+        Ok(held)
+    }
+
+    /// The held rates of a sliding motion on the stall jump of `s` (and the lanes that flip
+    /// with it, `mode.flip`): the acceleration on the strip's stall limit, the Filippov
+    /// blend of both sides.
+    #[allow(clippy::too_many_arguments)] // the frozen terms, the strips and the held state
+    fn held_sliding(
+        &self,
+        fz: &Frozen,
+        strips: &StripBlocks,
+        t1d: f64,
+        u: f64,
+        mode: &StallMode,
+        s: Slide,
+        hints: Hints,
+    ) -> HeldRates {
+        let focus = hints.focus;
+        let n = usize::from(mode.blocks);
+        let bits = &mode.bits[..n];
+        let (le0, le1) = strips.leading_edge(usize::from(s.block), s.lane);
+        let (min, max) = strips.limits();
+        let a = ((if s.upper { max } else { min }) - le0) / le1;
+        let flip = &mode.flip[..n];
+        let side = |f: Option<&[u8]>| {
+            let (q, _) = strips.torque_held(a, bits, f);
+            (
+                self.residual_from(fz, t1d, u, a, q),
+                strips.sums_held(a, bits, f),
+            )
+        };
+        let ((r_lo, s_lo), (r_hi, s_hi)) = (side(None), side(Some(flip)));
+        // The weight of the side above the jump: (1 - w) r_lo + w r_hi = 0.
+        let w = r_lo / (r_lo - r_hi);
+        let l = |x: f64, y: f64| x + w * (y - x);
+        let rates = Rates {
+            crank_acceleration: a,
+            load_torque: u,
+            aero_power: l(s_lo.power, s_hi.power),
+            aero_torque: l(s_lo.torque, s_hi.torque),
+        };
+        let (margin, binding) = if w.is_finite() {
+            let (m, b) = sliding_margin(strips, a, w, bits, flip, focus);
+            (if hints.reference { root_change(m) } else { m }, b)
+        } else {
+            (f64::NEG_INFINITY, None)
+        };
+        HeldRates {
+            rates,
+            margin,
+            exact: false,
+            binding,
+        }
     }
 }
