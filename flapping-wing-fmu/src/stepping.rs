@@ -22,6 +22,35 @@ thread_local! {
     /// comparison of both integrations (tests/accuracy.rs); the others take the FMI layer's.
     /// Default: both.
     pub static LOCATED: Cell<Located> = const { Cell::new((true, true)) };
+    /// What this thread's located steps did since it was last reset (for the analyses of
+    /// tests/accuracy.rs).
+    pub static COUNTS: Cell<Counts> = const { Cell::new(Counts::ZERO) };
+}
+
+/// Totals over located co-simulation steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Counts {
+    /// Co-simulation steps (fmi2DoStep calls that took the located integration).
+    pub do_steps: u64,
+    /// Evaluations (held and stall-state queries).
+    pub evaluations: u64,
+    /// Accepted integration steps (a step cut at a switch counts as one).
+    pub accepted: u64,
+    /// Rejected integration steps.
+    pub rejected: u64,
+    /// Located ends of held stall states.
+    pub switches: u64,
+}
+
+impl Counts {
+    /// Nothing counted.
+    pub const ZERO: Self = Self {
+        do_steps: 0,
+        evaluations: 0,
+        accepted: 0,
+        rejected: 0,
+        switches: 0,
+    };
 }
 
 /// The vehicle under a held motor torque, or at the prescribed speed, as a hybrid system.
@@ -164,6 +193,16 @@ pub(crate) fn step(
     };
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
     let out = integrate_hybrid(&mut crank, t, *x, start, t_end, h_start, opts, budget)?;
+    COUNTS.set({
+        let c = COUNTS.get();
+        Counts {
+            do_steps: c.do_steps + 1,
+            evaluations: c.evaluations + out.evaluations as u64,
+            accepted: c.accepted + out.accepted as u64,
+            rejected: c.rejected + out.rejected as u64,
+            switches: c.switches + out.switches as u64,
+        }
+    });
     carried.set(Some(Carry {
         key: key(t_end, &out.y, u),
         mode: out.end.0,

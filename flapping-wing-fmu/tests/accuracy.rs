@@ -4,7 +4,7 @@
 
 use flapping_wing::model::Vehicle;
 use flapping_wing_fmu::settings::{crank_torque_start, Settings};
-use flapping_wing_fmu::stepping::{Located, LOCATED};
+use flapping_wing_fmu::stepping::{Counts, Located, COUNTS, LOCATED};
 use flapping_wing_fmu::{VehicleFmu, VehicleStates};
 use fmi2_slave::instance::{Instance, Quiet};
 use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
@@ -311,6 +311,37 @@ fn print_located_vs_layer() {
         let (a_layer, w_layer) = experiment(false, tol, (true, false));
         eprintln!(
             "{tol:?}: located {a:.12} rad {w:.12} J, layer {a_layer:.12} rad {w_layer:.12} J"
+        );
+    }
+}
+
+/// The located integration's work per doStep over the 2 s default experiment, at 20 and 80
+/// strips: evaluations, steps, located switches (docs/performance.md, "Round 4"):
+/// `cargo test --release -p flapping-wing-fmu --test accuracy print_located_counts --
+/// --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_located_counts() {
+    for strips in [20.0, 80.0] {
+        COUNTS.set(Counts::ZERO);
+        let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
+        i.setup_experiment(None, 0.0, Some(2.0)).unwrap();
+        let strips_vr = flapping_wing_fmu::variables::by_name("strips").unwrap().vr;
+        i.set_integer(&[strips_vr], &[strips as i32]).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        for k in 0..2000 {
+            i.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let c = COUNTS.get();
+        let n = c.do_steps as f64;
+        eprintln!(
+            "strips {strips}: per doStep {:.2} evaluations, {:.3} accepted / {:.3} rejected steps, {:.3} switches ({} in 2 s)",
+            c.evaluations as f64 / n,
+            c.accepted as f64 / n,
+            c.rejected as f64 / n,
+            c.switches as f64 / n,
+            c.switches
         );
     }
 }
