@@ -122,7 +122,7 @@ pub struct HybridOutcome<const N: usize, M> {
 /// Integrates the hybrid system from (t0, y0) to exactly t_end with Dormand-Prince 5(4) and
 /// the step control of [`crate::integrate`], holding the mode within each step and cutting a
 /// step at the first zero of the end margin (located on the dense output to within
-/// `max(rtol h, 64 ulp(t))`, or to a margin in `[-S::MARGIN_TOLERANCE, 0)`). `start` is the
+/// `max(rtol h, 64 ulp(t))`, or to a margin in `[-rtol S::MARGIN_SCALE, 0)`). `start` is the
 /// mode, dy/dt and the margin at (t0, y0) if known (from a previous call's
 /// [`HybridOutcome::end`] and [`HybridOutcome::end_margin`]; NaN if not known), else
 /// [`Hybrid::mode_at`] is asked.
@@ -290,7 +290,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             }
         } else {
             // The held mode ends inside the step: the first zero of the margin on the dense
-            // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0), Illinois.
+            // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0).
             let tol_t =
                 (rtol * h_step.max(h_proposed)).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
             let (mut lo, mut hi) = (0.0_f64, h_step);

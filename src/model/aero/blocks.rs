@@ -97,15 +97,6 @@ fn mask_of(bits: u8) -> f64x4 {
     f64x4::new([lane(0), lane(1), lane(2), lane(3)])
 }
 
-/// Block `i`'s stall bits `bit` with the lanes of `flip[i]` flipped.
-#[inline(always)]
-fn flipped(bit: u8, i: usize, flip: Option<&[u8]>) -> u8 {
-    match flip {
-        Some(f) => bit ^ f[i],
-        None => bit,
-    }
-}
-
 /// The terms of a block of strips that both wings share at one (t1, t1d).
 #[derive(Debug, Clone, Copy)]
 struct Shared {
@@ -356,19 +347,14 @@ impl StripBlocks {
     }
 
     /// Q_aero [N m] at acceleration `a` with the stall state held at `bits` (see
-    /// [`Self::attached_bits`]; `flip` as in [`Self::sums_held`]), and whether that is
-    /// the stall state at `a` (then Q_aero is [`Self::torque`]'s, bit for bit).
-    pub fn torque_held(&self, a: f64, bits: &[u8], flip: Option<&[u8]>) -> (f64, bool) {
+    /// [`Self::attached_bits`]).
+    pub fn torque_held(&self, a: f64, bits: &[u8]) -> f64 {
         let av = f64x4::splat(a);
         let mut acc = f64x4::ZERO;
-        let mut differ = 0u32;
-        for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
-            let bit = flipped(bit, i, flip);
-            let true_bits = attached(self, b.le0 + b.le1 * av).to_bitmask();
-            differ |= true_bits ^ u32::from(bit);
+        for (b, &bit) in self.blocks.iter().zip(bits) {
             acc += block_torque(b, av, mask_of(bit));
         }
-        (lane_sum(acc), differ == 0)
+        lane_sum(acc)
     }
 
     /// Q_aero [N m] and dQ_aero/da [N m s^2] at acceleration `a` with the stall state held
@@ -378,14 +364,15 @@ impl StripBlocks {
         let (mut q, mut dq) = (f64x4::ZERO, f64x4::ZERO);
         for (b, &bit) in self.blocks.iter().zip(bits) {
             let att = mask_of(bit);
+            q += block_torque(b, av, att);
+            // d/da of block_torque's attached V (t2 e^2 + t1 e + t0) + l0 + l1 a, with
+            // dV/da = g g1 / V; separated: s1.
             let e = b.e0 + b.e1 * av;
             let g = b.g0 + b.g1 * av;
             let v = (g * g + b.vx2).sqrt();
             let poly = (b.t2 * e + b.t1) * e + b.t0;
-            let attached = poly * v + (b.l0 + b.l1 * av);
             let slope =
                 g * b.g1 / v * poly + v * (f64x4::splat(2.0) * b.t2 * e + b.t1) * b.e1 + b.l1;
-            q += att.select(attached, b.s0 + b.s1 * av);
             dq += att.select(slope, b.s1);
         }
         (lane_sum(q), lane_sum(dq))
@@ -400,10 +387,7 @@ impl StripBlocks {
         let mut margin = f64x4::splat(f64::INFINITY);
         let mut at = f64x4::ZERO;
         for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
-            let mut m = self.lanes_margin(b, av, bit);
-            if let Some(skip) = skip {
-                m = mask_of(skip[i]).select(f64x4::splat(f64::NAN), m);
-            }
+            let m = self.lanes_margin(b, av, bit, skip.map(|s| s[i]));
             // Ordered: a NaN (padding, skipped) lane never counts as less.
             let less = m.simd_lt(margin);
             margin = less.select(m, margin);
@@ -424,11 +408,7 @@ impl StripBlocks {
         let av = f64x4::splat(a);
         let mut margin = f64x4::splat(f64::INFINITY);
         for (i, (b, &bit)) in self.blocks.iter().zip(bits).enumerate() {
-            let mut m = self.lanes_margin(b, av, bit);
-            if let Some(skip) = skip {
-                m = mask_of(skip[i]).select(f64x4::splat(f64::NAN), m);
-            }
-            margin = margin.min(m);
+            margin = margin.min(self.lanes_margin(b, av, bit, skip.map(|s| s[i])));
         }
         let m = margin.to_array();
         m[0].min(m[1]).min(m[2].min(m[3]))
@@ -437,24 +417,29 @@ impl StripBlocks {
     /// The margin [rad] of block `blk`'s lane `lane` in the stall state `bits` at `a` (see
     /// [`Self::margin_held`]).
     pub fn lane_margin(&self, a: f64, bits: &[u8], blk: usize, lane: u8) -> f64 {
-        let m = self.lanes_margin(&self.blocks[blk], f64x4::splat(a), bits[blk]);
+        let m = self.lanes_margin(&self.blocks[blk], f64x4::splat(a), bits[blk], None);
         m.to_array()[usize::from(lane)]
     }
 
     /// Per lane of `b`, the margin of the stall bits `bit` at `a`: inside the limits
-    /// min(le - lo, hi - le), outside max(lo - le, le - hi); NaN for a padding lane.
+    /// min(le - lo, hi - le), outside max(lo - le, le - hi); NaN for a padding lane and for
+    /// the lanes set in `skip`.
     #[inline(always)]
-    fn lanes_margin(&self, b: &Block, a: f64x4, bit: u8) -> f64x4 {
+    fn lanes_margin(&self, b: &Block, a: f64x4, bit: u8, skip: Option<u8>) -> f64x4 {
         let (lo, hi) = (f64x4::splat(self.stall_min), f64x4::splat(self.stall_max));
         let le = b.le0 + b.le1 * a;
         let inside = (le - lo).min(hi - le);
-        mask_of(bit).select(inside, -inside)
+        let m = mask_of(bit).select(inside, -inside);
+        match skip {
+            Some(skip) => mask_of(skip).select(f64x4::splat(f64::NAN), m),
+            None => m,
+        }
     }
 
     /// [`Self::sums`] with the stall state held at `bits`, with the lanes set in `flip`
     /// (per block) flipped.
     pub fn sums_held(&self, a: f64, bits: &[u8], flip: Option<&[u8]>) -> StripSums {
-        self.sums_by(a, |i, _| mask_of(flipped(bits[i], i, flip)))
+        self.sums_by(a, |i, _| mask_of(bits[i] ^ flip.map_or(0, |f| f[i])))
     }
 
     /// The leading-edge angle [rad] of block `blk`'s lane `lane` as (le0, le1): le0 + le1 a.

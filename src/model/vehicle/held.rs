@@ -18,11 +18,12 @@ use crate::model::ranges::MAX_STRIPS;
 /// after the limit).
 const MARGIN_SLACK: f64 = 1e-10;
 
-/// The margin of a held state the reference solve does not reach: negative where the held
-/// state ends (a strip past its limit), -inf where it is still a solution but the reference
-/// picks another root of the torque balance (a discrete switch, located by bisection).
-fn root_change(held_margin: f64) -> f64 {
-    if held_margin >= 0.0 {
+/// The margin of a held state the reference solve does not reach, where it ran
+/// (`reference`): negative where the held state ends (a strip past its limit), -inf where it
+/// is still a solution but the reference picks another root of the torque balance (a
+/// discrete switch, located by bisection). Without the reference, the held margin.
+fn root_change(held_margin: f64, reference: bool) -> f64 {
+    if reference && held_margin >= 0.0 {
         f64::NEG_INFINITY
     } else {
         held_margin
@@ -190,7 +191,7 @@ const MAX_BLOCKS: usize = 2 * (MAX_STRIPS as usize).div_ceil(LANES);
 /// The flow state of every strip: attached or separated, and the strips whose stall limit
 /// the crank acceleration sits on when the motion slides along a stall jump (Filippov; the
 /// mirror strips of symmetric wings flip at the same acceleration).
-#[derive(Clone, Copy, PartialEq, Eq)]
+#[derive(Clone, Copy)]
 pub struct StallMode {
     /// Per block of strips, bit l set where lane l is attached (below the jump when sliding).
     bits: [u8; MAX_BLOCKS],
@@ -208,6 +209,19 @@ struct Slide {
     /// On stall_max (else stall_min).
     upper: bool,
 }
+
+/// The same stall state: only the blocks in use count.
+impl PartialEq for StallMode {
+    fn eq(&self, o: &Self) -> bool {
+        let n = usize::from(self.blocks);
+        self.blocks == o.blocks
+            && self.sliding == o.sliding
+            && self.bits[..n] == o.bits[..n]
+            && self.flip[..n] == o.flip[..n]
+    }
+}
+
+impl Eq for StallMode {}
 
 impl fmt::Debug for StallMode {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -245,7 +259,7 @@ impl StallMode {
                 }
                 let first = (0..n).find(|&i| mode.flip[i] != 0);
                 if let Some(block) = first {
-                    let lane = (mode.bits[block] ^ above[block]).trailing_zeros() as u8;
+                    let lane = mode.flip[block].trailing_zeros() as u8;
                     let (le0, le1) = strips.leading_edge(block, lane);
                     let le = le0 + le1 * lo;
                     let (min, max) = strips.limits();
@@ -258,15 +272,6 @@ impl StallMode {
             }
         }
         mode
-    }
-
-    /// The same stall state (comparing only the blocks in use).
-    fn same(&self, o: &Self) -> bool {
-        let n = usize::from(self.blocks);
-        self.blocks == o.blocks
-            && self.sliding == o.sliding
-            && self.bits[..n] == o.bits[..n]
-            && self.flip[..n] == o.flip[..n]
     }
 
     /// Whether the crank acceleration sits on a strip's stall limit.
@@ -303,8 +308,8 @@ impl Vehicle {
         t1d: f64,
         torque: Option<f64>,
     ) -> Result<(StallMode, HeldRates), ModelError> {
-        let fz = self.frozen(t1);
         let Some(torque) = torque else {
+            let fz = self.frozen(t1);
             return Ok(with_scratch(|scratch| {
                 let rates = self.prescribed_on(&fz, t1, t1d, scratch);
                 reference_state(&scratch.strips, Acceleration::Root(0.0), rates)
@@ -314,18 +319,9 @@ impl Vehicle {
         with_scratch(|scratch| {
             // The reference solve of a held evaluation right before at the same point (where
             // a located switch ends) is this one's: the same strips, the same solve.
-            let key = self.solve_key(t1, t1d, Some(torque));
-            let (rates, acc) = match scratch.reference_at(key) {
-                Some(acc) => {
-                    let rates = Self::solved_rates(&scratch.strips, acc, torque);
-                    let solved = Solved {
-                        rates,
-                        acceleration: acc,
-                    };
-                    scratch.remember(key, solved);
-                    (rates, acc)
-                }
-                None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
+            let (rates, acc) = match self.reused(t1, t1d, torque, scratch) {
+                Some(reused) => reused,
+                None => self.rates_on(&self.frozen(t1), t1, t1d, torque, scratch)?,
             };
             Ok(reference_state(&scratch.strips, acc, rates))
         })
@@ -352,8 +348,7 @@ impl Vehicle {
             let Scratch {
                 strips,
                 breaks,
-                reference,
-                ..
+                solved: kept,
             } = &mut *scratch;
             let strips: &StripBlocks = strips;
             let n = strips.block_count();
@@ -375,18 +370,26 @@ impl Vehicle {
                     breaks,
                 )?;
                 let reached = StallMode::of(strips, acc);
-                *reference = Some((self.solve_key(t1, t1d, torque), acc));
-                if reached.same(mode) {
+                let key = self.solve_key(t1, t1d, torque);
+                if reached != *mode {
+                    // Kept for a stall-state query at this point (the end of a located
+                    // switch), which then needs no build and no solve.
+                    let solved = Solved {
+                        rates: None,
+                        acceleration: acc,
+                    };
+                    *kept = Some((key, solved));
+                } else {
                     let (margin, binding) = margin_of(strips, acc, mode, focus);
                     let rates = if hints.margin_only {
                         margin_only_rates(acc.value(), u)
                     } else {
                         let rates = Self::solved_rates(strips, acc, u);
                         let solved = Solved {
-                            rates,
+                            rates: Some(rates),
                             acceleration: acc,
                         };
-                        scratch.remember(self.solve_key(t1, t1d, torque), solved);
+                        scratch.remember(key, solved);
                         rates
                     };
                     return Ok(HeldRates {
@@ -409,7 +412,7 @@ impl Vehicle {
             if held.exact {
                 // Only at prescribed speed (the torque-driven exact case returned above).
                 let solved = Solved {
-                    rates: held.rates,
+                    rates: Some(held.rates),
                     acceleration: Acceleration::Root(0.0),
                 };
                 scratch.remember(self.solve_key(t1, t1d, torque), solved);
@@ -458,8 +461,6 @@ impl Vehicle {
         hints: Hints,
     ) -> Result<HeldRates, ModelError> {
         let (r, focus) = (&fz.reflected, hints.focus);
-        // The held state's root, continued from the hint by Newton's method
-        // on the held (smooth) residual; else the reference solve's method.
         let newton = hints.acceleration.and_then(|a0| {
             let d = r.d + self.params.drive.inertia;
             let mut a = a0;
@@ -484,7 +485,7 @@ impl Vehicle {
             Some(a) => Acceleration::Root(a),
             None => solve_residual(
                 |a| {
-                    let (q, _) = strips.torque_held(a, bits, None);
+                    let q = strips.torque_held(a, bits);
                     self.residual_from(fz, t1d, u, a, q)
                 },
                 |_| {},
@@ -512,17 +513,12 @@ impl Vehicle {
             let m = strips.margin_only(a, bits, None);
             focused(strips, a, bits, m, None, focus)
         };
-        let held = HeldRates {
+        Ok(HeldRates {
             rates,
-            margin: if hints.reference {
-                root_change(margin)
-            } else {
-                margin
-            },
+            margin: root_change(margin, hints.reference),
             exact: false,
             binding,
-        };
-        Ok(held)
+        })
     }
 
     /// The held rates of a sliding motion on the stall jump of `s` (and the lanes that flip
@@ -547,11 +543,8 @@ impl Vehicle {
         let a = ((if s.upper { max } else { min }) - le0) / le1;
         let flip = &mode.flip[..n];
         let side = |f: Option<&[u8]>| {
-            let (q, _) = strips.torque_held(a, bits, f);
-            (
-                self.residual_from(fz, t1d, u, a, q),
-                strips.sums_held(a, bits, f),
-            )
+            let sums = strips.sums_held(a, bits, f);
+            (self.residual_from(fz, t1d, u, a, sums.torque), sums)
         };
         let ((r_lo, s_lo), (r_hi, s_hi)) = (side(None), side(Some(flip)));
         // The weight of the side above the jump: (1 - w) r_lo + w r_hi = 0.
@@ -565,7 +558,7 @@ impl Vehicle {
         };
         let (margin, binding) = if w.is_finite() {
             let (m, b) = sliding_margin(strips, a, w, bits, flip, focus);
-            (if hints.reference { root_change(m) } else { m }, b)
+            (root_change(m, hints.reference), b)
         } else {
             (f64::NEG_INFINITY, None)
         };

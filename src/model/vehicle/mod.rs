@@ -209,11 +209,35 @@ impl Vehicle {
         let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
         let rates = Self::solved_rates(&scratch.strips, acc, crank_torque);
         let solved = Solved {
-            rates,
+            rates: Some(rates),
             acceleration: acc,
         };
         scratch.remember(self.solve_key(t1, t1d, Some(crank_torque)), solved);
         Ok((rates, acc))
+    }
+
+    /// The last evaluation's solve if it was at exactly (t1, t1d) under `crank_torque`, with
+    /// its rates (computed from the kept solve where only that was kept): what
+    /// [`Self::rates_on`] would give, bit for bit, without the strips' build.
+    fn reused(
+        &self,
+        t1: f64,
+        t1d: f64,
+        crank_torque: f64,
+        scratch: &mut Scratch,
+    ) -> Option<(Rates, Acceleration)> {
+        let key = self.solve_key(t1, t1d, Some(crank_torque));
+        let s = scratch.solved_at(key)?;
+        let rates = s.rates.unwrap_or_else(|| {
+            let rates = Self::solved_rates(&scratch.strips, s.acceleration, crank_torque);
+            let solved = Solved {
+                rates: Some(rates),
+                acceleration: s.acceleration,
+            };
+            scratch.remember(key, solved);
+            rates
+        });
+        Some((rates, s.acceleration))
     }
 
     /// The rates of the solved acceleration `acc` on `strips` under the motor torque `u`
@@ -264,7 +288,7 @@ impl Vehicle {
             aero_torque: sums.torque,
         };
         let solved = Solved {
-            rates,
+            rates: Some(rates),
             acceleration: Acceleration::Root(0.0),
         };
         scratch.remember(self.solve_key(t1, t1d, None), solved);
@@ -274,7 +298,6 @@ impl Vehicle {
     /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
     fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
         scratch.solved = None;
-        scratch.reference = None;
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
         scratch.strips.build(&self.aero, &motions);
     }

@@ -17,23 +17,12 @@ pub(super) struct Scratch {
     /// Where `strips` were computed and what was solved on them: the outputs read right
     /// after a step are at the state of its last evaluation, and reuse it.
     pub(super) solved: Option<(SolveKey, Solved)>,
-    /// The reference solve's acceleration on `strips` at the key, where a held evaluation
-    /// made it and its stall state differed (the rates are then not in `solved`).
-    pub(super) reference: Option<(SolveKey, Acceleration)>,
 }
 
 impl Scratch {
     /// Records that `solved` was computed on `strips` at `key`.
     pub(super) fn remember(&mut self, key: SolveKey, solved: Solved) {
         self.solved = Some((key, solved));
-    }
-
-    /// The reference solve's acceleration on `strips` if they are at exactly `key`.
-    pub(super) fn reference_at(&self, key: SolveKey) -> Option<Acceleration> {
-        match self.reference {
-            Some((k, acc)) if k == key => Some(acc),
-            _ => None,
-        }
     }
 
     /// The last evaluation's result if it was at exactly `key` (its strip coefficients are
@@ -67,10 +56,12 @@ impl SolveKey {
     }
 }
 
-/// The result of one evaluation on the strips of [`Scratch`].
+/// The result of one evaluation on the strips of [`Scratch`]: the reference solve's
+/// acceleration, and its rates unless only the solve was wanted (a held evaluation whose
+/// stall state the reference did not reach).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Solved {
-    pub(super) rates: Rates,
+    pub(super) rates: Option<Rates>,
     pub(super) acceleration: Acceleration,
 }
 

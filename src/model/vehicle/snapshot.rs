@@ -177,8 +177,8 @@ impl Vehicle {
         let fz = self.frozen(t1);
         let cos_phi = Self::flap_cosines(&fz);
         with_scratch(|scratch| {
-            let (rates, acc) = match scratch.solved_at(self.solve_key(t1, t1d, Some(torque))) {
-                Some(s) => (s.rates, s.acceleration),
+            let (rates, acc) = match self.reused(t1, t1d, torque, scratch) {
+                Some(reused) => reused,
                 None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
             };
             let forces = acc.at(
@@ -203,8 +203,9 @@ impl Vehicle {
         let fz = self.frozen(t1);
         let cos_phi = Self::flap_cosines(&fz);
         with_scratch(|scratch| {
-            let rates = match scratch.solved_at(self.solve_key(t1, t1d, None)) {
-                Some(s) => s.rates,
+            let kept = scratch.solved_at(self.solve_key(t1, t1d, None));
+            let rates = match kept.and_then(|s| s.rates) {
+                Some(rates) => rates,
                 None => self.prescribed_on(&fz, t1, t1d, scratch),
             };
             let forces = scratch.strips.forces(0.0, cos_phi);
