@@ -11,7 +11,9 @@ use std::f64::consts::PI;
 use super::params::{MomentProjection, Params};
 
 mod blocks;
+mod lanes;
 pub use blocks::{StripBlocks, LANES};
+pub use lanes::{avx_in_use, use_avx};
 
 /// The motion of one wing at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
