@@ -27,7 +27,7 @@ fn main() {
     );
     println!(
         "mount {:.4} deg, cycle took {:?}",
-        v.linkage().mount.to_degrees(),
+        v.linkage().mount().to_degrees(),
         dt
     );
 }

@@ -345,3 +345,56 @@ fn print_located_counts() {
         );
     }
 }
+
+/// Evaluations per simulated millisecond against the communication step (docs/performance.md,
+/// "Round 5"): the located integration takes steps up to the communication step, and longer
+/// communication steps save evaluations but lose accuracy. Also with stall switched off and at
+/// prescribed speed. `cargo test --release -p flapping-wing-fmu --test accuracy
+/// print_counts_by_communication_step -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn print_counts_by_communication_step() {
+    let runs: [(f64, bool, bool); 9] = [
+        (1e-3, false, false),
+        (2e-3, false, false),
+        (1e-2, false, false),
+        (1e-1, false, false),
+        (1e-3, true, false),
+        (1e-2, true, false),
+        (1e-1, true, false),
+        (1e-3, false, true),
+        (1e-2, false, true),
+    ];
+    for (h, stall_off, prescribed) in runs {
+        COUNTS.set(Counts::ZERO);
+        let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
+        i.setup_experiment(None, 0.0, Some(2.0)).unwrap();
+        i.set_boolean(&[200], &[prescribed]).unwrap();
+        if stall_off {
+            for (name, x) in [("stallAngleMin", -1000.0), ("stallAngleMax", 1000.0)] {
+                let vr = flapping_wing_fmu::variables::by_name(name).unwrap().vr;
+                i.set_real(&[vr], &[x]).unwrap();
+            }
+        }
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        let n = (2.0 / h).round() as u64;
+        for k in 0..n {
+            i.do_step(k as f64 * h, h).unwrap();
+        }
+        let mut out = [0.0; 2];
+        i.get_real(&[50, 74], &mut out).unwrap();
+        let c = COUNTS.get();
+        let per_ms = |x: u64| x as f64 / 2000.0;
+        eprintln!(
+            "step {h} s, stall off {stall_off}, prescribed {prescribed}: per ms {:.2} evaluations, \
+             {:.3} accepted / {:.3} rejected steps, {:.3} switches; crankAngle {} rad, crankWork {} J",
+            per_ms(c.evaluations),
+            per_ms(c.accepted),
+            per_ms(c.rejected),
+            per_ms(c.switches),
+            out[0],
+            out[1]
+        );
+    }
+}

@@ -108,7 +108,7 @@ pub fn strokes(vehicle: &Vehicle) -> [Stroke; 2] {
     let ext = link
         .right
         .rocker_extremes()
-        .map(|(t1, t3)| (t1, t3 + link.mount));
+        .map(|(t1, t3)| (t1, t3 + link.mount()));
     let (lo, hi) = if ext[0].1 < ext[1].1 {
         (ext[0], ext[1])
     } else {

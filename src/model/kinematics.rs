@@ -13,7 +13,9 @@ use super::params::{Geometry, WingMount};
 
 /// Unit vector e(a) = (cos a, sin a).
 pub fn e(a: f64) -> Vector2<f64> {
-    Vector2::new(a.cos(), a.sin())
+    // One libm call; glibc's sincos gives the bits of sin and cos.
+    let (s, c) = a.sin_cos();
+    Vector2::new(c, s)
 }
 
 /// Its derivative e'(a) = (-sin a, cos a).
@@ -231,7 +233,9 @@ pub struct Linkage {
     /// Left loop, pivot (-dx, dy).
     pub left: FourBar,
     /// Mount angle delta [rad]: psi_R = t3 + delta, psi_L = t5 - delta.
-    pub mount: f64,
+    mount: f64,
+    /// (sin, cos) of `mount`.
+    mount_sin_cos: (f64, f64),
 }
 
 impl Linkage {
@@ -257,7 +261,17 @@ impl Linkage {
                 -(b + 0.5 * angle_diff(a, b))
             }
         };
-        Self { right, left, mount }
+        Self {
+            right,
+            left,
+            mount,
+            mount_sin_cos: mount.sin_cos(),
+        }
+    }
+
+    /// The mount angle delta [rad]: psi_R = t3 + delta, psi_L = t5 - delta.
+    pub fn mount(&self) -> f64 {
+        self.mount
     }
 
     /// Poses and flap angles at crank angle t1 [rad].
@@ -266,7 +280,7 @@ impl Linkage {
         let right = self.right.pose_at(crank_dir);
         let left = self.left.pose_at(crank_dir);
         // e(t3 + delta) and e(t5 - delta) by angle addition.
-        let (sd, cd) = self.mount.sin_cos();
+        let (sd, cd) = self.mount_sin_cos;
         let turn = |v: Vector2<f64>, s: f64| Vector2::new(v.x * cd - v.y * s, v.y * cd + v.x * s);
         let psi_right = Angle {
             value: right.rocker.value + self.mount,
