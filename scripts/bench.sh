@@ -19,17 +19,17 @@ md="$out/FlappingWing/modelDescription.xml"
 so="$out/FlappingWing/binaries/linux64/FlappingWing.so"
 guid=$(sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$md" | head -1)
 vr_of() { grep -o "name=\"$1\" valueReference=\"[0-9]*\"" "$md" | head -1 | sed 's/.*valueReference="\([0-9]*\)"/\1/'; }
-gcc -O2 -Wall -Wextra -o "$out/bench_host" tests/c_host/bench_host.c -ldl \
+gcc -O2 -Wall -Wextra -o "$out/bench_host" tests/c_host/bench_host.c -ldl -lm \
     -DVR_CRANK_ANGLE="$(vr_of crankAngle)" -DVR_CRANK_WORK="$(vr_of crankWork)" \
-    -DVR_LIFT="$(vr_of lift)"
+    -DVR_LIFT="$(vr_of lift)" -DVR_CRANK_TORQUE="$(vr_of crankTorque)"
 host="$out/bench_host"
 
-ir() { # total Ir of one run: ir <steps> <prescribed> [strips] [read_lift]
-    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" 2>&1 \
+ir() { # total Ir of one run: ir <steps> <prescribed> [strips] [read_lift] [vary_torque]
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" "${5:-0}" 2>&1 \
         | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
 allocs() { # heap allocations of one run
-    valgrind --tool=memcheck "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" 2>&1 \
+    valgrind --tool=memcheck "$host" "$so" "$guid" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" "${5:-0}" 2>&1 \
         | sed -n 's/.*total heap usage: \([0-9,]*\) allocs.*/\1/p' | tr -d ,
 }
 per_step() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", (a - b) / 1000 }'; }
@@ -51,6 +51,11 @@ for p in 0 1; do
     a_hi=$(allocs 1200 "$p" 0 1); a_lo=$(allocs 200 "$p" 0 1)
     echo "$mode, lift read after every doStep: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep"
 done
+
+# As a host coupling a motor model: a new crankTorque before every doStep, lift read after it.
+i_hi=$(ir 1200 0 0 1 1); i_lo=$(ir 200 0 0 1 1)
+a_hi=$(allocs 1200 0 0 1 1); a_lo=$(allocs 200 0 0 1 1)
+echo "torque-driven, crankTorque set before and lift read after every doStep: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep"
 
 for n in ${STRIPS:-}; do
     i_hi=$(ir 1200 0 "$n"); i_lo=$(ir 200 0 "$n")

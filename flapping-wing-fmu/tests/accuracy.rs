@@ -398,3 +398,38 @@ fn print_counts_by_communication_step() {
         );
     }
 }
+
+/// Evaluations per doStep of the default experiment with the motor torque held and with a
+/// new one before every doStep (a coupled host; 0.0627 + 1e-4 sin(0.01 k) N m): 10.17 and
+/// 11.11 (the first stage is then not carried over). `cargo test --release -p
+/// flapping-wing-fmu --test accuracy print_counts_with_a_changing_input -- --ignored
+/// --nocapture`.
+#[test]
+#[ignore]
+fn print_counts_with_a_changing_input() {
+    for vary in [false, true] {
+        COUNTS.set(Counts::ZERO);
+        let mut i = Instance::<VehicleFmu>::new("accuracy", Box::new(Quiet), false);
+        i.setup_experiment(None, 0.0, Some(2.0)).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        for k in 0..2000 {
+            if vary {
+                let u = crank_torque_start() + 1e-4 * (k as f64 * 0.01).sin();
+                i.set_real(&[flapping_wing_fmu::variables::VR_CRANK_TORQUE], &[u])
+                    .unwrap();
+            }
+            i.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let c = COUNTS.get();
+        let per = |x: u64| x as f64 / c.do_steps as f64;
+        eprintln!(
+            "new torque every doStep {vary}: per doStep {:.2} evaluations, {:.3} accepted / \
+             {:.3} rejected steps, {:.3} switches",
+            per(c.evaluations),
+            per(c.accepted),
+            per(c.rejected),
+            per(c.switches)
+        );
+    }
+}

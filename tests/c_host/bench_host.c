@@ -10,6 +10,7 @@
  * Exit status is non-zero if any FMI call does not return fmi2OK.
  */
 #include <dlfcn.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,7 +69,7 @@ static double now_s(void) {
 
 int main(int argc, char **argv) {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s <library.so> <guid> <steps> [step_size] [prescribed] [strips] [read_lift]\n",
+        fprintf(stderr, "usage: %s <library.so> <guid> <steps> [step_size] [prescribed] [strips] [read_lift] [vary_torque]\n",
                 argv[0]);
         return 1;
     }
@@ -81,6 +82,9 @@ int main(int argc, char **argv) {
     /* read_lift != 0: fmi2GetReal of lift after every doStep, as a host that records
      * outputs each step (fmpy simulate_fmu) does; it makes the FMU compute its outputs. */
     int read_lift = argc > 7 ? atoi(argv[7]) : 0;
+    /* vary_torque != 0: fmi2SetReal of crankTorque before every doStep, a slightly
+     * different value each time, as a host coupling a motor model does. */
+    int vary_torque = argc > 8 ? atoi(argv[8]) : 0;
 
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
@@ -94,6 +98,8 @@ int main(int argc, char **argv) {
     typedef fmi2Status (*Mode)(fmi2Component);
     typedef fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
     typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
+    typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t,
+                                  const fmi2Real *);
     typedef fmi2Status (*SetBoolean)(fmi2Component, const fmi2ValueReference *, size_t,
                                      const fmi2Boolean *);
     typedef fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference *, size_t,
@@ -105,6 +111,7 @@ int main(int argc, char **argv) {
     LOAD(Mode, fmi2ExitInitializationMode);
     LOAD(DoStep, fmi2DoStep);
     LOAD(GetReal, fmi2GetReal);
+    LOAD(SetReal, fmi2SetReal);
     LOAD(SetBoolean, fmi2SetBoolean);
     LOAD(SetInteger, fmi2SetInteger);
     LOAD(Mode, fmi2Terminate);
@@ -131,6 +138,11 @@ int main(int argc, char **argv) {
     double t = 0.0;
     double t0 = now_s();
     for (long k = 0; k < steps; k++) {
+        if (vary_torque) {
+            const fmi2ValueReference vr_torque = VR_CRANK_TORQUE;
+            fmi2Real u = 0.0627 + 1e-4 * sin(0.01 * (double)k);
+            CHECK(fmi2SetReal(c, &vr_torque, 1, &u));
+        }
         CHECK(fmi2DoStep(c, t, h, 1));
         t = (k + 1) * h;
         if (read_lift) {

@@ -309,8 +309,8 @@ impl Vehicle {
         torque: Option<f64>,
     ) -> Result<(StallMode, HeldRates), ModelError> {
         let Some(torque) = torque else {
-            let fz = self.frozen(t1);
             return Ok(with_scratch(|scratch| {
+                let fz = self.prepared(t1, t1d, scratch);
                 let rates = self.prescribed_on(&fz, t1, t1d, scratch);
                 reference_state(&scratch.strips, Acceleration::Root(0.0), rates)
             }));
@@ -321,7 +321,10 @@ impl Vehicle {
             // a located switch ends) is this one's: the same strips, the same solve.
             let (rates, acc) = match self.reused(t1, t1d, torque, scratch) {
                 Some(reused) => reused,
-                None => self.rates_on(&self.frozen(t1), t1, t1d, torque, scratch)?,
+                None => {
+                    let fz = self.prepared(t1, t1d, scratch);
+                    self.rates_on(&fz, t1, t1d, torque, scratch)?
+                }
             };
             Ok(reference_state(&scratch.strips, acc, rates))
         })
@@ -339,17 +342,18 @@ impl Vehicle {
         hints: Hints,
     ) -> Result<HeldRates, ModelError> {
         let focus = hints.focus;
-        let fz = self.frozen(t1);
         if let Some(u) = torque {
             check_finite(t1, t1d, u)?;
         }
         with_scratch(|scratch| {
-            self.fill_coefficients(&fz, t1, t1d, scratch);
+            self.prepare(t1, t1d, scratch);
             let Scratch {
                 strips,
                 breaks,
                 solved: kept,
+                built: (_, fz),
             } = &mut *scratch;
+            let fz: &Frozen = fz;
             let strips: &StripBlocks = strips;
             let n = strips.block_count();
             if n != usize::from(mode.blocks) {
@@ -363,7 +367,7 @@ impl Vehicle {
                 // The reference solve first: where it lands in the held state, its rates
                 // are the held ones, exactly.
                 let acc = solve_residual(
-                    |x| self.residual_at(&fz, strips, t1d, u, x),
+                    |x| self.residual_at(fz, strips, t1d, u, x),
                     |out| strips.breakpoints(out),
                     t1d,
                     u,
@@ -401,9 +405,9 @@ impl Vehicle {
                 }
             }
             let held = match (torque, mode.sliding) {
-                (None, _) => self.held_prescribed(&fz, strips, t1d, bits, focus),
-                (Some(u), None) => self.held_root(&fz, strips, t1d, u, bits, hints)?,
-                (Some(u), Some(s)) => self.held_sliding(&fz, strips, t1d, u, mode, s, hints),
+                (None, _) => self.held_prescribed(fz, strips, t1d, bits, focus),
+                (Some(u), None) => self.held_root(fz, strips, t1d, u, bits, hints)?,
+                (Some(u), Some(s)) => self.held_sliding(fz, strips, t1d, u, mode, s, hints),
             };
             let held = HeldRates {
                 margin: held.margin + MARGIN_SLACK,

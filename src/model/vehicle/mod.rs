@@ -38,6 +38,7 @@ pub struct Vehicle {
 }
 
 /// Load terms that do not depend on the crank acceleration.
+#[derive(Debug, Clone, Copy, Default)]
 struct Frozen {
     pose: Pose,
     reflected: Reflected,
@@ -192,12 +193,15 @@ impl Vehicle {
         crank_torque: f64,
     ) -> Result<Rates, ModelError> {
         check_finite(t1, t1d, crank_torque)?;
-        let fz = self.frozen(t1);
-        with_scratch(|scratch| self.rates_on(&fz, t1, t1d, crank_torque, scratch)).map(|(r, _)| r)
+        with_scratch(|scratch| {
+            let fz = self.prepared(t1, t1d, scratch);
+            self.rates_on(&fz, t1, t1d, crank_torque, scratch)
+        })
+        .map(|(r, _)| r)
     }
 
-    /// [`Self::rates_torque_driven`] on the frozen terms, with the solved acceleration; leaves
-    /// the strip coefficients in `scratch.strips`.
+    /// [`Self::rates_torque_driven`] on the terms [`Self::prepared`] at (t1, t1d), with the
+    /// solved acceleration.
     fn rates_on(
         &self,
         fz: &Frozen,
@@ -206,7 +210,7 @@ impl Vehicle {
         crank_torque: f64,
         scratch: &mut Scratch,
     ) -> Result<(Rates, Acceleration), ModelError> {
-        let acc = self.solve_on(fz, t1, t1d, crank_torque, scratch)?;
+        let acc = self.solve_on(fz, t1d, crank_torque, scratch)?;
         let rates = Self::solved_rates(&scratch.strips, acc, crank_torque);
         let solved = Solved {
             rates: Some(rates),
@@ -270,14 +274,14 @@ impl Vehicle {
     /// The load torque and air power of the crank turning at the constant speed `t1d`
     /// (what [`Self::snapshot`] gives at t1dd = 0, to rounding), with one strip pass.
     pub fn rates_prescribed(&self, t1: f64, t1d: f64) -> Rates {
-        let fz = self.frozen(t1);
-        with_scratch(|scratch| self.prescribed_on(&fz, t1, t1d, scratch))
+        with_scratch(|scratch| {
+            let fz = self.prepared(t1, t1d, scratch);
+            self.prescribed_on(&fz, t1, t1d, scratch)
+        })
     }
 
-    /// [`Self::rates_prescribed`] on the frozen terms; leaves the strip coefficients in
-    /// `scratch.strips`.
+    /// [`Self::rates_prescribed`] on the terms [`Self::prepared`] at (t1, t1d).
     fn prescribed_on(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) -> Rates {
-        self.fill_coefficients(fz, t1, t1d, scratch);
         let sums = scratch.strips.sums(0.0);
         let r = &fz.reflected;
         let q_spring = fz.spring_torque();
@@ -295,11 +299,28 @@ impl Vehicle {
         rates
     }
 
-    /// Fills `scratch.strips` with both wings' strip coefficients at (t1, t1d).
-    fn fill_coefficients(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) {
-        scratch.solved = None;
+    /// Makes `scratch.strips` hold both wings' strip coefficients at (t1, t1d) and
+    /// `scratch.built` the frozen terms at t1: both kept from the last build if it was at
+    /// exactly this point (where a step ended, the outputs and the next step's first
+    /// evaluation under a new motor torque are), else computed.
+    fn prepare(&self, t1: f64, t1d: f64, scratch: &mut Scratch) {
+        let key = self.solve_key(t1, t1d, None);
+        if scratch.is_built_at(key) {
+            return;
+        }
+        // Computed in its place (a Frozen is ~400 bytes: a copy is measurable here).
+        let fz = scratch.built_mut(key);
+        fz.pose = self.linkage.pose(t1);
+        fz.reflected = self.inertia.reflected(&self.linkage, t1, &fz.pose);
+        fz.springs = wing_springs(&self.params, &self.linkage, &fz.pose);
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
         scratch.strips.build(&self.aero, &motions);
+    }
+
+    /// [`Self::prepare`], with a copy of the frozen terms.
+    fn prepared(&self, t1: f64, t1d: f64, scratch: &mut Scratch) -> Frozen {
+        self.prepare(t1, t1d, scratch);
+        scratch.built.1
     }
 
     /// The load-torque residual at crank acceleration `a` from the folded strip coefficients.
@@ -315,16 +336,14 @@ impl Vehicle {
         inertia + r.g + -q_aero + -q_spring - torque
     }
 
-    /// [`Self::solve_acceleration`] on the frozen terms, with the strip buffers of `scratch`.
+    /// [`Self::solve_acceleration`] on the terms [`Self::prepared`] at (t1, t1d).
     fn solve_on(
         &self,
         fz: &Frozen,
-        t1: f64,
         t1d: f64,
         crank_torque: f64,
         scratch: &mut Scratch,
     ) -> Result<Acceleration, ModelError> {
-        self.fill_coefficients(fz, t1, t1d, scratch);
         let Scratch { strips, breaks, .. } = scratch;
         let strips: &StripBlocks = strips;
         solve_residual(

@@ -5,21 +5,49 @@ use std::cell::RefCell;
 use std::sync::atomic::AtomicU64;
 
 use super::solve::Acceleration;
-use super::Rates;
+use super::{Frozen, Rates};
 use crate::model::aero::StripBlocks;
 
 /// Strip coefficients and stall breakpoints of one evaluation, kept per thread so that an
 /// evaluation allocates nothing once the buffers have grown to the strip count.
-#[derive(Default)]
 pub(super) struct Scratch {
     pub(super) strips: StripBlocks,
     pub(super) breaks: Vec<f64>,
-    /// Where `strips` were computed and what was solved on them: the outputs read right
-    /// after a step are at the state of its last evaluation, and reuse it.
+    /// Where `strips` were built (the key's torque is `None`; no vehicle's key before the
+    /// first build) and the frozen terms there.
+    pub(super) built: (SolveKey, Frozen),
+    /// What was solved on `strips`: the outputs read right after a step are at the state of
+    /// its last evaluation, and reuse it.
     pub(super) solved: Option<(SolveKey, Solved)>,
 }
 
+impl Default for Scratch {
+    fn default() -> Self {
+        Self {
+            strips: StripBlocks::default(),
+            breaks: Vec::new(),
+            // Vehicle ids count up from 0: this key is no vehicle's.
+            built: (SolveKey::new(u64::MAX, 0.0, 0.0, None), Frozen::default()),
+            solved: None,
+        }
+    }
+}
+
 impl Scratch {
+    /// Records that `strips` are being built at `key` (a key without torque); the frozen
+    /// terms there are to be written into the result; what was solved on the previous
+    /// strips is forgotten.
+    pub(super) fn built_mut(&mut self, key: SolveKey) -> &mut Frozen {
+        self.solved = None;
+        self.built.0 = key;
+        &mut self.built.1
+    }
+
+    /// Whether `strips` were built at exactly `key`.
+    pub(super) fn is_built_at(&self, key: SolveKey) -> bool {
+        self.built.0 == key
+    }
+
     /// Records that `solved` was computed on `strips` at `key`.
     pub(super) fn remember(&mut self, key: SolveKey, solved: Solved) {
         self.solved = Some((key, solved));

@@ -174,9 +174,9 @@ impl Vehicle {
             return Ok(self.prescribed_snapshot(t1, t1d));
         };
         check_finite(t1, t1d, torque)?;
-        let fz = self.frozen(t1);
-        let cos_phi = Self::flap_cosines(&fz);
         with_scratch(|scratch| {
+            let fz = self.prepared(t1, t1d, scratch);
+            let cos_phi = Self::flap_cosines(&fz);
             let (rates, acc) = match self.reused(t1, t1d, torque, scratch) {
                 Some(reused) => reused,
                 None => self.rates_on(&fz, t1, t1d, torque, scratch)?,
@@ -200,9 +200,9 @@ impl Vehicle {
 
     /// The snapshot and rates at the prescribed crank speed `t1d`.
     fn prescribed_snapshot(&self, t1: f64, t1d: f64) -> (Snapshot, Rates) {
-        let fz = self.frozen(t1);
-        let cos_phi = Self::flap_cosines(&fz);
         with_scratch(|scratch| {
+            let fz = self.prepared(t1, t1d, scratch);
+            let cos_phi = Self::flap_cosines(&fz);
             let kept = scratch.solved_at(self.solve_key(t1, t1d, None));
             let rates = match kept.and_then(|s| s.rates) {
                 Some(rates) => rates,
