@@ -36,14 +36,14 @@ fn run(prescribed: bool, strips: i32, steps: u32) -> Vec<u64> {
 #[test]
 fn avx_and_sse2_lanes_give_the_same_bits() {
     let wide = avx_in_use();
+    // The AVX lanes need x86-64-v3 (AVX2, FMA, BMI1/2, LZCNT, ...): never without AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    assert_eq!(
-        wide,
-        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma"),
-        "the AVX lanes are used exactly where the CPU has them"
+    assert!(
+        !wide || (std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")),
+        "AVX lanes on a CPU without AVX2 and FMA"
     );
     if !wide {
-        eprintln!("no AVX lanes on this CPU: only the SSE2 lanes run");
+        eprintln!("no AVX lanes on this CPU: only the SSE2 lanes run (the comparison is vacuous)");
     }
     let v = Vehicle::new(Params::default()).unwrap();
     let mut runs = Vec::new();
