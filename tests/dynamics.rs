@@ -78,8 +78,8 @@ fn centres(v: &Vehicle, t1: f64) -> Vec<(f64, f64, [f64; 2], f64)> {
         out.push((
             m.coupler,
             g.coupler_length,
-            at(a, 0.5 * g.coupler_length, lp.coupler.value),
-            lp.coupler.value,
+            at(a, 0.5 * g.coupler_length, lp.coupler().value),
+            lp.coupler().value,
         ));
         out.push((
             m.rocker,

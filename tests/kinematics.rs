@@ -12,9 +12,9 @@ fn linkage() -> Linkage {
 fn angles(link: &Linkage, t1: f64) -> [(f64, f64, f64); 6] {
     let p = link.pose(t1);
     [
-        p.right.coupler,
+        p.right.coupler(),
         p.right.rocker,
-        p.left.coupler,
+        p.left.coupler(),
         p.left.rocker,
         p.flap_right,
         p.flap_left,
@@ -177,9 +177,13 @@ fn pose_directions_are_the_unit_vectors_of_its_angles() {
             );
         };
         close(p.crank_dir, t1, "crank");
-        close(p.right.coupler_dir, p.right.coupler.value, "right coupler");
+        close(
+            p.right.coupler_dir,
+            p.right.coupler().value,
+            "right coupler",
+        );
         close(p.right.rocker_dir, p.right.rocker.value, "right rocker");
-        close(p.left.coupler_dir, p.left.coupler.value, "left coupler");
+        close(p.left.coupler_dir, p.left.coupler().value, "left coupler");
         close(p.left.rocker_dir, p.left.rocker.value, "left rocker");
         close(p.psi_dir_right, p.psi_right.value, "right wing");
         close(p.psi_dir_left, p.psi_left.value, "left wing");

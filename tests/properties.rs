@@ -26,7 +26,7 @@ fn linkage() -> impl Strategy<Value = Params> {
             // where finite differences are meaningful.
             let ok = (0..72).all(|k| {
                 let pose = v.linkage().pose(2.0 * PI * k as f64 / 72.0);
-                (pose.right.coupler.value - pose.right.rocker.value)
+                (pose.right.coupler().value - pose.right.rocker.value)
                     .sin()
                     .abs()
                     > 0.2
@@ -48,9 +48,9 @@ proptest! {
         prop_assert!(link.left.residual(t1, &c.left) < 1e-12);
         for (a, b, x) in [
             (m.right.rocker, q.right.rocker, c.right.rocker),
-            (m.right.coupler, q.right.coupler, c.right.coupler),
+            (m.right.coupler(), q.right.coupler(), c.right.coupler()),
             (m.left.rocker, q.left.rocker, c.left.rocker),
-            (m.left.coupler, q.left.coupler, c.left.coupler),
+            (m.left.coupler(), q.left.coupler(), c.left.coupler()),
         ] {
             // With |sin mu| > 0.2 the derivatives are O(10) at most: FD error < 1e-8 * scale.
             let fd1 = angle_diff(b.value, a.value) / (2.0 * h);

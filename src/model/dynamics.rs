@@ -5,7 +5,7 @@
 
 use nalgebra::Vector2;
 
-use super::kinematics::{perp, Angle, Linkage, Pose};
+use super::kinematics::{perp, Linkage, Pose, Slopes};
 use super::params::Params;
 
 /// Reflected inertia and gravity terms at one crank angle.
@@ -53,7 +53,7 @@ impl LinkInertia {
     }
 
     /// D, C, G and V at the pose of crank angle t1.
-    pub fn reflected(&self, linkage: &Linkage, t1: f64, pose: &Pose) -> Reflected {
+    pub fn reflected(&self, linkage: &Linkage, pose: &Pose) -> Reflected {
         let l1 = linkage.right.l1;
         // Crank: centre (l1/2) e(t1), rotating at t1d.
         let mut acc = Acc::default();
@@ -61,11 +61,7 @@ impl LinkInertia {
         acc.body(
             self.m1,
             self.m1 * l1 * l1 / 12.0,
-            Angle {
-                value: t1,
-                d1: 1.0,
-                d2: 0.0,
-            },
+            Slopes { d1: 1.0, d2: 0.0 },
             (0.5 * l1 * e1).y,
             0.5 * l1 * perp(e1),
             -0.5 * l1 * e1,
@@ -79,7 +75,7 @@ impl LinkInertia {
             ),
             (&linkage.left, &pose.left, pose.psi_left, pose.psi_dir_left),
         ] {
-            let (coupler, rocker) = (lp.coupler, lp.rocker);
+            let (coupler, rocker) = (lp.coupler_slopes, lp.rocker);
             let (e2, e3) = (lp.coupler_dir, lp.rocker_dir);
             let l2 = bar.l2;
             let l3 = bar.l3;
@@ -119,8 +115,8 @@ struct Acc {
 
 impl Acc {
     /// A body of mass m and central inertia i whose centre is at height y with velocity
-    /// Jacobian j = dG/dt1 and its derivative jp, turning with angle w(t1).
-    fn body(&mut self, m: f64, i: f64, w: Angle, y: f64, j: Vector2<f64>, jp: Vector2<f64>) {
+    /// Jacobian j = dG/dt1 and its derivative jp, turning with an angle of slopes `w`.
+    fn body(&mut self, m: f64, i: f64, w: Slopes, y: f64, j: Vector2<f64>, jp: Vector2<f64>) {
         self.d += m * j.norm_squared() + i * w.d1 * w.d1;
         self.dp += 2.0 * m * j.dot(&jp) + 2.0 * i * w.d1 * w.d2;
         self.mh += m * y;

@@ -39,17 +39,39 @@ pub struct Angle {
     pub d2: f64,
 }
 
+/// The first and second derivatives of an angle with respect to the crank angle t1.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Slopes {
+    /// d/dt1 [-].
+    pub d1: f64,
+    /// d^2/dt1^2 [1/rad].
+    pub d2: f64,
+}
+
 /// Coupler and rocker angles of one loop at one crank angle.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LoopPose {
-    /// Coupler angle (t2 or t4).
-    pub coupler: Angle,
+    /// The coupler angle's (t2 or t4) derivatives; the angle itself is [`LoopPose::coupler`]
+    /// (only the outputs need it: its atan2 is not paid in every evaluation).
+    pub coupler_slopes: Slopes,
     /// Rocker angle (t3 or t5), direction B -> C.
     pub rocker: Angle,
     /// e(coupler angle), the unit vector A -> B.
     pub coupler_dir: Vector2<f64>,
     /// e(rocker angle), the unit vector B -> C.
     pub rocker_dir: Vector2<f64>,
+}
+
+impl LoopPose {
+    /// The coupler angle (t2 or t4) [rad], in (-pi, pi], with its derivatives.
+    pub fn coupler(&self) -> Angle {
+        let e2 = self.coupler_dir;
+        Angle {
+            value: e2.y.atan2(e2.x),
+            d1: self.coupler_slopes.d1,
+            d2: self.coupler_slopes.d2,
+        }
+    }
 }
 
 /// Which side of the line A-C the joint B lies on: B = C + l3 e(beta + sigma*gamma), where beta
@@ -114,7 +136,6 @@ impl FourBar {
         let ab = b - a;
         let e2 = ab / ab.norm();
         let e3 = -e_phi;
-        let t2 = e2.y.atan2(e2.x);
         let t3 = e3.y.atan2(e3.x);
 
         // Differentiated loop: l2 e'(t2) t2' + l3 e'(t3) t3' = -l1 e'(t1).
@@ -130,11 +151,7 @@ impl FourBar {
             .solve(&rhs2)
             .unwrap_or_else(|| Vector2::new(f64::NAN, f64::NAN));
         LoopPose {
-            coupler: Angle {
-                value: t2,
-                d1: d1.x,
-                d2: d2.x,
-            },
+            coupler_slopes: Slopes { d1: d1.x, d2: d2.x },
             rocker: Angle {
                 value: t3,
                 d1: d1.y,
@@ -147,7 +164,7 @@ impl FourBar {
 
     /// Loop-closure residual |l1 e(t1) + l2 e(t2) + l3 e(t3) - C| [m].
     pub fn residual(&self, t1: f64, pose: &LoopPose) -> f64 {
-        (self.l1 * e(t1) + self.l2 * e(pose.coupler.value) + self.l3 * e(pose.rocker.value)
+        (self.l1 * e(t1) + self.l2 * e(pose.coupler().value) + self.l3 * e(pose.rocker.value)
             - self.pivot)
             .norm()
     }

@@ -83,7 +83,7 @@ pub fn in_phase_reflected(v: &Vehicle, t1: f64) -> (Reflected, Pose) {
     pose.psi_left = pose.psi_right;
     pose.psi_dir_left = pose.psi_dir_right;
     pose.flap_left = pose.flap_right;
-    (inertia.reflected(&link, t1, &pose), pose)
+    (inertia.reflected(&link, &pose), pose)
 }
 
 fn torsion_json(

@@ -110,7 +110,7 @@ impl Vehicle {
 
     fn frozen(&self, t1: f64) -> Frozen {
         let pose = self.linkage.pose(t1);
-        let reflected = self.inertia.reflected(&self.linkage, t1, &pose);
+        let reflected = self.inertia.reflected(&self.linkage, &pose);
         let springs = wing_springs(&self.params, &self.linkage, &pose);
         Frozen {
             pose,
@@ -311,7 +311,7 @@ impl Vehicle {
         // Computed in its place (a Frozen is ~400 bytes: a copy is measurable here).
         let fz = scratch.built_mut(key);
         fz.pose = self.linkage.pose(t1);
-        fz.reflected = self.inertia.reflected(&self.linkage, t1, &fz.pose);
+        fz.reflected = self.inertia.reflected(&self.linkage, &fz.pose);
         fz.springs = wing_springs(&self.params, &self.linkage, &fz.pose);
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
         scratch.strips.build(&self.aero, &motions);
