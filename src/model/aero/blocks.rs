@@ -197,16 +197,22 @@ impl StripBlocks {
     /// acceleration 0, with its gain dphi/dt1 in `flap_gain` by which its flap moment enters
     /// the crank torque). Both wings share the crank angle and speed, so the pitch of each
     /// strip is shared; its sine and cosine follow the span by angle addition (the feathering
-    /// twist is affine in y).
-    pub fn build(&mut self, m: &StripModel, motions: &[WingMotion; 2]) {
-        dispatch!(|isa: L| self.build_in::<L>(isa, m, motions))
+    /// twist is affine in y). `crank_sin_cos` is `motions[0].crank_angle.sin_cos()` (the
+    /// kinematics have it already).
+    pub fn build(&mut self, m: &StripModel, motions: &[WingMotion; 2], crank_sin_cos: (f64, f64)) {
+        dispatch!(|isa: L| self.build_in::<L>(isa, m, motions, crank_sin_cos))
     }
 
     #[inline(always)]
-    fn build_in<L: Lane>(&mut self, isa: L::Isa, m: &StripModel, motions: &[WingMotion; 2]) {
+    fn build_in<L: Lane>(
+        &mut self,
+        isa: L::Isa,
+        m: &StripModel,
+        motions: &[WingMotion; 2],
+        (s1, c1): (f64, f64),
+    ) {
         let (c, u, rho) = (m.chord, m.speed, m.rho);
         let m0 = &motions[0];
-        let (s1, c1) = m0.crank_angle.sin_cos();
         let w = m0.crank_speed;
         let (f_prime, g_over_k) = m.theodorsen(c * w.abs() / (2.0 * u));
         let ar = m.aspect_ratio;

@@ -314,7 +314,9 @@ impl Vehicle {
         fz.reflected = self.inertia.reflected(&self.linkage, &fz.pose);
         fz.springs = wing_springs(&self.params, &self.linkage, &fz.pose);
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
-        scratch.strips.build(&self.aero, &motions);
+        // e(t1) = (cos t1, sin t1), by the same sin_cos the build would call.
+        let e1 = fz.pose.crank_dir;
+        scratch.strips.build(&self.aero, &motions, (e1.y, e1.x));
     }
 
     /// [`Self::prepare`], with a copy of the frozen terms.
