@@ -274,6 +274,20 @@ impl StallMode {
         mode
     }
 
+    /// Whether `acc` on `strips` lands in this stall state: `StallMode::of(strips, acc) ==
+    /// *self`, without building the 1 KB state where `acc` is a root.
+    fn is_reached(&self, strips: &StripBlocks, acc: Acceleration) -> bool {
+        let n = strips.block_count();
+        match acc {
+            Acceleration::Root(a) if usize::from(self.blocks) == n => {
+                self.sliding.is_none()
+                    && self.flip[..n].iter().all(|&f| f == 0)
+                    && strips.is_state_at(a, &self.bits[..n])
+            }
+            _ => Self::of(strips, acc) == *self,
+        }
+    }
+
     /// Whether the crank acceleration sits on a strip's stall limit.
     pub fn is_sliding(&self) -> bool {
         self.sliding.is_some()
@@ -373,9 +387,8 @@ impl Vehicle {
                     u,
                     breaks,
                 )?;
-                let reached = StallMode::of(strips, acc);
                 let key = self.solve_key(t1, t1d, torque);
-                if reached != *mode {
+                if !mode.is_reached(strips, acc) {
                     // Kept for a stall-state query at this point (the end of a located
                     // switch), which then needs no build and no solve.
                     let solved = Solved {
