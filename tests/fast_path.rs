@@ -305,3 +305,34 @@ fn any_strip_count_equals_the_strip_model() {
         }
     }
 }
+
+/// The one-pass sums and forces of the constant-speed cycle are those of the two passes, bit
+/// for bit (7 strips: a partly filled block; stalled strips included).
+#[test]
+fn sums_and_forces_in_one_pass_equal_the_two_passes() {
+    for v in vehicles() {
+        let m = v.strip_model();
+        for k in 0..36 {
+            let t1 = 2.0 * PI * k as f64 / 36.0 + 0.02;
+            for t1d in [3.0, 22.0, -15.0] {
+                let mut blocks = StripBlocks::default();
+                blocks.build(m, &motions(&v, t1, t1d), t1.sin_cos());
+                let cos_phi = [0.9, 0.8];
+                for a in [0.0, 350.0, -2000.0] {
+                    let (sums, forces) = blocks.sums_forces(a, cos_phi);
+                    let (s2, f2) = (blocks.sums(a), blocks.forces(a, cos_phi));
+                    let bits = |s: &flapping_wing::model::aero::StripSums| {
+                        [s.torque.to_bits(), s.power.to_bits()]
+                    };
+                    assert_eq!(
+                        bits(&sums),
+                        bits(&s2),
+                        "sums at t1 {t1}, {t1d} rad/s, a {a}"
+                    );
+                    let fb = |f: [(f64, f64); 2]| f.map(|(l, t)| [l.to_bits(), t.to_bits()]);
+                    assert_eq!(fb(forces), fb(f2), "forces at t1 {t1}, {t1d} rad/s, a {a}");
+                }
+            }
+        }
+    }
+}

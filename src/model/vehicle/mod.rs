@@ -283,6 +283,19 @@ impl Vehicle {
     /// [`Self::rates_prescribed`] on the terms [`Self::prepared`] at (t1, t1d).
     fn prescribed_on(&self, fz: &Frozen, t1: f64, t1d: f64, scratch: &mut Scratch) -> Rates {
         let sums = scratch.strips.sums(0.0);
+        self.prescribed_from(fz, t1, t1d, sums, scratch)
+    }
+
+    /// The rates at prescribed speed from the strip sums at t1dd = 0 (remembered as the solve
+    /// at (t1, t1d)).
+    fn prescribed_from(
+        &self,
+        fz: &Frozen,
+        t1: f64,
+        t1d: f64,
+        sums: StripSums,
+        scratch: &mut Scratch,
+    ) -> Rates {
         let r = &fz.reflected;
         let q_spring = fz.spring_torque();
         let rates = Rates {

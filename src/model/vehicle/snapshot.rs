@@ -204,11 +204,14 @@ impl Vehicle {
             let fz = self.prepared(t1, t1d, scratch);
             let cos_phi = Self::flap_cosines(&fz);
             let kept = scratch.solved_at(self.solve_key(t1, t1d, None));
-            let rates = match kept.and_then(|s| s.rates) {
-                Some(rates) => rates,
-                None => self.prescribed_on(&fz, t1, t1d, scratch),
+            let (rates, forces) = match kept.and_then(|s| s.rates) {
+                Some(rates) => (rates, scratch.strips.forces(0.0, cos_phi)),
+                None => {
+                    // The sums and the forces in one pass (the constant-speed cycle's case).
+                    let (sums, forces) = scratch.strips.sums_forces(0.0, cos_phi);
+                    (self.prescribed_from(&fz, t1, t1d, sums, scratch), forces)
+                }
             };
-            let forces = scratch.strips.forces(0.0, cos_phi);
             (self.snapshot_from(&fz, t1, t1d, &rates, forces), rates)
         })
     }
