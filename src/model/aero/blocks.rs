@@ -502,49 +502,46 @@ impl StripBlocks {
     /// Lift and thrust [N] of each wing (right, left) at crank acceleration `a`, with the flap
     /// angles' cosines `cos_phi`: what [`StripModel::wing_loads`] gives, to rounding.
     pub fn forces(&self, a: f64, cos_phi: [f64; 2]) -> [(f64, f64); 2] {
-        dispatch!(|isa: L| {
-            let av = L::of(isa, a);
-            let mut out = [(0.0, 0.0); 2];
-            for (wing, blocks) in self.blocks.chunks(self.per_wing.max(1)).enumerate() {
-                let (mut lift, mut thrust) = (L::of(isa, 0.0), L::of(isa, 0.0));
-                for b in blocks {
-                    let b = b.lanes::<L>(isa);
-                    let att = attached(self, isa, b.le0 + b.le1 * av);
-                    let (dn, dfx) = forces(self, isa, &b, av, att);
-                    lift += dn * b.cos_t + dfx * b.sin_t;
-                    thrust += dfx * b.cos_t - dn * b.sin_t;
-                }
-                out[wing] = (cos_phi[wing] * lane_sum(lift), lane_sum(thrust));
-            }
-            out
-        })
+        dispatch!(|isa: L| self.forces_pass::<L, false>(isa, a, cos_phi).1)
     }
 
     /// [`Self::sums`] and [`Self::forces`] at `a` in one pass over the blocks, bit for bit.
     pub fn sums_forces(&self, a: f64, cos_phi: [f64; 2]) -> (StripSums, [(f64, f64); 2]) {
-        dispatch!(|isa: L| {
-            let av = L::of(isa, a);
-            let (mut power, mut torque) = (L::of(isa, 0.0), L::of(isa, 0.0));
-            let mut out = [(0.0, 0.0); 2];
-            for (wing, blocks) in self.blocks.chunks(self.per_wing.max(1)).enumerate() {
-                let (mut lift, mut thrust) = (L::of(isa, 0.0), L::of(isa, 0.0));
-                for b in blocks {
-                    let b = b.lanes::<L>(isa);
-                    let att = attached(self, isa, b.le0 + b.le1 * av);
-                    let (dn, dfx) = forces(self, isa, &b, av, att);
+        dispatch!(|isa: L| self.forces_pass::<L, true>(isa, a, cos_phi))
+    }
+
+    /// Both wings' (lift, thrust) at `a`, and with `SUMS` Q_aero and the air power in the same
+    /// pass (zero without).
+    #[inline(always)]
+    fn forces_pass<L: Lane, const SUMS: bool>(
+        &self,
+        isa: L::Isa,
+        a: f64,
+        cos_phi: [f64; 2],
+    ) -> (StripSums, [(f64, f64); 2]) {
+        let av = L::of(isa, a);
+        let (mut power, mut torque) = (L::of(isa, 0.0), L::of(isa, 0.0));
+        let mut out = [(0.0, 0.0); 2];
+        for (wing, blocks) in self.blocks.chunks(self.per_wing.max(1)).enumerate() {
+            let (mut lift, mut thrust) = (L::of(isa, 0.0), L::of(isa, 0.0));
+            for b in blocks {
+                let b = b.lanes::<L>(isa);
+                let att = attached(self, isa, b.le0 + b.le1 * av);
+                let (dn, dfx) = forces(self, isa, &b, av, att);
+                if SUMS {
                     power += b.p0 * dn + b.p1 * dfx;
                     torque += block_torque(&b, av, att);
-                    lift += dn * b.cos_t + dfx * b.sin_t;
-                    thrust += dfx * b.cos_t - dn * b.sin_t;
                 }
-                out[wing] = (cos_phi[wing] * lane_sum(lift), lane_sum(thrust));
+                lift += dn * b.cos_t + dfx * b.sin_t;
+                thrust += dfx * b.cos_t - dn * b.sin_t;
             }
-            let sums = StripSums {
-                torque: lane_sum(torque),
-                power: lane_sum(power),
-            };
-            (sums, out)
-        })
+            out[wing] = (cos_phi[wing] * lane_sum(lift), lane_sum(thrust));
+        }
+        let sums = StripSums {
+            torque: lane_sum(torque),
+            power: lane_sum(power),
+        };
+        (sums, out)
     }
 
     /// Crank accelerations at which a strip changes its stall state (appended to `out`).
