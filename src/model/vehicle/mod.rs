@@ -109,14 +109,17 @@ impl Vehicle {
     }
 
     fn frozen(&self, t1: f64) -> Frozen {
-        let pose = self.linkage.pose(t1);
-        let reflected = self.inertia.reflected(&self.linkage, &pose);
-        let springs = wing_springs(&self.params, &self.linkage, &pose);
-        Frozen {
-            pose,
-            reflected,
-            springs,
-        }
+        let mut fz = Frozen::default();
+        self.frozen_into(t1, &mut fz);
+        fz
+    }
+
+    /// The frozen terms at t1, written into `fz` (in place: a Frozen is ~400 bytes, and
+    /// [`Self::prepare`] keeps it in the scratch, where a copy is measurable).
+    fn frozen_into(&self, t1: f64, fz: &mut Frozen) {
+        fz.pose = self.linkage.pose(t1);
+        fz.reflected = self.inertia.reflected(&self.linkage, &fz.pose);
+        fz.springs = wing_springs(&self.params, &self.linkage, &fz.pose);
     }
 
     /// Motion of both wings at (t1, t1d, t1dd).
@@ -321,11 +324,8 @@ impl Vehicle {
         if scratch.is_built_at(key) {
             return;
         }
-        // Computed in its place (a Frozen is ~400 bytes: a copy is measurable here).
         let fz = scratch.built_mut(key);
-        fz.pose = self.linkage.pose(t1);
-        fz.reflected = self.inertia.reflected(&self.linkage, &fz.pose);
-        fz.springs = wing_springs(&self.params, &self.linkage, &fz.pose);
+        self.frozen_into(t1, fz);
         let motions = Self::wing_motions(&fz.pose, t1, t1d, 0.0);
         // e(t1) = (cos t1, sin t1), by the same sin_cos the build would call.
         let e1 = fz.pose.crank_dir;
