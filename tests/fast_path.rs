@@ -32,7 +32,8 @@ fn vehicles() -> Vec<Vehicle> {
 }
 
 /// Q_aero and the air power from the coefficients equal the full strip model's sums at any
-/// crank acceleration, stalled strips included.
+/// crank acceleration, stalled strips included; the one pass of sums and forces (the
+/// constant-speed cycle's) gives the bits of the two passes.
 #[test]
 fn coefficient_sums_equal_the_strip_model() {
     for v in vehicles() {
@@ -44,6 +45,12 @@ fn coefficient_sums_equal_the_strip_model() {
                 blocks.build(m, &motions(&v, t1, t1d), t1.sin_cos());
                 for a in [0.0, 350.0, -2000.0, 1e4] {
                     let s = blocks.sums(a);
+                    let cos_phi = [0.9, 0.8];
+                    let (s1, f1) = blocks.sums_forces(a, cos_phi);
+                    let bits = |x: [f64; 2]| x.map(f64::to_bits);
+                    assert_eq!(bits([s1.torque, s1.power]), bits([s.torque, s.power]));
+                    let f2 = blocks.forces(a, cos_phi);
+                    assert_eq!(f1.map(|(l, t)| bits([l, t])), f2.map(|(l, t)| bits([l, t])));
                     let pose = v.linkage().pose(t1);
                     let w = v.wings(t1, t1d, a);
                     let torque = w[0].flap_moment * pose.flap_right.d1
@@ -302,37 +309,6 @@ fn any_strip_count_equals_the_strip_model() {
             let (snap, _) = v.snapshot_one_pass(t1, t1d, Some(0.06)).unwrap();
             let full = v.snapshot_torque_driven(t1, t1d, 0.06).unwrap();
             assert_outputs_close(&snap, &full, 1e-9);
-        }
-    }
-}
-
-/// The one-pass sums and forces of the constant-speed cycle are those of the two passes, bit
-/// for bit (7 strips: a partly filled block; stalled strips included).
-#[test]
-fn sums_and_forces_in_one_pass_equal_the_two_passes() {
-    for v in vehicles() {
-        let m = v.strip_model();
-        for k in 0..36 {
-            let t1 = 2.0 * PI * k as f64 / 36.0 + 0.02;
-            for t1d in [3.0, 22.0, -15.0] {
-                let mut blocks = StripBlocks::default();
-                blocks.build(m, &motions(&v, t1, t1d), t1.sin_cos());
-                let cos_phi = [0.9, 0.8];
-                for a in [0.0, 350.0, -2000.0] {
-                    let (sums, forces) = blocks.sums_forces(a, cos_phi);
-                    let (s2, f2) = (blocks.sums(a), blocks.forces(a, cos_phi));
-                    let bits = |s: &flapping_wing::model::aero::StripSums| {
-                        [s.torque.to_bits(), s.power.to_bits()]
-                    };
-                    assert_eq!(
-                        bits(&sums),
-                        bits(&s2),
-                        "sums at t1 {t1}, {t1d} rad/s, a {a}"
-                    );
-                    let fb = |f: [(f64, f64); 2]| f.map(|(l, t)| [l.to_bits(), t.to_bits()]);
-                    assert_eq!(fb(forces), fb(f2), "forces at t1 {t1}, {t1d} rad/s, a {a}");
-                }
-            }
         }
     }
 }
