@@ -66,6 +66,10 @@ pub struct VehicleFmu {
     prescribed_speed: Option<f64>,
     /// The stall state where the last co-simulation step ended.
     carry: std::cell::Cell<Option<stepping::Carry>>,
+    /// The crank angle's start value [rad]: where the revolution table starts.
+    angle_origin: f64,
+    /// At prescribed speed, the integrals over one revolution (built on demand).
+    table: std::cell::RefCell<Option<Box<stepping::RevolutionTable>>>,
 }
 
 impl VehicleFmu {
@@ -124,6 +128,8 @@ impl Model for VehicleFmu {
                 .prescribed_speed
                 .then(|| settings.prescribed_crank_speed()),
             carry: std::cell::Cell::new(None),
+            angle_origin: settings.crank_angle_start,
+            table: std::cell::RefCell::new(None),
         })
     }
 
@@ -187,6 +193,11 @@ impl Model for VehicleFmu {
             torque_driven
         }) {
             return None;
+        }
+        if let Some(w) = self.prescribed_speed.filter(|_| stepping::TABULATED.get()) {
+            return Some(stepping::step_prescribed(
+                self, w, t, x, t_end, h_start, opts, budget,
+            ));
         }
         Some(stepping::step(
             self, t, x, f0, t_end, u[0], h_start, opts, budget,

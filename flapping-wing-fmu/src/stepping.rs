@@ -10,7 +10,10 @@
 use std::cell::Cell;
 
 use flapping_wing::model::{Hints, Limit, StallMode, Vehicle};
-use flapping_wing::solver::{integrate_hybrid, Held, Hybrid, Options, Purpose, SolverError};
+use flapping_wing::solver::{
+    integrate_hybrid, Held, Hybrid, ModalIntegrand, Options, PeriodicTable, Purpose, SolverError,
+    TableWork,
+};
 
 use crate::{VehicleFmu, VehicleStates};
 
@@ -22,6 +25,9 @@ thread_local! {
     /// comparison of both integrations (tests/accuracy.rs); the others take the FMI layer's.
     /// Default: both.
     pub static LOCATED: Cell<Located> = const { Cell::new((true, true)) };
+    /// Whether this thread's instances at prescribed speed take the revolution table
+    /// ([`step_prescribed`]) rather than the located integration. Default: the table.
+    pub static TABULATED: Cell<bool> = const { Cell::new(true) };
     /// What this thread's located steps did since it was last reset (for the analyses of
     /// tests/accuracy.rs).
     pub static COUNTS: Cell<Counts> = const { Cell::new(Counts::ZERO) };
@@ -32,7 +38,8 @@ thread_local! {
 pub struct Counts {
     /// Co-simulation steps (fmi2DoStep calls that took the located integration).
     pub do_steps: u64,
-    /// Evaluations (held and stall-state queries).
+    /// Evaluations (held and stall-state queries; at prescribed speed, those that extended
+    /// the revolution table).
     pub evaluations: u64,
     /// Accepted integration steps (a step cut at a switch counts as one).
     pub accepted: u64,
@@ -209,4 +216,141 @@ pub(crate) fn step(
         margin: out.end_margin,
     }));
     Ok((out.y, out.h_next, Some(out.end.1)))
+}
+
+/// The integrals of one crank revolution at the prescribed speed w, as a function of the
+/// crank angle past its start value: what the table of [`step_prescribed`] holds.
+pub(crate) type RevolutionTable = PeriodicTable<2, StallMode>;
+
+/// The vehicle at the prescribed speed w as a periodic integrand of the crank angle x past
+/// `origin` [rad]: the load torque [N m] (d crankWork / d angle) and the air power over w
+/// [J/rad] (d aeroWork / d angle), with each strip's stall state held.
+struct Revolution<'a> {
+    vehicle: &'a Vehicle,
+    speed: f64,
+    origin: f64,
+    /// What the margin of the last held evaluation was of.
+    binding: Option<Limit>,
+    /// While locating the end of a held state: what ended it.
+    focus: Option<Limit>,
+}
+
+impl Revolution<'_> {
+    fn integrand(&self, load_torque: f64, aero_power: f64) -> [f64; 2] {
+        [load_torque, aero_power / self.speed]
+    }
+}
+
+impl ModalIntegrand<2> for Revolution<'_> {
+    type Mode = StallMode;
+
+    /// As [`Crank`]'s: a switch is located to rtol * 0.1 rad of leading-edge angle.
+    const MARGIN_SCALE: f64 = <Crank as Hybrid<4>>::MARGIN_SCALE;
+
+    fn mode_at(&mut self, x: f64) -> Result<(StallMode, Held<2>), String> {
+        let (mode, h) = self
+            .vehicle
+            .stall_mode(self.origin + x, self.speed, None)
+            .map_err(|e| e.to_string())?;
+        Ok((
+            mode,
+            Held {
+                f: self.integrand(h.rates.load_torque, h.rates.aero_power),
+                margin: h.margin,
+                exact: true,
+            },
+        ))
+    }
+
+    fn locating(&mut self, on: bool) {
+        self.focus = if on { self.binding } else { None };
+    }
+
+    fn held(&mut self, x: f64, mode: &StallMode) -> Result<Held<2>, String> {
+        let hints = Hints {
+            focus: self.focus,
+            ..Hints::default()
+        };
+        let h = self
+            .vehicle
+            .rates_held(self.origin + x, self.speed, None, mode, hints)
+            .map_err(|e| e.to_string())?;
+        self.binding = h.binding;
+        Ok(Held {
+            f: self.integrand(h.rates.load_torque, h.rates.aero_power),
+            margin: h.margin,
+            exact: h.exact,
+        })
+    }
+}
+
+/// One co-simulation step of `fmu` at the prescribed speed w from (t, x) to `t_end`, from
+/// the table of the integrals over one revolution (built on demand, in order from the crank
+/// angle's start value, and kept in the instance): the crank angle advances by
+/// w (t_end - t), crankWork and aeroWork by the table's integrals between the two angles.
+/// The table depends only on the parameters and the tolerances, so results do not depend on
+/// the communication steps that built it (replays from saved FMU states are exact). A step
+/// that needs more than `budget` evaluations to extend the table is discarded at t; the
+/// table keeps what it covered and a retry goes on from there.
+#[allow(clippy::too_many_arguments)] // those of `Model::step`
+pub(crate) fn step_prescribed(
+    fmu: &VehicleFmu,
+    speed: f64,
+    t: f64,
+    x: &VehicleStates,
+    t_end: f64,
+    h_start: f64,
+    opts: &Options,
+    budget: u64,
+) -> Result<(VehicleStates, f64, Option<VehicleStates>), SolverError> {
+    let fail = |message: String| SolverError::Rhs {
+        t,
+        message,
+        y: x.to_vec(),
+    };
+    if !(t_end >= t && x.iter().all(|v| v.is_finite())) {
+        return Err(SolverError::InvalidRequest(format!(
+            "step from t = {t} s to {t_end} s from the state {x:?}"
+        )));
+    }
+    let origin = fmu.angle_origin;
+    let mut cell = fmu.table.borrow_mut();
+    let table = match &mut *cell {
+        Some(table) if table.tolerances() == (opts.rtol, opts.atol) => table,
+        other => other.insert(Box::new(
+            RevolutionTable::new(std::f64::consts::TAU, opts).map_err(fail)?,
+        )),
+    };
+    let mut sys = Revolution {
+        vehicle: &fmu.vehicle,
+        speed,
+        origin,
+        binding: None,
+        focus: None,
+    };
+    let (a, b) = (x[0], x[0] + speed * (t_end - t));
+    let budget = usize::try_from(budget).unwrap_or(usize::MAX);
+    let mut work = TableWork::default();
+    let ends = table
+        .integral(&mut sys, a - origin, budget, &mut work)
+        .and_then(|ga| {
+            let rest = budget.saturating_sub(work.evaluations);
+            Ok((ga, table.integral(&mut sys, b - origin, rest, &mut work)?))
+        });
+    COUNTS.set({
+        let c = COUNTS.get();
+        Counts {
+            do_steps: c.do_steps + 1,
+            evaluations: c.evaluations + work.evaluations as u64,
+            accepted: c.accepted + work.pieces as u64,
+            rejected: c.rejected + work.rejected as u64,
+            switches: c.switches + work.switches as u64,
+        }
+    });
+    let (ga, gb) = ends.map_err(fail)?;
+    let y = [b, speed, x[2] + (gb[0] - ga[0]), x[3] + (gb[1] - ga[1])];
+    if !y.iter().all(|v| v.is_finite()) {
+        return Err(SolverError::NonFinite { t, y: x.to_vec() });
+    }
+    Ok((y, h_start, None))
 }

@@ -4,7 +4,7 @@
 
 use flapping_wing::model::Vehicle;
 use flapping_wing_fmu::settings::{crank_torque_start, Settings};
-use flapping_wing_fmu::stepping::{Counts, Located, COUNTS, LOCATED};
+use flapping_wing_fmu::stepping::{Counts, Located, COUNTS, LOCATED, TABULATED};
 use flapping_wing_fmu::{VehicleFmu, VehicleStates};
 use fmi2_slave::instance::{Instance, Quiet};
 use fmi2_slave::ode_solver::{integrate, integrate_from, Options};
@@ -271,21 +271,33 @@ fn experiment(prescribed: bool, tolerance: Option<f64>, located: Located) -> (f6
     (out[0], out[1])
 }
 
-/// The prescribed-speed crank takes the located integration: its crank work (the quadrature
-/// of loadTorque * crankSpeed, which jumps where a strip's stall state flips) after the 2 s
-/// default experiment at the default tolerance is within 1e-9 J of the tolerance-1e-12 run
-/// (measured 6.0e-11 J), and that agrees with the FMI layer's integrator at tolerance 1e-12
-/// to 2e-9 J (measured 4.8e-10 J; the layer's integrator at the default tolerance is 7.4e-6 J
-/// off).
+/// The prescribed-speed crank takes the revolution table (stepping::step_prescribed): its
+/// crank work (the integral of loadTorque over the crank angle, which jumps where a strip's
+/// stall state flips) after the 2 s default experiment at the default tolerance is within
+/// 1e-9 J of the tolerance-1e-12 run (measured 4.0e-11 J); that agrees with the located
+/// integration of the same states at tolerance 1e-12 (Dormand-Prince with the stall states
+/// held, as before the table) to 1e-10 J (measured 6.5e-13 J) and with the FMI layer's
+/// integrator at tolerance 1e-12 to 2e-9 J (measured 4.8e-10 J; the layer's integrator at
+/// the default tolerance is 7.4e-6 J off).
 #[test]
-fn prescribed_speed_located_is_within_1e_9_j_of_a_tight_run() {
-    let (angle, work) = experiment(true, None, (true, false));
-    let (angle_ref, work_ref) = experiment(true, Some(1e-12), (true, false));
+fn prescribed_speed_is_within_1e_9_j_of_a_tight_run() {
+    let tabulated = |on: bool, tolerance| {
+        let before = TABULATED.replace(on);
+        let r = experiment(true, tolerance, (true, false));
+        TABULATED.set(before);
+        r
+    };
+    let (angle, work) = tabulated(true, None);
+    let (angle_ref, work_ref) = tabulated(true, Some(1e-12));
+    let (_, work_located) = tabulated(false, Some(1e-12));
+    let (_, work_located_default) = tabulated(false, None);
     let (_, work_layer) = experiment(true, Some(1e-12), (false, false));
     let (_, work_layer_default) = experiment(true, None, (false, false));
     eprintln!(
-        "crankWork {work} vs {work_ref} ({:e} J), layer {work_layer} ({:e} J), layer default {:e} J off",
+        "crankWork {work} vs {work_ref} ({:e} J), located {work_located} ({:e} J; default {:e} J off), layer {work_layer} ({:e} J), layer default {:e} J off",
         work - work_ref,
+        work_ref - work_located,
+        work_located_default - work_located,
         work_ref - work_layer,
         work_layer_default - work_layer
     );
@@ -293,6 +305,10 @@ fn prescribed_speed_located_is_within_1e_9_j_of_a_tight_run() {
     assert!((angle - angle_ref).abs() < 1e-12, "{angle} vs {angle_ref}");
     assert!(work > 1.0, "the crank does work: {work} J");
     assert!((work - work_ref).abs() < 1e-9, "{work} vs {work_ref}");
+    assert!(
+        (work_ref - work_located).abs() < 1e-10,
+        "{work_ref} vs {work_located}"
+    );
     assert!(
         (work_ref - work_layer).abs() < 2e-9,
         "{work_ref} vs {work_layer}"

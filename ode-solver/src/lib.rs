@@ -11,12 +11,14 @@ use thiserror::Error;
 mod control;
 mod dopri5;
 mod hybrid;
+mod periodic;
 #[cfg(test)]
 mod tests;
 
 use control::Control;
 use dopri5::{StepFailure, Tol};
 pub use hybrid::{integrate_hybrid, Held, Hybrid, HybridOutcome, Purpose};
+pub use periodic::{ModalIntegrand, PeriodicTable, TableWork};
 
 /// Tolerances and limits of one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
