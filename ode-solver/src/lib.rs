@@ -18,7 +18,7 @@ mod tests;
 use control::Control;
 use dopri5::{StepFailure, Tol};
 pub use hybrid::{integrate_hybrid, Held, Hybrid, HybridOutcome, Purpose};
-pub use periodic::{ModalIntegrand, PeriodicTable, TableWork};
+pub use periodic::{ModalIntegrand, PeriodicTable, TableWork, MAX_PIECES};
 
 /// Tolerances and limits of one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]

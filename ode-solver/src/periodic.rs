@@ -60,6 +60,10 @@ const SIMPSON: [f64; 5] = [1.0 / 6.0, 0.0, 4.0 / 6.0, 0.0, 1.0 / 6.0];
 /// Most evaluations locating one end of a held mode.
 const LOCATE_ITERATIONS: usize = 40;
 
+/// Most pieces of one table (about 7 MB for two components): a finer table is an error, not
+/// a memory the host did not plan for. The vehicle at its defaults takes about 120.
+pub const MAX_PIECES: usize = 1 << 16;
+
 /// The first piece's length as a fraction of the period (the control adapts it).
 const FIRST_PIECE: f64 = 1.0 / 64.0;
 
@@ -183,9 +187,11 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
 
     /// G(x) = ∫_0^x f for any finite x (periodic extension: G(x + n P) = G(x) + n G(P)),
     /// extending the table as far as needed with at most `budget` evaluations (counted in
-    /// `work`). An evaluation's error, a non-finite integrand, a piece below the smallest or
-    /// the budget ends the call with an error; the table keeps what it covered and a later
-    /// call goes on from there exactly as this one would have.
+    /// `work`). An evaluation's error, a non-finite integrand, a piece below the smallest,
+    /// more than [`MAX_PIECES`] or the budget ends the call with an error; the table keeps
+    /// what it covered (whole pieces) and a later call goes on from there exactly as this
+    /// one would have. A budget below the worst piece (4 evaluations, with a located switch
+    /// up to 49) may never get further.
     pub fn integral<S: ModalIntegrand<N, Mode = M>>(
         &mut self,
         sys: &mut S,
@@ -291,6 +297,12 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
                 // No sliver left for a last piece.
                 if cut.is_none() && rest - h < 0.01 * h {
                     h = rest;
+                }
+                if self.pieces.len() >= MAX_PIECES {
+                    return Err(format!(
+                        "the table needs more than {MAX_PIECES} pieces per period (at {x0} of {})",
+                        self.period
+                    ));
                 }
                 if h < self.h_min {
                     return Err(format!(
@@ -580,8 +592,9 @@ mod tests {
 
     #[test]
     fn the_rule_and_the_interpolant_integrate_polynomials_exactly() {
-        // Degree 7 over a piece: the Gauss-Lobatto rule; the estimate (Simpson) is exact to
-        // degree 3, so a cubic needs one piece per... the control's first piece.
+        // Over each piece the Gauss-Lobatto rule is exact to degree 7, so the period's
+        // integral is exact to rounding whatever the pieces; inside a piece G is the
+        // quartic interpolant's integral, exact for the cubic.
         let p = |x: f64| [1.0 + x * x * x, x.powi(7) - 3.0 * x.powi(4)];
         let g = |x: f64| [x + x.powi(4) / 4.0, x.powi(8) / 8.0 - 0.6 * x.powi(5)];
         let mut sys = Smooth { f: p, calls: 0 };
@@ -629,10 +642,10 @@ mod tests {
                 let x = 0.0731 * f64::from(k);
                 let v = t.integral(&mut sys, x, usize::MAX, &mut work).unwrap();
                 let e = g(x);
-                // The running integral grows by 1.125 * 2 pi per period; the bound is the
-                // tolerance per piece times the pieces, times the periods.
+                // Simpson's estimate is pessimistic: the error per period is a few thousandths
+                // of rtol (measured at most 2.3e-3 rtol); the bound leaves a factor ~9.
                 let periods = (x / TAU).abs().ceil().max(1.0);
-                let bound = 10.0 * rtol * periods * 8.0;
+                let bound = 0.02 * rtol * periods;
                 for i in 0..2 {
                     assert!(
                         (v[i] - e[i]).abs() < bound,
@@ -663,7 +676,8 @@ mod tests {
                 let e = step_integral(x);
                 let periods = (x / TAU).abs().ceil().max(1.0);
                 assert!(
-                    (v - e).abs() < 20.0 * rtol * periods,
+                    // Measured at most 0.37 rtol per period (the switches located to rtol).
+                    (v - e).abs() < 2.0 * rtol * periods,
                     "rtol {rtol:e}, x {x}: {v} vs {e} ({:e})",
                     v - e
                 );
@@ -737,6 +751,20 @@ mod tests {
         assert!(extended_in_parts(smooth, 1.3) > 3);
         extended_in_parts(|| Step { locating: 0 }, 0.05);
         extended_in_parts(|| Step { locating: 0 }, 1.3);
+    }
+
+    #[test]
+    fn a_table_finer_than_max_pieces_is_an_error() {
+        let mut sys = Smooth {
+            f: |x: f64| [(20_000.0 * x).sin(), 1.0],
+            calls: 0,
+        };
+        let mut t = PeriodicTable::new(TAU, &opts(1e-10)).unwrap();
+        let e = t
+            .integral(&mut sys, 6.0, usize::MAX, &mut TableWork::default())
+            .unwrap_err();
+        assert!(e.contains("pieces"), "{e}");
+        assert_eq!(t.pieces(), MAX_PIECES);
     }
 
     #[test]
