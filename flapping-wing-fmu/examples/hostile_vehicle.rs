@@ -28,6 +28,10 @@ static PROFILE: Profile = Profile {
         w("crankTorque = 1e12, step 10 s", &[], &[], &[("crankTorque", 1e12)], 10.0, 1),
         w("crankTorque = -1e12, step 1 s", &[], &[], &[("crankTorque", -1e12)], 1.0, 1),
         w("suctionEfficiency = 1, crossFlowDrag = 5, airDensity = 10, flightSpeed = 100, step 1 s", &[("suctionEfficiency", 1.0), ("crossFlowDrag", 5.0), ("airDensity", 10.0), ("flightSpeed", 100.0)], &[], &[], 1.0, 1),
+        // Prescribed speed: the first steps build the revolution table within the budget.
+        p("prescribed speed, step 1e9 s", &[], &[], 1e9, 3),
+        p("prescribed speed, strips = 1000, step 10 s (the table in budgeted parts)", &[], &[("strips", 1000)], 10.0, 8),
+        p("prescribed speed, flappingFrequency = 1000 Hz, strips = 1000, step 1 s", &[("flappingFrequency", 1000.0)], &[("strips", 1000)], 1.0, 8),
     ],
 };
 
@@ -43,9 +47,24 @@ const fn w(
         label,
         reals,
         ints,
+        bools: &[],
         inputs,
         step,
         steps,
+    }
+}
+
+/// A case at prescribed speed.
+const fn p(
+    label: &'static str,
+    reals: &'static [(&'static str, f64)],
+    ints: &'static [(&'static str, i32)],
+    step: f64,
+    steps: u32,
+) -> Worst {
+    Worst {
+        bools: &[("prescribedSpeed", true)],
+        ..w(label, reals, ints, &[], step, steps)
     }
 }
 

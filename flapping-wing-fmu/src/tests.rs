@@ -244,3 +244,49 @@ fn work_integrals_balance_the_mechanical_energy() {
     );
     assert!(tight.abs() < 1e-8, "tolerance 1e-12: W - dE = {tight:e} J");
 }
+
+/// At prescribed speed the steps come from the revolution table: after one revolution no
+/// step evaluates the model, a restored FMU state of the same parameters keeps the table
+/// (and replays bit for bit), and one of other parameters builds its own.
+#[test]
+fn the_revolution_table_is_built_once_and_kept_across_restores() {
+    let evaluations = || stepping::COUNTS.get().evaluations;
+    let (mut inst, _) = instance();
+    inst.set_boolean(&[200], &[true]).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let steps = |inst: &mut Instance<VehicleFmu>, from: u32, n: u32| {
+        let start = evaluations();
+        let mut xs = Vec::new();
+        for k in from..from + n {
+            inst.do_step(f64::from(k) * 1e-3, 1e-3).unwrap();
+            xs.push(inst.core().x.map(f64::to_bits));
+        }
+        (evaluations() - start, xs)
+    };
+    // One revolution at 3.5 Hz is 286 ms.
+    let (built, _) = steps(&mut inst, 0, 300);
+    assert!(built > 200, "{built} evaluations for the first revolution");
+    let saved = inst.core().clone();
+    let (later, first) = steps(&mut inst, 300, 400);
+    assert_eq!(later, 0, "evaluations after the first revolution");
+    inst.restore(&saved).unwrap();
+    let (replayed, again) = steps(&mut inst, 300, 400);
+    assert_eq!(
+        replayed, 0,
+        "evaluations after restoring a state of the same parameters"
+    );
+    assert_eq!(again, first, "the replay");
+    // Other parameters: the model is rebuilt, with a table of its own.
+    let mut other = saved.clone();
+    other.settings.params.aero.strips = 13;
+    inst.restore(&other).unwrap();
+    let (rebuilt, _) = steps(&mut inst, 300, 10);
+    assert!(rebuilt > 0, "a state of other parameters reused the table");
+    // And the same parameters from a fresh instance replay the same bits.
+    let (mut fresh, _) = instance();
+    fresh.restore(&saved).unwrap();
+    let (_, fresh_xs) = steps(&mut fresh, 300, 400);
+    assert_eq!(fresh_xs, first, "a fresh instance's replay");
+}

@@ -118,7 +118,9 @@ pub trait Model: Sized + 'static {
     }
 
     /// Validates the settings and builds the model (at fmi2ExitInitializationMode, and to
-    /// compute outputs in initialization mode). The error is logged as is.
+    /// compute outputs in initialization mode). The error is logged as is. fmi2SetFMUstate
+    /// keeps the instance's model where the state's parameters are its own bit for bit, so
+    /// what a model caches (in interior mutability) must never change its results.
     fn build(settings: &Self::Settings) -> Result<Self, String>;
 
     /// The continuous states at the start time, from the settings.

@@ -32,6 +32,8 @@ pub struct Worst {
     pub reals: &'static [(&'static str, f64)],
     /// Integer variables set in initialization mode.
     pub ints: &'static [(&'static str, i32)],
+    /// Boolean variables set in initialization mode.
+    pub bools: &'static [(&'static str, bool)],
     /// Inputs set after initialisation.
     pub inputs: &'static [(&'static str, f64)],
     /// Communication step [s].
@@ -63,6 +65,10 @@ pub fn worst<M: Model>(p: &Profile) -> String {
             }
             for (n, v) in w.ints {
                 timed(&mut || fmi2SetInteger::<M>(c, &vr_of::<M>(n), 1, v));
+            }
+            for (n, v) in w.bools {
+                let b = if *v { FMI2_TRUE } else { FMI2_FALSE };
+                timed(&mut || fmi2SetBoolean::<M>(c, &vr_of::<M>(n), 1, &b));
             }
             statuses.push(timed(&mut || fmi2ExitInitializationMode::<M>(c)));
             for (n, v) in w.inputs {

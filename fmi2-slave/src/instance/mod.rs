@@ -385,8 +385,13 @@ impl<M: Model> Instance<M> {
                 }
             )));
         }
+        // The model of the same parameters, bit for bit, is kept with what it cached (a
+        // table built on demand, say): `Model::build` is a function of the settings.
+        let kept =
+            self.model.is_some() && same_parameters::<M>(&self.core.settings, &core.settings);
         let model = match core.phase {
             Phase::Instantiated | Phase::InitializationMode => None,
+            _ if kept => self.model.take(),
             // A state saved in Error may hold settings that never built.
             Phase::Error => M::build(&core.settings).ok(),
             _ => Some(M::build(&core.settings).map_err(Failure::error)?),
@@ -397,4 +402,17 @@ impl<M: Model> Instance<M> {
         self.outputs = None;
         Ok(())
     }
+}
+
+/// Whether `a` and `b` are equal and set every parameter of the variable table to the same
+/// value bit for bit (0.0 and -0.0 differ).
+fn same_parameters<M: Model>(a: &M::Settings, b: &M::Settings) -> bool {
+    use crate::variables::Access;
+    a == b
+        && M::variables().iter().all(|v| match v.access {
+            Access::RealParameter { get, .. } => get(a).to_bits() == get(b).to_bits(),
+            Access::IntegerParameter { get, .. } => get(a) == get(b),
+            Access::BooleanParameter { get, .. } => get(a) == get(b),
+            _ => true,
+        })
 }
