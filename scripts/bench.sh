@@ -57,6 +57,15 @@ i_hi=$(ir 1200 0 0 1 1); i_lo=$(ir 200 0 0 1 1)
 a_hi=$(allocs 1200 0 0 1 1); a_lo=$(allocs 200 0 0 1 1)
 echo "torque-driven, crankTorque set before and lift read after every doStep: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep"
 
+# At prescribed speed the steps come from a table of one revolution's integrals, built on
+# demand (flapping-wing-fmu/src/stepping.rs): one revolution at the default 3.5 Hz is 286
+# doSteps of 1 ms, so 1200 - 200 above holds 30 % of the table's cost. Apart: the first
+# 300 doSteps (the table, from the instance after initialisation: 300 vs 0 doSteps) and
+# those after (1300 vs 300).
+i_0=$(ir 0 1); i_300=$(ir 300 1); i_1300=$(ir 1300 1)
+a_300=$(allocs 300 1); a_1300=$(allocs 1300 1)
+echo "prescribed speed, the first 300 doSteps (one revolution's table): $(awk -v a="$i_300" -v b="$i_0" 'BEGIN { printf "%.1f", (a - b) / 300 }') Ir/doStep; after them: $(per_step "$i_1300" "$i_300") Ir/doStep, $(per_step "$a_1300" "$a_300") allocations/doStep"
+
 for n in ${STRIPS:-}; do
     i_hi=$(ir 1200 0 "$n"); i_lo=$(ir 200 0 "$n")
     wall=$("$host" "$so" "$guid" 5000 1e-3 0 "$n")
