@@ -331,12 +331,7 @@ pub(crate) fn step_prescribed(
     let (a, b) = (x[0], x[0] + speed * (t_end - t));
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
     let mut work = TableWork::default();
-    let ends = table
-        .integral(&mut sys, a - origin, budget, &mut work)
-        .and_then(|ga| {
-            let rest = budget.saturating_sub(work.evaluations);
-            Ok((ga, table.integral(&mut sys, b - origin, rest, &mut work)?))
-        });
+    let gained = table.between(&mut sys, a - origin, b - origin, budget, &mut work);
     COUNTS.set({
         let c = COUNTS.get();
         Counts {
@@ -347,8 +342,8 @@ pub(crate) fn step_prescribed(
             switches: c.switches + work.switches as u64,
         }
     });
-    let (ga, gb) = ends.map_err(fail)?;
-    let y = [b, speed, x[2] + (gb[0] - ga[0]), x[3] + (gb[1] - ga[1])];
+    let g = gained.map_err(fail)?;
+    let y = [b, speed, x[2] + g[0], x[3] + g[1]];
     if !y.iter().all(|v| v.is_finite()) {
         return Err(SolverError::NonFinite { t, y: x.to_vec() });
     }

@@ -199,26 +199,46 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
         budget: usize,
         work: &mut TableWork,
     ) -> Result<[f64; N], String> {
-        if !x.is_finite() {
-            return Err(format!("argument {x} is not finite"));
-        }
-        let n = (x / self.period).floor();
-        let mut r = x - n * self.period;
-        if !(0.0..self.period).contains(&r) {
-            // Rounding of x - n P to P (or below 0 by an ulp).
-            r = r.clamp(0.0, self.period);
-        }
-        let need_full = n != 0.0 || r == self.period;
-        let target = if need_full { self.period } else { r };
+        self.between(sys, 0.0, x, budget, work)
+    }
+
+    /// G(b) - G(a) = ∫_a^b f, as [`Self::integral`]: from the whole periods between them
+    /// and the two parts, so that far from 0 it keeps the precision of the parts.
+    pub fn between<S: ModalIntegrand<N, Mode = M>>(
+        &mut self,
+        sys: &mut S,
+        a: f64,
+        b: f64,
+        budget: usize,
+        work: &mut TableWork,
+    ) -> Result<[f64; N], String> {
+        let (na, ra) = self.split(a)?;
+        let (nb, rb) = self.split(b)?;
+        let periods = nb - na;
+        let target = if periods != 0.0 || ra == self.period || rb == self.period {
+            self.period
+        } else {
+            ra.max(rb)
+        };
         self.extend_to(sys, target, budget, work)?;
-        let part = self.part(r);
-        if n == 0.0 {
-            return Ok(part);
+        let (pa, pb) = (self.part(ra), self.part(rb));
+        if periods == 0.0 {
+            return Ok(std::array::from_fn(|i| pb[i] - pa[i]));
         }
         let full = self
             .per_period
             .ok_or_else(|| "the period is not covered".to_string())?;
-        Ok(std::array::from_fn(|i| n * full[i] + part[i]))
+        Ok(std::array::from_fn(|i| periods * full[i] + (pb[i] - pa[i])))
+    }
+
+    /// x = n P + r with r in [0, P].
+    fn split(&self, x: f64) -> Result<(f64, f64), String> {
+        if !x.is_finite() {
+            return Err(format!("argument {x} is not finite"));
+        }
+        let n = (x / self.period).floor();
+        // Rounding of x - n P may leave [0, P) by an ulp.
+        Ok((n, (x - n * self.period).clamp(0.0, self.period)))
     }
 
     /// G(r) for r in [0, covered].
@@ -751,6 +771,34 @@ mod tests {
         assert!(extended_in_parts(smooth, 1.3) > 3);
         extended_in_parts(|| Step { locating: 0 }, 0.05);
         extended_in_parts(|| Step { locating: 0 }, 1.3);
+    }
+
+    #[test]
+    fn between_is_the_difference_of_the_running_integrals() {
+        let mut sys = Step { locating: 0 };
+        let mut t = PeriodicTable::new(TAU, &opts(1e-8)).unwrap();
+        let mut work = TableWork::default();
+        let mut g = |x: f64| t.integral(&mut sys, x, usize::MAX, &mut work).unwrap()[0];
+        let pairs = [
+            (0.3, 0.31),
+            (1.0, 20.0),
+            (-5.0, 3.0),
+            (1e5, 1e5 + 0.2),
+            (7.0, 7.0),
+        ];
+        let want: Vec<f64> = pairs.iter().map(|&(a, b)| g(b) - g(a)).collect();
+        let mut sys = Step { locating: 0 };
+        for (&(a, b), w) in pairs.iter().zip(want) {
+            let d = t.between(&mut sys, a, b, usize::MAX, &mut work).unwrap()[0];
+            assert!(
+                (d - w).abs() <= 1e-12 * (1.0 + b.abs()),
+                "[{a}, {b}]: {d} vs {w}"
+            );
+            assert!(
+                (d - (step_integral(b) - step_integral(a))).abs() < 1e-8 * (1.0 + (b - a).abs())
+            );
+        }
+        assert_eq!(t.between(&mut sys, 7.0, 7.0, 0, &mut work).unwrap(), [0.0]);
     }
 
     #[test]
