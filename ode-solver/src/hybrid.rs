@@ -307,6 +307,8 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             // Illinois converges superlinearly on a smooth margin; the cap covers a margin
             // that rounding makes noisy at its zero.
             let mut iterations = 0;
+            // The middle of that window, [-rtol MARGIN_SCALE, 0).
+            let aim = -0.5 * rtol * S::MARGIN_SCALE;
             sys.locating(true);
             while hi - lo > tol_t && iterations < LOCATE_ITERATIONS {
                 iterations += 1;
@@ -317,7 +319,14 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                 let tau = if let Some(g) = first.filter(|&g| g > lo && g < hi) {
                     g
                 } else if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi && run < 2 {
-                    let s = (lo * m_hi - hi * m_lo) / (m_hi - m_lo);
+                    // Aimed into the window of margins that stops the location, not at its
+                    // edge: a good secant then stops at once instead of landing just short.
+                    // (Without a window, at the zero.)
+                    let s = if aim < 0.0 {
+                        lo + (m_lo - aim) * (hi - lo) / (m_lo - m_hi)
+                    } else {
+                        (lo * m_hi - hi * m_lo) / (m_hi - m_lo)
+                    };
                     if s > lo && s < hi {
                         s
                     } else {
