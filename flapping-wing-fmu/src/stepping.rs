@@ -60,6 +60,19 @@ impl Counts {
     };
 }
 
+/// Adds one co-simulation step with its evaluations, accepted and rejected steps (at
+/// prescribed speed: pieces of the revolution table) and switches to [`COUNTS`].
+fn count([evaluations, accepted, rejected, switches]: [usize; 4]) {
+    let c = COUNTS.get();
+    COUNTS.set(Counts {
+        do_steps: c.do_steps + 1,
+        evaluations: c.evaluations + evaluations as u64,
+        accepted: c.accepted + accepted as u64,
+        rejected: c.rejected + rejected as u64,
+        switches: c.switches + switches as u64,
+    });
+}
+
 /// The vehicle under a held motor torque, or at the prescribed speed, as a hybrid system.
 struct Crank<'a> {
     vehicle: &'a Vehicle,
@@ -200,16 +213,7 @@ pub(crate) fn step(
     };
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
     let out = integrate_hybrid(&mut crank, t, *x, start, t_end, h_start, opts, budget)?;
-    COUNTS.set({
-        let c = COUNTS.get();
-        Counts {
-            do_steps: c.do_steps + 1,
-            evaluations: c.evaluations + out.evaluations as u64,
-            accepted: c.accepted + out.accepted as u64,
-            rejected: c.rejected + out.rejected as u64,
-            switches: c.switches + out.switches as u64,
-        }
-    });
+    count([out.evaluations, out.accepted, out.rejected, out.switches]);
     carried.set(Some(Carry {
         key: key(t_end, &out.y, u),
         mode: out.end.0,
@@ -332,16 +336,7 @@ pub(crate) fn step_prescribed(
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
     let mut work = TableWork::default();
     let gained = table.between(&mut sys, a - origin, b - origin, budget, &mut work);
-    COUNTS.set({
-        let c = COUNTS.get();
-        Counts {
-            do_steps: c.do_steps + 1,
-            evaluations: c.evaluations + work.evaluations as u64,
-            accepted: c.accepted + work.pieces as u64,
-            rejected: c.rejected + work.rejected as u64,
-            switches: c.switches + work.switches as u64,
-        }
-    });
+    count([work.evaluations, work.pieces, work.rejected, work.switches]);
     let g = gained.map_err(fail)?;
     let y = [b, speed, x[2] + g[0], x[3] + g[1]];
     if !y.iter().all(|v| v.is_finite()) {

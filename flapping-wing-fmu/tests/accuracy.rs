@@ -18,11 +18,10 @@ fn default_experiment(tolerance: Option<f64>) -> (f64, f64) {
 
 /// The co-simulation step holds every strip's stall state within a step and locates the
 /// flips (flapping-wing-fmu/src/stepping.rs). Measured (crankAngle 46.06 rad, crankWork
-/// 2.888 J after 2 s): default 5.6e-8 rad and 3.5e-9 J from the tight run (3.8e-8 rad and
-/// 2.4e-9 J before the location's secant aimed into its stopping window); tolerance 1e-10
+/// 2.888 J after 2 s): default 3.8e-8 rad and 2.4e-9 J from the tight run; tolerance 1e-10
 /// gives 5.2e-9 rad, and 1e-12 and 1e-13 agree to 2.6e-11 rad. The FMI layer's integrator
 /// (which does not locate the flips; `print_located_vs_layer`) was 1.09e-4 rad and 6.8e-6 J
-/// off at the default tolerance. The bounds leave a factor ~5.
+/// off at the default tolerance. The bounds leave a factor ~8.
 #[test]
 fn default_tolerance_is_within_3e_7_rad_and_2e_8_j_of_a_tight_run() {
     let (angle, work) = default_experiment(None);

@@ -10,6 +10,7 @@
 
 use std::cell::Cell;
 
+use crate::bracket::{Bracket, Landed, LOCATE_ITERATIONS};
 use crate::control::{Control, Trial};
 use crate::dopri5::{self, Tol};
 use crate::{validate, Options, SolverError};
@@ -37,9 +38,6 @@ fn stage_guess(m1: f64, stage_margins: &[f64; 6]) -> (Option<f64>, Option<f64>) 
     }
     (None, None)
 }
-
-/// Most evaluations locating one switch.
-const LOCATE_ITERATIONS: usize = 40;
 
 /// Why [`integrate_hybrid`] asks for a held evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -293,76 +291,32 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0).
             let tol_t =
                 (rtol * h_step.max(h_proposed)).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
-            let (mut lo, mut hi) = (0.0_f64, h_step);
-            let (mut m_lo, mut m_hi) = (m1, margin_end);
-            let mut side = 0i8;
-            let mut run = 0;
+            let mut b = Bracket::new((0.0, m1), (h_step, margin_end), rtol * S::MARGIN_SCALE);
             // The first points: the first stage with a margin < 0 (so that the bracket holds
             // the first end of the held mode, not a later one), then the secant between it and
             // the stage before (stage states are close to the solution).
             let (neg, guess) = stage_guess(m1, &stage_margins);
-            let mut firsts = [neg, guess].map(|c| c.map(|c| c * h_step));
-            let mut next_first = 0;
+            let mut firsts = [neg, guess].map(|c| c.map(|c| c * h_step)).into_iter();
             let mut y_hi = trial.y_new;
             // Illinois converges superlinearly on a smooth margin; the cap covers a margin
             // that rounding makes noisy at its zero.
             let mut iterations = 0;
-            // The middle of that window, [-rtol MARGIN_SCALE, 0).
-            let aim = -0.5 * rtol * S::MARGIN_SCALE;
             sys.locating(true);
-            while hi - lo > tol_t && iterations < LOCATE_ITERATIONS {
+            while b.hi - b.lo > tol_t && iterations < LOCATE_ITERATIONS {
                 iterations += 1;
-                // Illinois; after two points in a row on the same side, the midpoint (a
-                // margin with a kink or a jump, e.g. where another strip becomes the least).
-                let first = firsts.get_mut(next_first).and_then(Option::take);
-                next_first += 1;
-                let tau = if let Some(g) = first.filter(|&g| g > lo && g < hi) {
-                    g
-                } else if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi && run < 2 {
-                    // Aimed into the window of margins that stops the location, not at its
-                    // edge: a good secant then stops at once instead of landing just short.
-                    // (Without a window, at the zero.)
-                    let s = if aim < 0.0 {
-                        lo + (m_lo - aim) * (hi - lo) / (m_lo - m_hi)
-                    } else {
-                        (lo * m_hi - hi * m_lo) / (m_hi - m_lo)
-                    };
-                    if s > lo && s < hi {
-                        s
-                    } else {
-                        0.5 * (lo + hi)
-                    }
-                } else {
-                    run = 0;
-                    0.5 * (lo + hi)
-                };
+                let tau = b.next(firsts.next().flatten());
                 let yt = trial.dense.at(tau / h_step);
                 held(sys, t + tau, &yt, &mode, Purpose::Locate).map_err(|e| rhs_error(t, &y, e))?;
-                let m = last.get().0;
-                if m < 0.0 && m >= -rtol * S::MARGIN_SCALE {
-                    (hi, y_hi) = (tau, yt);
-                    break;
-                }
-                if m >= 0.0 {
-                    (lo, m_lo) = (tau, m);
-                    if side == -1 {
-                        m_hi *= 0.5;
-                        run += 1;
-                    } else {
-                        run = 0;
+                match b.update(tau, last.get().0) {
+                    Landed::Located => {
+                        y_hi = yt;
+                        break;
                     }
-                    side = -1;
-                } else {
-                    (hi, m_hi, y_hi) = (tau, if m.is_nan() { f64::NEG_INFINITY } else { m }, yt);
-                    if side == 1 {
-                        m_lo *= 0.5;
-                        run += 1;
-                    } else {
-                        run = 0;
-                    }
-                    side = 1;
+                    Landed::Past => y_hi = yt,
+                    Landed::Before => {}
                 }
             }
+            let hi = b.hi;
             sys.locating(false);
             switches += 1;
             let t_hi = if hi == h_step { t_new } else { t + hi };

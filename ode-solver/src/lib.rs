@@ -8,6 +8,7 @@
 
 use thiserror::Error;
 
+mod bracket;
 mod control;
 mod dopri5;
 mod hybrid;

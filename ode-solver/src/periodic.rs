@@ -16,6 +16,7 @@
 //! for or in which amounts the table was extended: a table extended in one call and one
 //! extended in many give the same G bit for bit.
 
+use crate::bracket::{Bracket, Landed, LOCATE_ITERATIONS};
 use crate::hybrid::Held;
 use crate::Options;
 
@@ -56,9 +57,6 @@ const WEIGHTS: [f64; 5] = [
 
 /// Simpson's weights on the nodes 0, 1/2 and 1 (indices 0, 2 and 4 of [`NODES`]).
 const SIMPSON: [f64; 5] = [1.0 / 6.0, 0.0, 4.0 / 6.0, 0.0, 1.0 / 6.0];
-
-/// Most evaluations locating one end of a held mode.
-const LOCATE_ITERATIONS: usize = 40;
 
 /// Most pieces of one table (about 7 MB for two components): a finer table is an error, not
 /// a memory the host did not plan for. The vehicle at its defaults takes about 120.
@@ -447,61 +445,27 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
         &self,
         sys: &mut S,
         mode: &M,
-        (mut lo, mut m_lo): (f64, f64),
-        (mut hi, m_hi): (f64, f64),
+        (lo, m_lo): (f64, f64),
+        (hi, m_hi): (f64, f64),
         h: f64,
         spend: &mut impl FnMut(&mut TableWork) -> Result<(), String>,
         work: &mut TableWork,
     ) -> Result<f64, String> {
         let tol_x = (self.rtol * h).max(64.0 * f64::EPSILON * hi.abs());
-        let mut m_hi = if m_hi.is_nan() {
-            f64::NEG_INFINITY
-        } else {
-            m_hi
-        };
-        let (mut side, mut run) = (0i8, 0);
+        let mut b = Bracket::new((lo, m_lo), (hi, m_hi), self.rtol * S::MARGIN_SCALE);
         sys.locating(true);
         let mut iterations = 0;
         let result = (|| {
-            while hi - lo > tol_x && iterations < LOCATE_ITERATIONS {
+            while b.hi - b.lo > tol_x && iterations < LOCATE_ITERATIONS {
                 iterations += 1;
-                let x = if m_lo.is_finite() && m_hi.is_finite() && m_lo > m_hi && run < 2 {
-                    let s = (lo * m_hi - hi * m_lo) / (m_hi - m_lo);
-                    if s > lo && s < hi {
-                        s
-                    } else {
-                        0.5 * (lo + hi)
-                    }
-                } else {
-                    run = 0;
-                    0.5 * (lo + hi)
-                };
+                let x = b.next(None);
                 spend(work)?;
                 let m = sys.held(x, mode)?.margin;
-                if m < 0.0 && m >= -self.rtol * S::MARGIN_SCALE {
-                    return Ok(x);
-                }
-                if m >= 0.0 {
-                    (lo, m_lo) = (x, m);
-                    if side == -1 {
-                        m_hi *= 0.5;
-                        run += 1;
-                    } else {
-                        run = 0;
-                    }
-                    side = -1;
-                } else {
-                    (hi, m_hi) = (x, if m.is_nan() { f64::NEG_INFINITY } else { m });
-                    if side == 1 {
-                        m_lo *= 0.5;
-                        run += 1;
-                    } else {
-                        run = 0;
-                    }
-                    side = 1;
+                if b.update(x, m) == Landed::Located {
+                    break;
                 }
             }
-            Ok(hi)
+            Ok(b.hi)
         })();
         sys.locating(false);
         result
