@@ -4,8 +4,9 @@
 //!
 //! The period is covered in order from 0 by pieces. A piece holds the mode and integrates
 //! the integrand by the five-point Gauss-Lobatto rule (exact for polynomials of degree 7),
-//! with Simpson's rule on three of its nodes as the error estimate (the step size control
-//! of [`crate::integrate`], without local extrapolation of the estimate's order). Each held
+//! with the difference from Simpson's rule on three of its nodes as the error estimate
+//! (Simpson's error, O(h^5): pessimistic for the Gauss-Lobatto result the table keeps), and
+//! the next piece's length from it (factor 0.9 err^(-1/5), within [0.2, 5]). Each held
 //! evaluation reports a margin, positive while the held mode is consistent at x; a piece
 //! whose nodes show a negative margin is cut at the first zero (Illinois, as in
 //! [`crate::integrate_hybrid`]) and integrated again up to it, and the next piece starts
