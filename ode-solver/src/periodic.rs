@@ -124,6 +124,7 @@ pub struct PeriodicTable<const N: usize, M> {
     period: f64,
     rtol: f64,
     atol: f64,
+    /// The smallest piece.
     h_min: f64,
     /// The integral of the interpolating quartic's basis: coef = BASIS * f.
     basis: [[f64; 5]; 5],
@@ -135,8 +136,9 @@ pub struct PeriodicTable<const N: usize, M> {
 }
 
 impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
-    /// An empty table of the period `period` (> 0, finite) with the tolerances of `opts`
-    /// (`rtol`, `atol` and `h_min` as a fraction of nothing: the smallest piece).
+    /// An empty table of the period `period` (> 0, finite) with the tolerances `rtol` and
+    /// `atol` of `opts` (its step limits are of time, not of the table's argument: the
+    /// smallest piece is 64 ulp of the period).
     pub fn new(period: f64, opts: &Options) -> Result<Self, String> {
         if !(period.is_finite() && period > 0.0) {
             return Err(format!("period {period} is not positive and finite"));
@@ -152,7 +154,7 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
             period,
             rtol: opts.rtol,
             atol: opts.atol,
-            h_min: (64.0 * f64::EPSILON * period).max(opts.h_min.min(period)),
+            h_min: 64.0 * f64::EPSILON * period,
             basis: integrated_basis(),
             pieces: Vec::with_capacity(256),
             front: None,
