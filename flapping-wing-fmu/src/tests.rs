@@ -202,7 +202,14 @@ fn foreign_builds_are_refused() {
 /// crankWork - aeroWork - (kineticEnergy + potentialEnergy - E0) after a torque-driven run
 /// of 2 s with steps of 1 ms under a varying crankTorque, with springs; and the crank work.
 fn work_balance_error(tolerance: Option<f64>) -> (f64, f64) {
+    work_balance_error_of(false, tolerance)
+}
+
+/// crankWork - aeroWork - (the mechanical energy gained) after 2 s of 1 ms steps under a
+/// varying torque (or at prescribed speed), and crankWork [J].
+fn work_balance_error_of(prescribed: bool, tolerance: Option<f64>) -> (f64, f64) {
     let (mut inst, _) = instance();
+    inst.set_boolean(&[200], &[prescribed]).unwrap();
     inst.set_real(&[18], &[200.0]).unwrap(); // springStiffness: the springs store energy too
     inst.setup_experiment(tolerance, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -243,6 +250,24 @@ fn work_integrals_balance_the_mechanical_energy() {
         "default tolerances: W - dE = {default:e} J"
     );
     assert!(tight.abs() < 1e-8, "tolerance 1e-12: W - dE = {tight:e} J");
+}
+
+/// At prescribed speed the revolution table's two integrals balance the mechanical energy
+/// the crank angle gives (kinetic and spring energy at the end angle), over seven
+/// revolutions, to rounding: their difference is the quadrature of dE/d(angle), which is
+/// smooth (the stall jumps of the load and the air power cancel) and which the
+/// Gauss-Lobatto pieces integrate to ~1e-15 J (measured 3.7e-15 J default, 6.4e-15 J tight).
+#[test]
+fn the_revolution_table_balances_the_mechanical_energy() {
+    let (default, work) = work_balance_error_of(true, None);
+    let (tight, _) = work_balance_error_of(true, Some(1e-12));
+    eprintln!("prescribed W - dE: default {default:e} J, tight {tight:e} J, crank work {work} J");
+    assert!(work > 1.0, "crank work {work} J");
+    assert!(
+        default.abs() < 1e-12,
+        "default tolerances: W - dE = {default:e} J"
+    );
+    assert!(tight.abs() < 1e-12, "tolerance 1e-12: W - dE = {tight:e} J");
 }
 
 /// At prescribed speed the steps come from the revolution table: after one revolution no
