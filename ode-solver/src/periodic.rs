@@ -18,6 +18,7 @@
 //! extended in many give the same G bit for bit.
 
 use crate::bracket::{Bracket, Landed, LOCATE_ITERATIONS};
+use crate::dopri5::{error_norm, Tol};
 use crate::hybrid::Held;
 use crate::Options;
 
@@ -371,33 +372,23 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
                 let simpson: [f64; N] =
                     std::array::from_fn(|i| h * (0..5).map(|j| SIMPSON[j] * f[j][i]).sum::<f64>());
                 let g_end: [f64; N] = std::array::from_fn(|i| front.g[i] + lobatto[i]);
-                let err = {
-                    let sum: f64 = (0..N)
-                        .map(|i| {
-                            let sc = self.atol + self.rtol * front.g[i].abs().max(g_end[i].abs());
-                            let q = (lobatto[i] - simpson[i]).abs() / sc;
-                            if q.is_nan() {
-                                f64::INFINITY
-                            } else {
-                                q * q
-                            }
-                        })
-                        .sum();
-                    if N == 0 {
-                        0.0
-                    } else {
-                        (sum / N as f64).sqrt()
-                    }
+                let diff: [f64; N] = std::array::from_fn(|i| lobatto[i] - simpson[i]);
+                let tol = Tol {
+                    rtol: self.rtol,
+                    atol: self.atol,
                 };
-                // Simpson's error is O(h^5).
+                let err = error_norm(&diff, &front.g, &g_end, tol);
+                // Simpson's error is O(h^5); a non-finite estimate shrinks the piece.
                 let factor = |err: f64| {
                     if err == 0.0 {
                         5.0
-                    } else {
+                    } else if err.is_finite() {
                         (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    } else {
+                        0.2
                     }
                 };
-                if err > 1.0 {
+                if err > 1.0 || err.is_nan() {
                     work.rejected += 1;
                     front.h = h * factor(err).min(0.9);
                     cut = None;
@@ -766,6 +757,24 @@ mod tests {
             );
         }
         assert_eq!(t.between(&mut sys, 7.0, 7.0, 0, &mut work).unwrap(), [0.0]);
+    }
+
+    #[test]
+    fn a_component_that_stays_zero_passes_without_an_absolute_tolerance() {
+        let mut sys = Smooth {
+            f: |x: f64| [x.sin().powi(2), 0.0],
+            calls: 0,
+        };
+        let opts = Options {
+            atol: 0.0,
+            ..opts(1e-8)
+        };
+        let mut t = PeriodicTable::new(TAU, &opts).unwrap();
+        let g = t
+            .integral(&mut sys, TAU, 100_000, &mut TableWork::default())
+            .unwrap();
+        assert!((g[0] - std::f64::consts::PI).abs() < 1e-7, "{g:?}");
+        assert_eq!(g[1], 0.0);
     }
 
     #[test]
