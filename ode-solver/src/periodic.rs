@@ -163,11 +163,6 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
         })
     }
 
-    /// The period.
-    pub fn period(&self) -> f64 {
-        self.period
-    }
-
     /// The tolerances the table was built with: (rtol, atol).
     pub fn tolerances(&self) -> (f64, f64) {
         (self.rtol, self.atol)
