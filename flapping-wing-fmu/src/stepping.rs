@@ -11,8 +11,8 @@ use std::cell::Cell;
 
 use flapping_wing::model::{Hints, Limit, StallMode, Vehicle};
 use flapping_wing::solver::{
-    integrate_hybrid, validate, Held, Hybrid, ModalIntegrand, Options, PeriodicTable, Purpose,
-    SolverError, TableWork,
+    integrate_hybrid, Held, Hybrid, ModalIntegrand, Options, PeriodicTable, Purpose, SolverError,
+    TableWork,
 };
 
 use crate::{VehicleFmu, VehicleStates};
@@ -312,7 +312,11 @@ pub(crate) fn step_prescribed(
         message,
         y: x.to_vec(),
     };
-    validate(t, x, t_end, opts)?;
+    if !(t_end >= t && x.iter().all(|v| v.is_finite())) {
+        return Err(SolverError::InvalidRequest(format!(
+            "step from t = {t} s to {t_end} s from the state {x:?}"
+        )));
+    }
     let origin = fmu.angle_origin;
     let mut cell = fmu.table.borrow_mut();
     let table = match &mut *cell {

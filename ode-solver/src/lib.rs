@@ -298,14 +298,8 @@ fn invalid(msg: String) -> Result<(), SolverError> {
     Err(SolverError::InvalidRequest(msg))
 }
 
-/// Checks an integration request (start and end time, initial state, options); see
-/// [`integrate`] for the rules. For a model that steps itself (as through a table) what the
-/// integrators check first.
-///
-/// # Errors
-///
-/// [`SolverError::InvalidRequest`] naming what is wrong.
-pub fn validate<const N: usize>(
+/// Checks the request; see [`integrate`] for the rules.
+fn validate<const N: usize>(
     t0: f64,
     y0: &[f64; N],
     t_end: f64,
