@@ -1,10 +1,10 @@
 //! The DcMotorDrive FMU: the binding of the drive physics of [`dc_motor_drive`] to the
-//! generic FMI 2.0 layer of `fmi2-slave`. No motor equations and no FMI machinery here.
+//! generic FMI 2.0 layer of `fmi-slave`. No motor equations and no FMI machinery here.
 //!
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`DriveFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
 //!
-//! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
+//! The `extern "C"` functions are emitted by [`fmi_slave::export_fmi2!`] in the cdylib-only
 //! crate `dc-motor-drive-cdylib` (`dc-motor-drive-cdylib/`): this rlib exports no symbol.
 //!
 //! The parameters are [`DriveParams`] (the OCV table stays at its sourced default). Inputs:
@@ -20,11 +20,11 @@
 
 pub mod variables;
 
-pub use fmi2_slave::types;
+pub use fmi_slave::types;
 
 use dc_motor_drive::{operating_point, soc_rate, DriveParams, Operating};
-use fmi2_slave::variables::{Unit, Variable};
-use fmi2_slave::Model;
+use fmi_slave::variables::{Unit, Variable};
+use fmi_slave::Model;
 
 /// The continuous states: state of charge [1], then the energies [J] battery (chemical),
 /// battery loss, copper loss, friction loss, gear loss and shaft work.

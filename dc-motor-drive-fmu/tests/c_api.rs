@@ -1,12 +1,12 @@
 //! DcMotorDrive's own results through the exported C functions, called in-process as a host
-//! calls them (fmi2_slave::harness::Slave). The checks every FMU passes are in tests/fmi2.rs.
+//! calls them (fmi_slave::harness::Slave). The checks every FMU passes are in tests/shared_checks.rs.
 
 use std::ffi::c_int;
 
 use dc_motor_drive_fmu::types::*;
 use dc_motor_drive_fmu::DriveFmu;
-use fmi2_slave::exports::*;
-use fmi2_slave::harness::Slave;
+use fmi_slave::exports::*;
+use fmi_slave::harness::Slave;
 
 type Drive = Slave<DriveFmu>;
 

@@ -5,8 +5,8 @@
 use dc_motor_drive::DriveParams;
 use dc_motor_drive_fmu::variables::{vr, THROTTLE_START};
 use dc_motor_drive_fmu::DriveFmu;
-use fmi2_slave::harness::{get_reals, initializing};
-use fmi2_slave::instance::Instance;
+use fmi_slave::harness::{get_reals, initializing};
+use fmi_slave::instance::Instance;
 
 fn initialised(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
     let (mut inst, _) = initializing::<DriveFmu>(reals);
@@ -150,7 +150,7 @@ fn default_experiment_matches_the_reference() {
         "/../tests/reference/DcMotorDrive_ref.csv"
     );
     let checked_in = std::fs::read_to_string(path).unwrap();
-    let generated = fmi2_slave::reference::default_experiment_csv::<DriveFmu>().unwrap();
+    let generated = fmi_slave::reference::default_experiment_csv::<DriveFmu>().unwrap();
     let (a, b): (Vec<_>, Vec<_>) = (checked_in.lines().collect(), generated.lines().collect());
     assert_eq!(a.len(), b.len());
     assert_eq!(a[0], b[0], "columns");
@@ -201,7 +201,7 @@ fn input_derivatives_extrapolate_the_crank_speed() {
 /// FMU state blobs of this FMU round-trip exactly and carry its name.
 #[test]
 fn serialized_state_round_trips() {
-    use fmi2_slave::serialize::{decode, encode};
+    use fmi_slave::serialize::{decode, encode};
     let mut inst = initialised(&[("crankSpeed", 22.0), ("gearRatio", 40.0)]);
     for k in 0..10 {
         inst.do_step(f64::from(k) * 1e-2, 1e-2).unwrap();

@@ -1,8 +1,11 @@
-//! The FlappingWing FMU's shared object: its 44 FMI 2.0 C functions, emitted once by the
-//! generic layer's macro for [`flapping_wing_fmu::VehicleFmu`]. This cdylib-only crate is the
-//! only place they are emitted (packaging zips it as `binaries/linux64/FlappingWing.so`).
+//! The FlappingWing FMU's shared object: its 44 FMI 2.0 and 75 FMI 3.0 C functions, emitted once
+//! each by the generic layer's macros for [`flapping_wing_fmu::VehicleFmu`]. This cdylib-only crate is the only
+//! place they are emitted; packaging zips the one binary into both FMUs
+//! (`binaries/linux64/FlappingWing.so` of the FMI 2.0 FMU, `binaries/x86_64-linux/FlappingWing.so` of the
+//! FMI 3.0 FMU), so both standards run the same model code.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+fmi_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+fmi_slave::export_fmi3!(flapping_wing_fmu::VehicleFmu);

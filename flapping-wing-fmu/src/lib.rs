@@ -1,4 +1,4 @@
-//! The FlappingWing FMU: the vehicle's binding to the generic FMI 2.0 layer of `fmi2-slave`.
+//! The FlappingWing FMU: the vehicle's binding to the generic FMI 2.0 layer of `fmi-slave`.
 //! It knows the model only through [`flapping_wing::model::Params`],
 //! [`flapping_wing::model::Vehicle`] and [`flapping_wing::model::Snapshot`]; no aerodynamics and no FMI machinery here.
 //!
@@ -6,7 +6,7 @@
 //! - [`settings`]: what a host sets before initialisation.
 //! - [`VehicleFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
 //!
-//! The `extern "C"` functions are emitted by [`fmi2_slave::export_fmi2!`] in the cdylib-only
+//! The `extern "C"` functions are emitted by [`fmi_slave::export_fmi2!`] in the cdylib-only
 //! crate `flapping-wing-cdylib` (`flapping-wing-cdylib/`): this rlib exports no symbol.
 //!
 //! Continuous states: `crankAngle` [rad], `crankSpeed` [rad/s], `crankWork` [J] and
@@ -24,11 +24,11 @@ pub mod settings;
 pub mod stepping;
 pub mod variables;
 
-pub use fmi2_slave::types;
+pub use fmi_slave::types;
 
 use flapping_wing::model::{Rates, Snapshot, Vehicle};
-use fmi2_slave::variables::{Unit, Variable};
-use fmi2_slave::Model;
+use fmi_slave::variables::{Unit, Variable};
+use fmi_slave::Model;
 use settings::Settings;
 
 /// The continuous states: crank angle [rad], crank speed [rad/s], crank work [J], air work [J].
@@ -182,9 +182,9 @@ impl Model for VehicleFmu {
         t_end: f64,
         u: &[f64],
         h_start: f64,
-        opts: &fmi2_slave::ode_solver::Options,
+        opts: &fmi_slave::ode_solver::Options,
         budget: u64,
-    ) -> Option<Result<fmi2_slave::StepResult<VehicleStates>, fmi2_slave::ode_solver::SolverError>>
+    ) -> Option<Result<fmi_slave::StepResult<VehicleStates>, fmi_slave::ode_solver::SolverError>>
     {
         let (prescribed, torque_driven) = stepping::LOCATED.get();
         if !(if self.prescribed_speed.is_some() {

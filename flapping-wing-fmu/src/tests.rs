@@ -1,10 +1,10 @@
 //! The vehicle's binding through the generic instance, in-process (no C).
 
 use super::*;
-use fmi2_slave::harness::Captured;
-use fmi2_slave::instance::{Call, Clock, Core, Instance, Phase};
-use fmi2_slave::serialize::{decode, encode};
-use fmi2_slave::types::Fmi2Status;
+use fmi_slave::harness::Captured;
+use fmi_slave::instance::{Call, Clock, Core, Instance, Phase};
+use fmi_slave::serialize::{decode, encode};
+use fmi_slave::types::Fmi2Status;
 
 const VR_CRANK_TORQUE: u32 = 40;
 

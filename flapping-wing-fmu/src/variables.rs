@@ -1,17 +1,17 @@
 //! THE variable table of the FlappingWing FMU: the one source of truth for value
 //! references, names, units, start values, dependencies and get/set dispatch.
 //! modelDescription.xml, the GUID, the serialized FMU state and the README's variable table
-//! are all generated from it (by the generic layer in `fmi2-slave`).
+//! are all generated from it (by the generic layer in `fmi-slave`).
 
 use super::settings::{crank_torque_start, Settings};
 use super::VehicleOutputs;
-use fmi2_slave::units::display::{DEG, DEG_PER_M, DEG_PER_S, DEG_PER_S2, G, MM, RPM};
-use fmi2_slave::units::*;
-use fmi2_slave::variables::{InitialDeps::Only, Table, Unit};
-use fmi2_slave::{derivative, real_param};
+use fmi_slave::units::display::{DEG, DEG_PER_M, DEG_PER_S, DEG_PER_S2, G, MM, RPM};
+use fmi_slave::units::*;
+use fmi_slave::variables::{InitialDeps::Only, Table, Unit};
+use fmi_slave::{derivative, real_param};
 
 /// A variable of this FMU.
-pub type Variable = fmi2_slave::variables::Variable<Settings, VehicleOutputs>;
+pub type Variable = fmi_slave::variables::Variable<Settings, VehicleOutputs>;
 
 /// Every unit used in [`VARIABLES`], with its display units, in modelDescription.xml order
 /// (a shared check says each is used and no other is).
@@ -143,7 +143,7 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 
 /// The GUID of this FMU (a hash of the table).
 pub fn guid() -> String {
-    fmi2_slave::guid::<super::VehicleFmu>()
+    fmi_slave::guid::<super::VehicleFmu>()
 }
 
 #[cfg(test)]
@@ -151,14 +151,14 @@ mod tests {
     use super::*;
 
     // The table's consistency, units, states, setters, GUID and ranges are shared checks
-    // (tests/fmi2.rs).
+    // (tests/shared_checks.rs).
 
     #[test]
     fn starts_come_from_the_defaults() {
         let p = flapping_wing::model::Params::default();
         assert_eq!(
             by_name("wingChord").unwrap().start_text(),
-            Some(fmi2_slave::variables::format_real(p.aero.chord))
+            Some(fmi_slave::variables::format_real(p.aero.chord))
         );
         assert_eq!(
             by_name("strips").unwrap().start_text(),

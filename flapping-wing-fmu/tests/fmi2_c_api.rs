@@ -1,16 +1,16 @@
 //! FlappingWing's own results through the exported C functions, called in-process as a
-//! host calls them (fmi2_slave::harness::Slave). The checks every FMU passes are in
-//! tests/fmi2.rs.
+//! host calls them (fmi_slave::harness::Slave). The checks every FMU passes are in
+//! tests/shared_checks.rs.
 
 use exports::*;
 
 /// The 44 C functions, emitted into this test executable as the cdylib emits them.
 mod exports {
-    fmi2_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+    fmi_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
 }
 use flapping_wing_fmu::types::*;
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::harness::{vr, Slave};
+use fmi_slave::harness::{vr, Slave};
 
 type Fmu = Slave<VehicleFmu>;
 

@@ -1,18 +1,18 @@
 //! The hostile host against FlappingWing: the bad-input table of issue 9 as tests (each once
 //! hung or killed the host). The random call sequences and the NaN-input blob are shared
-//! checks (tests/fmi2.rs).
+//! checks (tests/shared_checks.rs).
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::harness::{initializing, Captured};
-use fmi2_slave::instance::Instance;
-use fmi2_slave::types::Fmi2Status;
+use fmi_slave::harness::{initializing, Captured};
+use fmi_slave::instance::Instance;
+use fmi_slave::types::Fmi2Status;
 
 fn instance() -> (Instance<VehicleFmu>, Captured) {
     initializing::<VehicleFmu>(&[])
 }
 
 fn vr(name: &str) -> u32 {
-    fmi2_slave::harness::vr::<VehicleFmu>(name)
+    fmi_slave::harness::vr::<VehicleFmu>(name)
 }
 
 /// Exit initialisation with one parameter set: the message, if refused.
@@ -63,7 +63,7 @@ fn every_range_field_names_a_variable_that_sets_it() {
     use flapping_wing::model::ranges::RANGES;
     use flapping_wing_fmu::names::variable_of;
     use flapping_wing_fmu::settings::Settings;
-    use fmi2_slave::variables::Access;
+    use fmi_slave::variables::Access;
     for r in RANGES {
         let name = variable_of(r.field).unwrap_or_else(|| panic!("{} has no variable", r.field));
         let v = flapping_wing_fmu::variables::by_name(name).unwrap();
@@ -94,7 +94,7 @@ fn calls_that_blocked_now_discard_within_the_budget() {
         let f = i.do_step(0.0, h).expect_err("discarded");
         assert_eq!(f.status, Fmi2Status::Discard, "{}", f.message);
         let t = i
-            .real_status(fmi2_slave::types::Fmi2StatusKind::LastSuccessfulTime)
+            .real_status(fmi_slave::types::Fmi2StatusKind::LastSuccessfulTime)
             .unwrap();
         assert!(t >= 0.0 && t < h, "{t}");
         assert!(
@@ -111,7 +111,7 @@ fn calls_that_blocked_now_discard_within_the_budget() {
 /// naming the FMU variable (the NaN input is a shared check).
 #[test]
 fn a_blob_with_an_invalid_parameter_and_a_valid_checksum_is_refused() {
-    use fmi2_slave::serialize::{decode, encode};
+    use fmi_slave::serialize::{decode, encode};
     let (mut i, _) = instance();
     i.exit_initialization_mode().unwrap();
     let mut core = i.core().clone();

@@ -26,6 +26,7 @@ use clap::{Args, Parser, ValueEnum};
         cargo run --release -p packaging\n  \
         cargo run --release -p packaging -- --model DcMotorDrive --out-dir /tmp/fmus\n  \
         cargo run --release -p packaging -- --write-model-description modelDescription/modelDescription.xml\n  \
+        cargo run --release -p packaging -- --write-fmi3-model-description modelDescription/fmi3/FlappingWing.xml\n  \
         cargo run --release -p packaging -- --model DcMotorDrive --write-reference tests/reference/DcMotorDrive_ref.csv\n  \
         cargo run -q --release -p packaging -- --print-variables"
 )]
@@ -48,6 +49,9 @@ pub struct Mode {
     /// Writes the model's generated modelDescription.xml to PATH.
     #[arg(long, value_name = "PATH")]
     pub write_model_description: Option<PathBuf>,
+    /// Writes the model's generated FMI 3.0 modelDescription.xml to PATH.
+    #[arg(long, value_name = "PATH")]
+    pub write_fmi3_model_description: Option<PathBuf>,
     /// Writes the model's default-experiment result (the FMU's documentation/<ID>_ref.csv)
     /// to PATH.
     #[arg(long, value_name = "PATH")]
@@ -83,6 +87,7 @@ pub enum Action {
     },
     /// Write the generated modelDescription.xml.
     WriteModelDescription(ModelId, PathBuf),
+    WriteFmi3ModelDescription(ModelId, PathBuf),
     /// Write the default experiment's reference CSV.
     WriteReference(ModelId, PathBuf),
     /// Print the variable table as Markdown.
@@ -98,6 +103,8 @@ impl Cli {
         let m = self.mode;
         Ok(if let Some(path) = m.write_model_description {
             Action::WriteModelDescription(model, path)
+        } else if let Some(path) = m.write_fmi3_model_description {
+            Action::WriteFmi3ModelDescription(model, path)
         } else if let Some(path) = m.write_reference {
             Action::WriteReference(model, path)
         } else if m.print_variables {

@@ -15,7 +15,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use fmi2_slave::{reference, xml, Model};
+use fmi_slave::{reference, xml, xml3, Model};
 
 /// The workspace root (the parent of `packaging/`).
 pub fn workspace_root() -> PathBuf {
@@ -86,6 +86,27 @@ pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), Stri
     write_zip(out, entries)
 }
 
+/// Writes the FMI 3.0 FMU `out`: modelDescription.xml (FMI 3.0),
+/// binaries/x86_64-linux/ID.so (the same binary: it exports both standards' functions),
+/// documentation/index.html and documentation/ID_ref.csv.
+pub fn write_fmu3<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), String> {
+    let id = M::MODEL_IDENTIFIER;
+    let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let entries: [(String, Vec<u8>); 4] = [
+        (
+            "modelDescription.xml".into(),
+            xml3::model_description::<M>().into_bytes(),
+        ),
+        (format!("binaries/x86_64-linux/{id}.so"), binary),
+        ("documentation/index.html".into(), html.as_bytes().to_vec()),
+        (
+            format!("documentation/{id}_ref.csv"),
+            reference::default_experiment_csv::<M>()?.into_bytes(),
+        ),
+    ];
+    write_zip(out, entries)
+}
+
 /// Writes the zip `out` with `entries` (name, bytes) in that order, each deflated. The zip
 /// crate's default timestamp (1980-01-01, no `time` feature) makes the file reproducible.
 pub fn write_zip(
@@ -106,16 +127,20 @@ pub fn write_zip(
     Ok(())
 }
 
-/// Builds the cdylib of `package` and writes `<dir>/ID.fmu`; returns its path.
+/// Builds the cdylib of `package` and writes `<dir>/ID.fmu` (FMI 2.0) and
+/// `<dir>/fmi3/ID.fmu` (FMI 3.0); returns their paths.
 pub fn package<M: Model>(
     package: &str,
     lib_name: &str,
     html: &str,
     dir: &Path,
-) -> Result<PathBuf, String> {
+) -> Result<[PathBuf; 2], String> {
     let so = build_cdylib(package, lib_name)?;
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let dir3 = dir.join("fmi3");
+    std::fs::create_dir_all(&dir3).map_err(|e| format!("{}: {e}", dir3.display()))?;
     let out = dir.join(format!("{}.fmu", M::MODEL_IDENTIFIER));
     write_fmu::<M>(&so, &out, html)?;
-    Ok(out)
+    let out3 = dir3.join(format!("{}.fmu", M::MODEL_IDENTIFIER));
+    write_fmu3::<M>(&so, &out3, html)?;
+    Ok([out, out3])
 }

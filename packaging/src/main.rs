@@ -1,5 +1,7 @@
 //! `cargo run --release -p packaging` builds both FMUs, `target/fmu/FlappingWing.fmu` and
-//! `target/fmu/DcMotorDrive.fmu`. This one executable links both bindings (`flapping-wing-fmu`,
+//! `target/fmu/DcMotorDrive.fmu` (FMI 2.0), and the same models as FMI 3.0 FMUs,
+//! `target/fmu/fmi3/FlappingWing.fmu` and `target/fmu/fmi3/DcMotorDrive.fmu`, from the same
+//! binary (it exports both standards' functions). This one executable links both bindings (`flapping-wing-fmu`,
 //! `dc-motor-drive-fmu`): they are rlibs without exported symbols. Each FMU is:
 //!
 //! 1. `cargo build --release --lib -p <cdylib crate>` (`flapping-wing-cdylib`,
@@ -17,6 +19,7 @@
 //! `--out-dir DIR` writes `DIR/fmu/` and `DIR/ssp/` instead of the target directory's. Other
 //! modes, for the vehicle by default or for `--model`:
 //! - `--write-model-description PATH`: writes the generated modelDescription.xml only;
+//! - `--write-fmi3-model-description PATH`: the same for the FMI 3.0 one;
 //! - `--write-reference PATH`: writes the reference CSV only (tests/reference/ is made so);
 //! - `--print-variables`: prints the variable table as Markdown;
 //! - `--print-cycle-means` (vehicle only): prints the library's constant-speed cycle means as JSON.
@@ -36,7 +39,7 @@ use cli::{Action, Cli, ModelId};
 use dc_motor_drive_fmu::DriveFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
-use fmi2_slave::{reference, xml, Model};
+use fmi_slave::{reference, xml, xml3, Model};
 use packaging::{html_escape, package, target_dir};
 
 /// documentation/index.html of FlappingWing.fmu.
@@ -110,7 +113,7 @@ fn run(action: Action) -> Result<(), String> {
             let out_dir = out_dir.unwrap_or_else(target_dir);
             let fmu_dir = out_dir.join("fmu");
             for model in &models {
-                let out = match model {
+                let outs = match model {
                     ModelId::FlappingWing => package::<VehicleFmu>(
                         "flapping-wing-cdylib",
                         "flapping_wing_cdylib",
@@ -124,7 +127,9 @@ fn run(action: Action) -> Result<(), String> {
                         &fmu_dir,
                     )?,
                 };
-                println!("wrote {}", out.display());
+                for out in outs {
+                    println!("wrote {}", out.display());
+                }
             }
             if models.len() == 2 {
                 let ssp = packaging::ssp::write_package(&fmu_dir, &out_dir.join("ssp"))?;
@@ -137,6 +142,13 @@ fn run(action: Action) -> Result<(), String> {
             match model {
                 ModelId::FlappingWing => xml::model_description::<VehicleFmu>(),
                 ModelId::DcMotorDrive => xml::model_description::<DriveFmu>(),
+            },
+        ),
+        Action::WriteFmi3ModelDescription(model, path) => write(
+            &path,
+            match model {
+                ModelId::FlappingWing => xml3::model_description::<VehicleFmu>(),
+                ModelId::DcMotorDrive => xml3::model_description::<DriveFmu>(),
             },
         ),
         Action::WriteReference(model, path) => write(

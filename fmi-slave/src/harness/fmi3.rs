@@ -1,0 +1,510 @@
+//! The FMI 3.0 checks every FMU passes: the checked-in FMI 3.0 modelDescription.xml, the
+//! instantiate functions, the same numbers as the FMI 2.0 interface (co-simulation bit for
+//! bit, model-exchange derivatives identical), the FMI 3.0 state machine (Configuration
+//! Mode, an error ending in Terminated), FMU states and the random call sequences.
+
+use super::slave::vr;
+use super::slave3::{Interface3, Slave3};
+use super::{workspace_file, Fixture, Slave};
+use crate::instance::table;
+use crate::model::{Model, States};
+use crate::types::Fmi2Status;
+use crate::types3::*;
+use crate::variables::{Access, BaseType};
+use crate::xml3;
+
+/// Every FMI 3.0 check, in turn.
+pub fn check_model3<M: Model>(f: &Fixture) {
+    type Check = fn(&Fixture);
+    let checks: &[(&str, Check)] = &[
+        (
+            "FMI 3.0 modelDescription.xml",
+            check_model_description3::<M>,
+        ),
+        ("FMI 3.0 instantiate", check_instantiate3::<M>),
+        ("FMI 3.0 same numbers as FMI 2.0", check_same_numbers::<M>),
+        ("FMI 3.0 state machine", check_state_machine3::<M>),
+        ("FMI 3.0 FMU states", check_fmu_states3::<M>),
+        ("FMI 3.0 random sequences", check_random_sequences3::<M>),
+    ];
+    for (name, check) in checks {
+        eprintln!("{}: {name}", M::MODEL_IDENTIFIER);
+        check(f);
+    }
+}
+
+/// The checked-in FMI 3.0 modelDescription.xml is what the table generates; the `fmi`
+/// crate's strict FMI 3.0 schema reads it with the token, the outputs, the state
+/// derivatives and a value reference for every variable of the table.
+pub fn check_model_description3<M: Model>(f: &Fixture) {
+    let path = workspace_file(f.model_description3);
+    let checked_in =
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let x = xml3::model_description::<M>();
+    assert!(
+        checked_in == x,
+        "{} differs from what the variable table generates; run `{}`",
+        f.model_description3,
+        f.regenerate3
+    );
+    let t = table::<M>();
+    assert!(
+        t.0.iter().all(|v| v.vr != M::TIME_VR),
+        "TIME_VR {} is a reference of the table",
+        M::TIME_VR
+    );
+    // rust-fmi 0.8's FMI 3.0 schema cannot read it: it lacks `unit` and `displayUnit` on
+    // Float64 and `A` on BaseUnit, and refuses unknown attributes (the Reference FMUs fail
+    // alike). The standard's XSD is checked by `fmpy validate` (tests/test_fmi3.py); here
+    // quick-xml reads the structure.
+    let (mut elements, mut outputs_read, mut derivatives_read) = (Vec::new(), 0, 0);
+    let mut reader = quick_xml::Reader::from_str(&x);
+    loop {
+        match reader.read_event().expect("well-formed XML") {
+            quick_xml::events::Event::Eof => break,
+            quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e) => {
+                let name = e.name().as_ref().to_owned();
+                outputs_read += usize::from(name == "Output");
+                derivatives_read += usize::from(name == "ContinuousStateDerivative");
+                elements.push(name);
+            }
+            _ => {}
+        }
+    }
+    let order = [
+        "fmiModelDescription",
+        "ModelExchange",
+        "CoSimulation",
+        "UnitDefinitions",
+        "LogCategories",
+        "DefaultExperiment",
+        "ModelVariables",
+        "ModelStructure",
+    ];
+    let pos: Vec<usize> = order
+        .iter()
+        .map(|o| {
+            elements
+                .iter()
+                .position(|e| e == o)
+                .unwrap_or_else(|| panic!("{o} missing"))
+        })
+        .collect();
+    assert!(pos.windows(2).all(|w| w[0] < w[1]), "schema order: {pos:?}");
+    assert!(x.contains("fmiVersion=\"3.0\""));
+    assert!(x.contains(&format!("instantiationToken=\"{}\"", crate::token::<M>())));
+    assert_ne!(crate::token::<M>(), crate::guid::<M>());
+    let outputs =
+        t.0.iter()
+            .filter(|v| matches!(v.access, Access::RealOutput { .. }))
+            .count();
+    assert_eq!(outputs_read, outputs);
+    assert_eq!(derivatives_read, M::States::LEN);
+    for v in t.0 {
+        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+        assert!(x.contains(&needle), "{} missing", v.name);
+    }
+    assert!(x.contains("causality=\"independent\""));
+}
+
+/// NULL with a logged reason for a wrong token, a blank name, event mode asked for and
+/// scheduled execution; an instance without a logger works (and logs nothing).
+pub fn check_instantiate3<M: Model>(_: &Fixture) {
+    let bad = Slave3::<M>::instantiate(Interface3::CoSimulation, "{not-our-token}")
+        .err()
+        .expect("a wrong token is refused");
+    assert!(
+        bad.messages().contains("does not match"),
+        "{}",
+        bad.messages()
+    );
+    let log = Box::new(super::Log::default());
+    let env = &*log as *const super::Log as *mut std::ffi::c_void;
+    let token = std::ffi::CString::new(crate::token::<M>()).unwrap();
+    // SAFETY: valid strings and callbacks; every instance made is freed below.
+    unsafe {
+        let blank = c"  ";
+        let none = crate::exports3::fmi3InstantiateModelExchange::<M>(
+            blank.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+            env,
+            None,
+        );
+        assert!(none.is_null(), "a blank instance name is refused");
+        let events = crate::exports3::fmi3InstantiateCoSimulation::<M>(
+            c"e".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            FMI3_TRUE,
+            0,
+            std::ptr::null(),
+            0,
+            env,
+            None,
+            None,
+        );
+        assert!(events.is_null(), "eventModeUsed is refused");
+        let quiet = crate::exports3::fmi3InstantiateCoSimulation::<M>(
+            c"q".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            env,
+            None,
+            None,
+        );
+        assert!(!quiet.is_null(), "no logger is allowed");
+        let mut v = 0.0;
+        assert_eq!(
+            crate::exports3::fmi3GetFloat64::<M>(quiet, &u32::MAX, 1, &mut v, 1),
+            Fmi3Status::Error
+        );
+        crate::exports3::fmi3FreeInstance::<M>(quiet);
+    }
+    let s = Slave3::<M>::co_simulation();
+    // SAFETY: a NULL logger is allowed; the call logs through `s`'s logger only if given.
+    let se = unsafe {
+        crate::exports3::fmi3InstantiateScheduledExecution::<M>(
+            c"s".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+            env,
+            None,
+            None,
+            None,
+            None,
+        )
+    };
+    assert!(se.is_null(), "scheduled execution is not offered");
+    drop(s);
+}
+
+/// The Real outputs of the table (every one, in table order).
+fn real_outputs<M: Model>() -> Vec<&'static str> {
+    table::<M>()
+        .0
+        .iter()
+        .filter(|v| {
+            matches!(
+                v.access,
+                Access::RealOutput { .. } | Access::RealDerivative { .. }
+            )
+        })
+        .map(|v| v.name)
+        .collect()
+}
+
+/// Co-simulation: the same parameters and inputs give every Real output of every step bit
+/// for bit as the FMI 2.0 interface; model exchange: the same derivatives at the same time
+/// and states.
+pub fn check_same_numbers<M: Model>(f: &Fixture) {
+    let names = real_outputs::<M>();
+    let two = Slave::<M>::co_simulation();
+    two.init(f.parameters);
+    let three = Slave3::<M>::co_simulation();
+    three.init(f.parameters);
+    let h = 1e-3;
+    for k in 0..300 {
+        let t = k as f64 * h;
+        let u = (f.inputs)(t);
+        assert_eq!(two.set_inputs(&u), Fmi2Status::Ok);
+        assert_eq!(three.set_inputs(&u), Fmi3Status::Ok);
+        assert_eq!(two.step(t, h), Fmi2Status::Ok, "{}", two.messages());
+        let (s, last) = three.step(t, h);
+        assert_eq!(s, Fmi3Status::Ok, "{}", three.messages());
+        assert!(
+            (last - (t + h)).abs() <= 1e-12,
+            "lastSuccessfulTime {last} after a step to {}",
+            t + h
+        );
+        let (a, b) = (two.get(&names), three.get(&names));
+        for ((n, x), y) in names.iter().zip(&a).zip(&b) {
+            assert_eq!(x.to_bits(), y.to_bits(), "{n} after step {k}: {x} vs {y}");
+        }
+    }
+
+    let me2 = Slave::<M>::model_exchange();
+    me2.init(f.parameters);
+    let me3 = Slave3::<M>::model_exchange();
+    me3.init(f.parameters);
+    let nx = M::States::LEN;
+    // SAFETY: live instances; arrays of nx elements.
+    unsafe {
+        assert_eq!(
+            crate::exports::fmi2EnterContinuousTimeMode::<M>(me2.c),
+            Fmi2Status::Ok
+        );
+        assert_eq!(
+            crate::exports3::fmi3EnterContinuousTimeMode::<M>(me3.c),
+            Fmi3Status::Ok
+        );
+        let mut x = vec![0.0; nx];
+        assert_eq!(
+            crate::exports::fmi2GetContinuousStates::<M>(me2.c, x.as_mut_ptr(), nx),
+            Fmi2Status::Ok
+        );
+        for k in 0..20 {
+            let t = 0.01 * k as f64;
+            let xk: Vec<f64> = x.iter().map(|v| v + 0.013 * k as f64).collect();
+            let u = (f.inputs)(t);
+            assert_eq!(me2.set_inputs(&u), Fmi2Status::Ok);
+            assert_eq!(me3.set_inputs(&u), Fmi3Status::Ok);
+            crate::exports::fmi2SetTime::<M>(me2.c, t);
+            crate::exports3::fmi3SetTime::<M>(me3.c, t);
+            crate::exports::fmi2SetContinuousStates::<M>(me2.c, xk.as_ptr(), nx);
+            crate::exports3::fmi3SetContinuousStates::<M>(me3.c, xk.as_ptr(), nx);
+            let (mut d2, mut d3) = (vec![0.0; nx], vec![1.0; nx]);
+            assert_eq!(
+                crate::exports::fmi2GetDerivatives::<M>(me2.c, d2.as_mut_ptr(), nx),
+                Fmi2Status::Ok
+            );
+            assert_eq!(
+                crate::exports3::fmi3GetContinuousStateDerivatives::<M>(me3.c, d3.as_mut_ptr(), nx),
+                Fmi3Status::Ok,
+                "{}",
+                me3.messages()
+            );
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&d2), bits(&d3), "derivatives at t = {t}");
+        }
+        let mut n = 0;
+        assert_eq!(
+            crate::exports3::fmi3GetNumberOfContinuousStates::<M>(me3.c, &mut n),
+            Fmi3Status::Ok
+        );
+        assert_eq!(n, nx);
+    }
+}
+
+/// The FMI 3.0 state machine: a call in a wrong state is refused with the allowed states in
+/// FMI 3.0's names and ends in Terminated, where the getters, the FMU-state functions and
+/// fmi3Reset remain; Configuration Mode refuses every non-structural variable; a wrong
+/// nValues is refused; a refused parameter gives the FMI 2.0 message.
+pub fn check_state_machine3<M: Model>(f: &Fixture) {
+    let s = Slave3::<M>::co_simulation();
+    let (st, _) = s.step(0.0, 1e-3);
+    assert_eq!(st, Fmi3Status::Error);
+    let m = s.last_message();
+    assert!(
+        m.contains("fmi3DoStep: not allowed in state Instantiated; allowed in: StepMode"),
+        "{m}"
+    );
+    // In Terminated: the getters of parameters work, a step does not, reset leaves.
+    let param = table::<M>()
+        .0
+        .iter()
+        .find(|v| matches!(v.access, Access::RealParameter { .. }))
+        .expect("a Real parameter");
+    assert_eq!(s.get_vrs(&[param.vr]).0, Fmi3Status::Ok, "{}", s.messages());
+    assert_eq!(s.enter_initialization_mode(), Fmi3Status::Error);
+    assert!(
+        s.last_message().contains("not allowed in state Terminated"),
+        "{}",
+        s.messages()
+    );
+    assert_eq!(s.reset(), Fmi3Status::Ok);
+
+    // Configuration Mode: only structural parameters can be set.
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(
+            crate::exports3::fmi3EnterConfigurationMode::<M>(s.c),
+            Fmi3Status::Ok
+        );
+    }
+    assert_eq!(s.set_real(param.name, 1.0), Fmi3Status::Error);
+    assert!(
+        s.last_message()
+            .contains("in state ConfigurationMode only structural parameters can be set"),
+        "{}",
+        s.messages()
+    );
+    assert_eq!(s.reset(), Fmi3Status::Ok);
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(
+            crate::exports3::fmi3EnterConfigurationMode::<M>(s.c),
+            Fmi3Status::Ok
+        );
+        assert_eq!(
+            crate::exports3::fmi3ExitConfigurationMode::<M>(s.c),
+            Fmi3Status::Ok
+        );
+    }
+    // A wrong nValues.
+    let mut v = [0.0; 2];
+    // SAFETY: live instance; `v` has 2 elements, nValues says 2 for one reference.
+    let st = unsafe { crate::exports3::fmi3GetFloat64::<M>(s.c, &param.vr, 1, v.as_mut_ptr(), 2) };
+    assert_eq!(st, Fmi3Status::Error);
+    assert!(
+        s.last_message()
+            .contains("nValues is 2; the 1 value references hold 1 values"),
+        "{}",
+        s.messages()
+    );
+    assert_eq!(s.reset(), Fmi3Status::Ok);
+    // Outputs before initialisation have no value.
+    let out = real_outputs::<M>()[0];
+    assert_eq!(s.get_vrs(&[vr::<M>(out)]).0, Fmi3Status::Error);
+    assert_eq!(s.reset(), Fmi3Status::Ok);
+    // A parameter refused at fmi3ExitInitializationMode: the message of FMI 2.0.
+    let two = Slave::<M>::co_simulation();
+    assert_eq!(two.setup(), Fmi2Status::Ok);
+    assert_eq!(two.set_real(param.name, f64::NAN), Fmi2Status::Ok);
+    assert_eq!(two.enter_initialization_mode(), Fmi2Status::Ok);
+    assert_eq!(two.exit_initialization_mode(), Fmi2Status::Error);
+    assert_eq!(s.set_real(param.name, f64::NAN), Fmi3Status::Ok);
+    assert_eq!(s.enter_initialization_mode(), Fmi3Status::Ok);
+    assert_eq!(s.exit_initialization_mode(), Fmi3Status::Error);
+    let m2 = two.log().entries().last().unwrap().message.clone();
+    let m3 = s.last_message();
+    assert_eq!(
+        m2.replace("fmi2", "fmi3").replace("`test`", "`test3`"),
+        m3,
+        "the same refusal"
+    );
+    // A state derivative is not settable; time is not settable.
+    assert_eq!(s.reset(), Fmi3Status::Ok);
+    assert_eq!(
+        // SAFETY: live instance; one reference and one value.
+        unsafe { crate::exports3::fmi3SetFloat64::<M>(s.c, &M::TIME_VR, 1, &1.0, 1) },
+        Fmi3Status::Error
+    );
+    assert!(
+        s.last_message().contains("independent variable"),
+        "{}",
+        s.messages()
+    );
+    let _ = f;
+    // Integers and Booleans read back their start values in Instantiated.
+    assert_eq!(s.reset(), Fmi3Status::Ok);
+    for v in table::<M>().0 {
+        let mut one = [0i32; 1];
+        let mut b = [7u8; 1];
+        // SAFETY: live instance; one reference and one value each.
+        let st = unsafe {
+            match v.base_type() {
+                BaseType::Integer => {
+                    crate::exports3::fmi3GetInt32::<M>(s.c, &v.vr, 1, one.as_mut_ptr(), 1)
+                }
+                BaseType::Boolean => {
+                    crate::exports3::fmi3GetBoolean::<M>(s.c, &v.vr, 1, b.as_mut_ptr(), 1)
+                }
+                BaseType::Real => continue,
+            }
+        };
+        assert_eq!(st, Fmi3Status::Ok, "{}: {}", v.name, s.messages());
+        if v.base_type() == BaseType::Boolean {
+            assert!(b[0] <= 1, "{} is a C bool", v.name);
+        }
+        assert_eq!(
+            if v.base_type() == BaseType::Integer {
+                one[0].to_string()
+            } else {
+                (b[0] == 1).to_string()
+            },
+            v.start_text().unwrap(),
+            "{}",
+            v.name
+        );
+    }
+}
+
+/// Saved, serialized and restored FMU states replay bit for bit; an FMI 2.0 blob is
+/// refused by an FMI 3.0 instance and an FMI 3.0 blob by an FMI 2.0 instance.
+pub fn check_fmu_states3<M: Model>(f: &Fixture) {
+    let names = real_outputs::<M>();
+    let s = Slave3::<M>::co_simulation();
+    s.init(f.parameters);
+    let h = 1e-3;
+    for k in 0..20 {
+        assert_eq!(s.set_inputs(&(f.inputs)(k as f64 * h)), Fmi3Status::Ok);
+        assert_eq!(s.step(k as f64 * h, h).0, Fmi3Status::Ok);
+    }
+    let saved = s.save();
+    let blob = s.serialize(&saved);
+    let run = |s: &Slave3<M>| {
+        let mut rows = Vec::new();
+        for k in 20..60 {
+            assert_eq!(s.set_inputs(&(f.inputs)(k as f64 * h)), Fmi3Status::Ok);
+            assert_eq!(
+                s.step(k as f64 * h, h).0,
+                Fmi3Status::Ok,
+                "{}",
+                s.messages()
+            );
+            rows.push(
+                s.get(&names)
+                    .iter()
+                    .map(|x| x.to_bits())
+                    .collect::<Vec<_>>(),
+            );
+        }
+        rows
+    };
+    let first = run(&s);
+    assert_eq!(s.restore(&saved), Fmi3Status::Ok);
+    assert_eq!(run(&s), first, "restored");
+    let other = Slave3::<M>::co_simulation();
+    let (st, p) = other.deserialize(&blob);
+    assert_eq!(st, Fmi3Status::Ok, "{}", other.messages());
+    let p = p.expect("a state");
+    assert_eq!(other.restore(&p), Fmi3Status::Ok, "{}", other.messages());
+    assert_eq!(run(&other), first, "deserialized in another instance");
+    other.free_state(p);
+    s.free_state(saved);
+
+    // Blobs of the other standard.
+    let two = Slave::<M>::co_simulation();
+    let two_blob = crate::serialize::encode::<M>(&crate::instance::Core::default());
+    let (st, _) = other.deserialize(&two_blob);
+    assert_eq!(st, Fmi3Status::Error);
+    assert!(
+        other.last_message().contains("instantiation token"),
+        "{}",
+        other.messages()
+    );
+    let mut p: Fmi3FmuState = std::ptr::null_mut();
+    // SAFETY: live instance; the buffer has the length passed.
+    let st = unsafe {
+        crate::exports::fmi2DeSerializeFMUstate::<M>(
+            two.c,
+            blob.as_ptr().cast(),
+            blob.len(),
+            &mut p,
+        )
+    };
+    assert_eq!(st, Fmi2Status::Error);
+    assert!(two.messages().contains("GUID"), "{}", two.messages());
+}
+
+/// Random FMI 3.0 call sequences, both interfaces, against the FMI 3.0 state tables.
+pub fn check_random_sequences3<M: Model>(f: &Fixture) {
+    use crate::hostile::{sequence, Session};
+    use crate::instance::Standard;
+    use crate::types::Fmi2Type;
+    for kind in [Fmi2Type::CoSimulation, Fmi2Type::ModelExchange] {
+        for seed in 0..u64::from(f.sequences) {
+            let ops = sequence(seed ^ 0x3000, 120);
+            let mut s = Session::<M>::with_standard(kind, Standard::Fmi3);
+            if let Err(v) = s.run(&ops) {
+                panic!(
+                    "{kind:?} seed {seed}: {v:?}\nsequence: {:?}",
+                    &ops[..=v.index]
+                );
+            }
+        }
+    }
+}

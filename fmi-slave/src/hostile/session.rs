@@ -1,0 +1,511 @@
+//! One instance driven through the exported C functions and checked against the oracle.
+#![allow(non_snake_case)]
+
+mod fmi3;
+
+use super::*;
+use std::ptr::{null, null_mut};
+use std::time::{Duration, Instant};
+
+use crate::exports::*;
+use crate::instance::{table, Instance, Phase, Quiet, Standard};
+use crate::model::{Model, States};
+use crate::types::*;
+use crate::variables::{Access, BaseType};
+
+/// A saved FMU state with what the oracle knew when it was taken.
+struct Saved {
+    ptr: Fmi2FmuState,
+    state: S,
+    time: f64,
+    bad: bool,
+}
+
+/// What went wrong in a sequence.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Violation {
+    /// Index of the call in the sequence.
+    pub index: usize,
+    /// The call.
+    pub op: String,
+    /// Expected against actual.
+    pub what: String,
+}
+
+/// Result of one sequence.
+#[derive(Debug, Default, Clone)]
+pub struct Report {
+    /// Calls made.
+    pub calls: usize,
+    /// The longest call.
+    pub slowest: Duration,
+    /// The call that took longest.
+    pub slowest_op: String,
+}
+
+/// One instance driven by a sequence, with the oracle's view of it.
+pub struct Session<M: Model> {
+    pub(super) c: Fmi2Component,
+    kind: Fmi2Type,
+    standard: Standard,
+    state: S,
+    time: f64,
+    bad: bool,
+    saved: Vec<Saved>,
+    _m: std::marker::PhantomData<M>,
+}
+
+impl<M: Model> Session<M> {
+    /// A fresh instance of `kind` (created as fmi2Instantiate does, with a silent logger).
+    pub fn new(kind: Fmi2Type) -> Self {
+        Self::with_standard(kind, Standard::Fmi2)
+    }
+
+    /// A fresh instance of `kind` for `standard` (created as the standard's instantiate
+    /// function does, with a silent logger), driven through that standard's functions.
+    pub fn with_standard(kind: Fmi2Type, standard: Standard) -> Self {
+        let inst = Instance::<M>::with_standard("hostile", kind, standard, Box::new(Quiet), true);
+        Self {
+            c: Box::into_raw(Box::new(inst)) as Fmi2Component,
+            kind,
+            standard,
+            state: S::Instantiated,
+            time: 0.0,
+            bad: false,
+            saved: Vec::new(),
+            _m: std::marker::PhantomData,
+        }
+    }
+
+    /// The component pointer, for calls the op repertoire lacks.
+    pub fn component(&self) -> Fmi2Component {
+        self.c
+    }
+
+    /// The instance's own state.
+    pub fn phase(&self) -> Phase {
+        // SAFETY: `c` is the live Box<Instance<M>> made in `new`, freed only in Drop.
+        unsafe { &*(self.c as *const Instance<M>) }.phase()
+    }
+
+    /// Puts the instance in the Fatal state, as a caught panic does.
+    pub fn make_fatal(&mut self) {
+        // SAFETY: as in `phase`; no other reference exists during this call.
+        unsafe { &mut *(self.c as *mut Instance<M>) }.set_fatal();
+        self.state = S::Fatal;
+    }
+
+    fn real_vrs() -> Vec<u32> {
+        table::<M>()
+            .0
+            .iter()
+            .filter(|v| v.base_type() == BaseType::Real)
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    fn first_real_parameter() -> Option<(u32, f64)> {
+        M::variables().iter().find_map(|v| match v.access {
+            Access::RealParameter { get, .. } => Some((v.vr, get(&M::Settings::default()))),
+            _ => None,
+        })
+    }
+
+    /// Makes one call; returns its status and whether the oracle accepts it.
+    fn call(&mut self, op: Op) -> Result<Fmi2Status, String> {
+        if self.standard == Standard::Fmi3 {
+            let ok_now = allowed3(self.kind, self.state, op);
+            let status = self.call3(op)?;
+            self.follow(op, ok_now, status)?;
+            return Ok(status);
+        }
+        let c = self.c;
+        let ok_now = allowed(self.kind, self.state, op);
+        let nx = M::States::LEN;
+        let inputs: Vec<u32> = table::<M>().inputs().iter().map(|v| v.vr).collect();
+        let n_saved = self.saved.len();
+        // SAFETY: `c` is live; every array passed has the length passed; saved states are
+        // live (freed ones are removed from `saved`).
+        let status = unsafe {
+            match op {
+                Op::SetupExperiment => fmi2SetupExperiment::<M>(c, 0, 0.0, 0.0, 0, 0.0),
+                Op::EnterInit => fmi2EnterInitializationMode::<M>(c),
+                Op::ExitInit => fmi2ExitInitializationMode::<M>(c),
+                Op::DoStep(h) => fmi2DoStep::<M>(c, self.time, h, FMI2_TRUE),
+                Op::Terminate => fmi2Terminate::<M>(c),
+                Op::Reset => fmi2Reset::<M>(c),
+                Op::GetReals => {
+                    let vrs = Self::real_vrs();
+                    let mut v = vec![0.0; vrs.len()];
+                    fmi2GetReal::<M>(c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr())
+                }
+                Op::GetOthers => {
+                    let t = table::<M>();
+                    let ints: Vec<u32> =
+                        t.0.iter()
+                            .filter(|v| v.base_type() == BaseType::Integer)
+                            .map(|v| v.vr)
+                            .collect();
+                    let bools: Vec<u32> =
+                        t.0.iter()
+                            .filter(|v| v.base_type() == BaseType::Boolean)
+                            .map(|v| v.vr)
+                            .collect();
+                    let mut i = vec![0; ints.len()];
+                    let mut b = vec![0; bools.len()];
+                    let s1 = fmi2GetInteger::<M>(c, ints.as_ptr(), ints.len(), i.as_mut_ptr());
+                    if s1 != Fmi2Status::Ok {
+                        s1
+                    } else {
+                        fmi2GetBoolean::<M>(c, bools.as_ptr(), bools.len(), b.as_mut_ptr())
+                    }
+                }
+                Op::SetInputs(x) => {
+                    let v = vec![x; inputs.len()];
+                    fmi2SetReal::<M>(c, inputs.as_ptr(), inputs.len(), v.as_ptr())
+                }
+                Op::SetParameter | Op::BadParameter => match Self::first_real_parameter() {
+                    Some((vr, start)) => {
+                        let x = if op == Op::BadParameter {
+                            f64::NAN
+                        } else {
+                            start
+                        };
+                        fmi2SetReal::<M>(c, &vr, 1, &x)
+                    }
+                    None => return Ok(Fmi2Status::Ok),
+                },
+                Op::NullArgument => {
+                    let vrs = Self::real_vrs();
+                    fmi2GetReal::<M>(c, vrs.as_ptr(), 1, null_mut())
+                }
+                Op::UnknownReference => {
+                    let mut v = 0.0;
+                    fmi2GetReal::<M>(c, &u32::MAX, 1, &mut v)
+                }
+                Op::GetState => {
+                    let mut p: Fmi2FmuState = null_mut();
+                    let s = fmi2GetFMUstate::<M>(c, &mut p);
+                    if s == Fmi2Status::Ok {
+                        self.saved.push(Saved {
+                            ptr: p,
+                            state: self.state,
+                            time: self.time,
+                            bad: self.bad,
+                        });
+                    }
+                    s
+                }
+                Op::SetState(i)
+                | Op::FreeState(i)
+                | Op::SerializeRoundTrip(i)
+                | Op::DamagedBlob(i)
+                    if n_saved == 0 =>
+                {
+                    let _ = i;
+                    // No saved state: a NULL one, which must be refused.
+                    match op {
+                        Op::SetState(_) => fmi2SetFMUstate::<M>(c, null_mut()),
+                        Op::FreeState(_) => fmi2FreeFMUstate::<M>(c, null_mut()),
+                        _ => fmi2DeSerializeFMUstate::<M>(c, null(), 0, null_mut()),
+                    }
+                }
+                Op::SetState(i) => fmi2SetFMUstate::<M>(c, self.saved[i % n_saved].ptr),
+                Op::FreeState(i) => {
+                    let mut p = self.saved[i % n_saved].ptr;
+                    let s = fmi2FreeFMUstate::<M>(c, &mut p);
+                    if s == Fmi2Status::Ok {
+                        self.saved.remove(i % n_saved);
+                    }
+                    s
+                }
+                Op::SerializeRoundTrip(i) | Op::DamagedBlob(i) => {
+                    let from = &self.saved[i % n_saved];
+                    let (ptr, state, time, bad) = (from.ptr, from.state, from.time, from.bad);
+                    let mut size = 0usize;
+                    let s = fmi2SerializedFMUstateSize::<M>(c, ptr, &mut size);
+                    if s != Fmi2Status::Ok {
+                        return Ok(s);
+                    }
+                    let mut bytes = vec![0 as Fmi2Byte; size];
+                    let s = fmi2SerializeFMUstate::<M>(c, ptr, bytes.as_mut_ptr(), size);
+                    if s != Fmi2Status::Ok {
+                        return Ok(s);
+                    }
+                    if op == Op::DamagedBlob(i) {
+                        let k = i % size.max(1);
+                        bytes[k] = bytes[k].wrapping_add(1);
+                    }
+                    let mut p: Fmi2FmuState = null_mut();
+                    let s = fmi2DeSerializeFMUstate::<M>(c, bytes.as_ptr(), size, &mut p);
+                    if s == Fmi2Status::Ok {
+                        self.saved.push(Saved {
+                            ptr: p,
+                            state,
+                            time,
+                            bad,
+                        });
+                    }
+                    s
+                }
+                Op::SetDebugLogging => fmi2SetDebugLogging::<M>(c, FMI2_TRUE, 0, null()),
+                Op::GetStatus(kind) => {
+                    let mut st = Fmi2Status::Ok;
+                    match kind {
+                        2 => {
+                            let mut t = 0.0;
+                            fmi2GetRealStatus::<M>(c, kind, &mut t)
+                        }
+                        3 => {
+                            let mut b = 0;
+                            fmi2GetBooleanStatus::<M>(c, kind, &mut b)
+                        }
+                        _ => fmi2GetStatus::<M>(c, kind, &mut st),
+                    }
+                }
+                Op::CancelStep => fmi2CancelStep::<M>(c),
+                Op::EnterEventMode => fmi2EnterEventMode::<M>(c),
+                Op::NewDiscreteStates => {
+                    let mut info = Fmi2EventInfo {
+                        new_discrete_states_needed: 0,
+                        terminate_simulation: 0,
+                        nominals_of_continuous_states_changed: 0,
+                        values_of_continuous_states_changed: 0,
+                        next_event_time_defined: 0,
+                        next_event_time: 0.0,
+                    };
+                    fmi2NewDiscreteStates::<M>(c, &mut info)
+                }
+                Op::EnterContinuousTimeMode => fmi2EnterContinuousTimeMode::<M>(c),
+                Op::CompletedIntegratorStep => {
+                    let (mut a, mut b) = (0, 0);
+                    fmi2CompletedIntegratorStep::<M>(c, FMI2_TRUE, &mut a, &mut b)
+                }
+                Op::SetTime(t) => fmi2SetTime::<M>(c, t),
+                Op::MoveStates(dx) => {
+                    let mut x = vec![0.0; nx];
+                    let s = fmi2GetContinuousStates::<M>(c, x.as_mut_ptr(), nx);
+                    if s != Fmi2Status::Ok {
+                        s
+                    } else {
+                        x.iter_mut().for_each(|v| *v += dx);
+                        fmi2SetContinuousStates::<M>(c, x.as_ptr(), nx)
+                    }
+                }
+                Op::EnterConfiguration | Op::ExitConfiguration | Op::WrongValueCount => {
+                    return Err(format!("{op:?} is an FMI 3.0 op"))
+                }
+                Op::GetDerivatives => {
+                    let mut dx = vec![0.0; nx];
+                    let s = fmi2GetDerivatives::<M>(c, dx.as_mut_ptr(), nx);
+                    if s != Fmi2Status::Ok {
+                        s
+                    } else {
+                        let s = fmi2GetEventIndicators::<M>(c, null_mut(), 0);
+                        if s != Fmi2Status::Ok {
+                            s
+                        } else {
+                            fmi2GetNominalsOfContinuousStates::<M>(c, dx.as_mut_ptr(), nx)
+                        }
+                    }
+                }
+            }
+        };
+        self.follow(op, ok_now, status)?;
+        Ok(status)
+    }
+
+    /// Checks `status` against the table and moves the oracle.
+    fn follow(&mut self, op: Op, ok_now: bool, status: Fmi2Status) -> Result<(), String> {
+        use Fmi2Status as F;
+        if self.state == S::Fatal {
+            return match status {
+                F::Fatal | F::Error => Ok(()),
+                s => Err(format!("returned {s:?} in state Fatal")),
+            };
+        }
+        let error_state = match self.standard {
+            Standard::Fmi2 => S::Error,
+            Standard::Fmi3 => S::Terminated,
+        };
+        if !ok_now {
+            if status != F::Error {
+                return Err(format!(
+                    "not allowed in {:?} but returned {status:?}",
+                    self.state
+                ));
+            }
+            self.state = error_state;
+            return Ok(());
+        }
+        let must = |cond: bool, what: &str| {
+            if cond {
+                Ok(())
+            } else {
+                Err(format!("returned {status:?} in {:?}: {what}", self.state))
+            }
+        };
+        match status {
+            F::Fatal => return Err("fmi2Fatal: a panic was caught".into()),
+            F::Pending | F::Warning => return Err(format!("unexpected {status:?}")),
+            F::Error => {
+                // FMI 3.0: Configuration Mode takes structural parameters only; calculated
+                // values have none before initialisation.
+                let before_init = matches!(self.state, S::Instantiated | S::Configuration);
+                let data_dependent = match op {
+                    Op::WrongValueCount => true,
+                    Op::SetInputs(_) | Op::SetParameter | Op::BadParameter
+                        if self.state == S::Configuration =>
+                    {
+                        true
+                    }
+                    Op::GetReals if before_init && self.standard == Standard::Fmi3 => true,
+                    Op::DoStep(h) => !(h > 0.0 && h.is_finite()),
+                    Op::SetInputs(x) | Op::SetTime(x) | Op::MoveStates(x) => !x.is_finite(),
+                    Op::ExitInit => self.bad,
+                    Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) => true,
+                    Op::SetState(_) | Op::FreeState(_) | Op::SerializeRoundTrip(_) => {
+                        self.saved.is_empty()
+                    }
+                    Op::GetStatus(k) => k == 7,
+                    // Outputs may not be computable in Error (e.g. after refused settings)
+                    // or after a model-exchange host moved the states far.
+                    Op::GetReals | Op::GetDerivatives => {
+                        matches!(
+                            self.state,
+                            S::Error | S::Init | S::Terminated | S::StepFailed
+                        ) || self.bad
+                            || self.kind == Fmi2Type::ModelExchange
+                    }
+                    _ => false,
+                };
+                must(
+                    data_dependent,
+                    "an allowed call with valid arguments failed",
+                )?;
+                self.state = error_state;
+                return Ok(());
+            }
+            F::Discard => {
+                match op {
+                    Op::DoStep(_) => self.state = S::StepFailed,
+                    Op::GetStatus(k) => must(k != 0, "fmi2DoStepStatus is answered")?,
+                    _ => must(false, "only fmi2DoStep and status queries discard")?,
+                }
+                return Ok(());
+            }
+            F::Ok => {}
+        }
+        match op {
+            Op::DoStep(h) => {
+                must(h > 0.0 && h.is_finite(), "a bad step size was accepted")?;
+                self.time += h;
+            }
+            Op::SetInputs(x) | Op::SetTime(x) | Op::MoveStates(x) => {
+                must(x.is_finite(), "a non-finite value was accepted")?
+            }
+            Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) | Op::WrongValueCount => {
+                must(false, "a NULL, unknown or damaged argument was accepted")?
+            }
+            Op::GetStatus(k) => must(k == 0 || k == 2 || k == 3, "only kinds 0, 2, 3 answer")?,
+            Op::ExitInit => {
+                must(
+                    !self.bad,
+                    "fmi2ExitInitializationMode accepted a NaN parameter",
+                )?;
+                self.state = match self.kind {
+                    Fmi2Type::CoSimulation => S::StepComplete,
+                    Fmi2Type::ModelExchange => S::Event,
+                };
+            }
+            Op::EnterInit => {
+                self.state = S::Init;
+                if self.standard == Standard::Fmi3 {
+                    // fmi3EnterInitializationMode sets the start time (0).
+                    self.time = 0.0;
+                }
+            }
+            Op::EnterConfiguration => self.state = S::Configuration,
+            Op::ExitConfiguration => self.state = S::Instantiated,
+            Op::Terminate => self.state = S::Terminated,
+            Op::Reset => {
+                self.state = S::Instantiated;
+                self.time = 0.0;
+                self.bad = false;
+            }
+            Op::SetupExperiment => self.time = 0.0,
+            Op::BadParameter => self.bad = true,
+            Op::SetParameter => self.bad = false,
+            Op::EnterEventMode => self.state = S::Event,
+            Op::EnterContinuousTimeMode => self.state = S::Continuous,
+            Op::SetState(i) => {
+                let s = &self.saved[i % self.saved.len()];
+                (self.state, self.time, self.bad) = (s.state, s.time, s.bad);
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Runs a sequence; the first call the table disagrees with is a violation.
+    pub fn run(&mut self, ops: &[Op]) -> Result<Report, Violation> {
+        let mut report = Report::default();
+        for (index, &op) in ops.iter().enumerate() {
+            let op = match self.standard {
+                Standard::Fmi2 => op,
+                Standard::Fmi3 => op.in_fmi3(),
+            };
+            let t0 = Instant::now();
+            let r = self.call(op);
+            let dt = t0.elapsed();
+            report.calls += 1;
+            if dt > report.slowest {
+                report.slowest = dt;
+                report.slowest_op = format!("{op:?}");
+            }
+            let violation = |what: String| Violation {
+                index,
+                op: format!("{op:?}"),
+                what,
+            };
+            r.map_err(violation)?;
+            let actual = S::of(self.phase());
+            if actual != self.state {
+                return Err(violation(format!(
+                    "the instance is in {actual:?}, the table says {:?}",
+                    self.state
+                )));
+            }
+        }
+        Ok(report)
+    }
+}
+
+impl<M: Model> Drop for Session<M> {
+    fn drop(&mut self) {
+        // SAFETY: the saved states and the instance are live and freed exactly once here (the
+        // FMI 2.0 functions free the FMI 3.0 instances' states alike: the same core).
+        unsafe {
+            for s in self.saved.drain(..) {
+                let mut p = s.ptr;
+                fmi2FreeFMUstate::<M>(self.c, &mut p);
+            }
+            fmi2FreeInstance::<M>(self.c);
+        }
+    }
+}
+
+/// A deterministic pseudo-random sequence of `len` ops from `seed` (SplitMix64), for long
+/// runs outside proptest.
+pub fn sequence(seed: u64, len: usize) -> Vec<Op> {
+    let mut s = seed;
+    (0..len)
+        .map(|_| {
+            s = s.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = s;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            Op::from_code((z ^ (z >> 31)) as u32)
+        })
+        .collect()
+}

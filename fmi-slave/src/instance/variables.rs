@@ -1,0 +1,285 @@
+//! Get and set of variables through the model's variable table.
+
+use super::*;
+use crate::model::Model;
+use crate::variables::{Access, BaseType, Variable};
+
+impl<M: Model> Instance<M> {
+    /// The value reference of the independent variable `time` (FMI 3.0 only).
+    fn time_vr(&self) -> Option<u32> {
+        (self.standard == Standard::Fmi3).then_some(M::TIME_VR)
+    }
+
+    fn lookup(
+        &self,
+        base: BaseType,
+        vr: u32,
+    ) -> CallResult<&'static Variable<M::Settings, M::Outputs>> {
+        let t = table::<M>();
+        if let Some(i) = self.index.get(base, vr) {
+            return Ok(&t.0[i]);
+        }
+        let found = if self.index.sparse {
+            t.find(base, vr)
+        } else {
+            None
+        };
+        found.ok_or_else(|| {
+            let other = [BaseType::Real, BaseType::Integer, BaseType::Boolean]
+                .into_iter()
+                .filter_map(|b| t.find(b, vr))
+                .next()
+                .map(|v| {
+                    format!(
+                        " (it is the {} variable `{}`)",
+                        v.base_type().name_in(self.standard),
+                        v.name
+                    )
+                })
+                .unwrap_or_default();
+            Failure::error(format!(
+                "value reference {vr} is not a {} variable{other}; valid references are {}",
+                base.name_in(self.standard),
+                t.vr_ranges(base)
+            ))
+        })
+    }
+
+    /// The model and the states to evaluate: in initialization mode a model built from the
+    /// current settings and the initial states, else the built model and the current states.
+    pub(super) fn with_model<T>(
+        &self,
+        what: &str,
+        f: impl FnOnce(&M, &M::States) -> Result<T, String>,
+    ) -> CallResult<T> {
+        let t = self.time();
+        let r = match (&self.model, self.core.phase) {
+            (Some(m), p) if p != Phase::InitializationMode => f(m, &self.core.x),
+            _ => {
+                let m = M::build(&self.core.settings)
+                    .map_err(|e| Failure::error(format!("cannot compute the {what}: {e}")))?;
+                f(&m, &M::initial_states(&self.core.settings))
+            }
+        };
+        r.map_err(|e| Failure::error(format!("cannot compute the {what} at t = {t} s: {e}")))
+    }
+
+    /// The outputs at the current time, state and input, computed on first use.
+    fn outputs(&mut self) -> CallResult<M::Outputs> {
+        if let Some(s) = &self.outputs {
+            return Ok(s.clone());
+        }
+        let t = self.time();
+        let u = &self.core.inputs;
+        let out = self.with_model("outputs", |m, x| m.outputs(t, x, u))?;
+        self.outputs = Some(out.clone());
+        Ok(out)
+    }
+
+    /// fmi2GetReal: all value references are checked before any value is written (no
+    /// allocation: the references are looked up twice).
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        let time_vr = self.time_vr();
+        let mut needs_outputs = false;
+        for &vr in vrs {
+            if Some(vr) == time_vr {
+                continue;
+            }
+            let var = self.lookup(BaseType::Real, vr)?;
+            needs_outputs |= matches!(
+                var.access,
+                Access::RealOutput { .. } | Access::RealDerivative { .. }
+            );
+        }
+        if needs_outputs
+            && matches!(
+                self.core.phase,
+                Phase::Instantiated | Phase::ConfigurationMode
+            )
+        {
+            return Err(Failure::error(format!(
+                "a calculated variable has no value in state {}; outputs are computed from {}",
+                self.core.phase.name_in(self.standard),
+                self.api("EnterInitializationMode")
+            )));
+        }
+        let outputs = if needs_outputs {
+            Some(self.outputs()?)
+        } else {
+            None
+        };
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            if Some(vr) == time_vr {
+                *out = self.time();
+                continue;
+            }
+            let var = self.lookup(BaseType::Real, vr)?;
+            *out = match (var.access, &outputs) {
+                (Access::RealParameter { get, .. }, _) => get(&self.core.settings),
+                (Access::RealInput { .. }, _) => {
+                    let i = self
+                        .index
+                        .input_position(vr)
+                        .expect("an input of the table");
+                    self.core.inputs[i]
+                }
+                (Access::RealOutput { get, .. } | Access::RealDerivative { get, .. }, Some(o)) => {
+                    get(o)
+                }
+                _ => unreachable!("lookup returned a Real variable; outputs computed if needed"),
+            };
+        }
+        Ok(())
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        for &vr in vrs {
+            self.lookup(BaseType::Integer, vr)?;
+        }
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let var = self.lookup(BaseType::Integer, vr)?;
+            if let Access::IntegerParameter { get, .. } = var.access {
+                *out = get(&self.core.settings);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
+        for &vr in vrs {
+            self.lookup(BaseType::Boolean, vr)?;
+        }
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let var = self.lookup(BaseType::Boolean, vr)?;
+            if let Access::BooleanParameter { get, .. } = var.access {
+                *out = get(&self.core.settings);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetString / fmi2SetString: there are no String variables.
+    pub fn no_strings(&self, vrs: &[u32]) -> CallResult {
+        self.no_variables_of(vrs, "String")
+    }
+
+    /// The get and set functions of a type the FMU has no variable of (FMI 3.0: Float32,
+    /// the integer types but Int32, String, Binary, Clock): no value reference is valid.
+    pub fn no_variables_of(&self, vrs: &[u32], type_name: &str) -> CallResult {
+        match vrs.first() {
+            None => Ok(()),
+            Some(vr) => Err(Failure::error(format!(
+                "value reference {vr} is not a {type_name} variable; this FMU has no {type_name} variables"
+            ))),
+        }
+    }
+
+    /// FMI 3.0: checks that `n_values` is the number of values the references of `base`
+    /// hold (one per scalar variable) before anything is read or written.
+    pub fn check_value_count(&self, base: BaseType, vrs: &[u32], n_values: usize) -> CallResult {
+        for &vr in vrs {
+            if base == BaseType::Real && Some(vr) == self.time_vr() {
+                continue;
+            }
+            self.lookup(base, vr)?;
+        }
+        let expected = vrs.len();
+        if n_values != expected {
+            return Err(Failure::error(format!(
+                "nValues is {n_values}; the {} value references hold {expected} values",
+                vrs.len()
+            )));
+        }
+        Ok(())
+    }
+
+    fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {
+        match var.access {
+            Access::RealOutput { .. } | Access::RealDerivative { .. } => Err(Failure::error(format!(
+                "`{}` (value reference {}) is {}; only inputs and parameters can be set",
+                var.name, var.vr,
+                if matches!(var.access, Access::RealOutput { .. }) { "an output" } else { "a calculated local" }
+            ))),
+            _ if self.core.phase == Phase::ConfigurationMode => Err(Failure::error(format!(
+                "`{}` (value reference {}) is not a structural parameter; in state ConfigurationMode only structural parameters can be set",
+                var.name, var.vr
+            ))),
+            Access::RealInput { .. } => Ok(()),
+            _ if matches!(self.core.phase, Phase::Instantiated | Phase::InitializationMode) => Ok(()),
+            _ => Err(Failure::error(format!(
+                "parameter `{}` has variability fixed and cannot be set in state {}; set it before {}",
+                var.name,
+                self.core.phase.name_in(self.standard),
+                self.api("ExitInitializationMode")
+            ))),
+        }
+    }
+
+    /// fmi2SetReal: all value references are checked before any value is set (no
+    /// allocation: the references are looked up twice).
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if Some(vr) == self.time_vr() {
+                return Err(Failure::error(format!(
+                    "`time` (value reference {vr}) is the independent variable; it cannot be set"
+                )));
+            }
+            let var = self.lookup(BaseType::Real, vr)?;
+            self.check_settable(var)?;
+            if matches!(var.access, Access::RealInput { .. }) && !x.is_finite() {
+                return Err(Failure::error(format!(
+                    "input `{}` must be finite, got {x}",
+                    var.name
+                )));
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Real, vr)?;
+            match var.access {
+                Access::RealParameter { set, .. } => set(&mut self.core.settings, x),
+                Access::RealInput { .. } => {
+                    let i = self
+                        .index
+                        .input_position(vr)
+                        .expect("an input of the table");
+                    self.core.inputs[i] = x;
+                }
+                _ => unreachable!("checked settable"),
+            }
+        }
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        let mut next = self.core.settings.clone();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Integer, vr)?;
+            self.check_settable(var)?;
+            if let Access::IntegerParameter { set, .. } = var.access {
+                set(&mut next, x).map_err(Failure::error)?;
+            }
+        }
+        self.core.settings = next;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2SetBoolean.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
+        let mut next = self.core.settings.clone();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let var = self.lookup(BaseType::Boolean, vr)?;
+            self.check_settable(var)?;
+            if let Access::BooleanParameter { set, .. } = var.access {
+                set(&mut next, x);
+            }
+        }
+        self.core.settings = next;
+        self.outputs = None;
+        Ok(())
+    }
+}

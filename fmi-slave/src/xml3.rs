@@ -1,0 +1,199 @@
+//! The FMI 3.0 modelDescription.xml, generated from the same variable table as the FMI 2.0
+//! one, in the order of the FMI 3.0 schema (fmi3ModelDescription.xsd): model exchange and
+//! co-simulation with the same model identifier, the table's variables as Float64, Int32
+//! and Boolean elements, and the model structure by value reference.
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+
+use crate::instance::table;
+use crate::model::{token, Model};
+use crate::variables::{Access, BaseType, Causality, InitialDeps, Table};
+use crate::xml::{
+    empty, end, start, write_default_experiment, write_log_categories, write_units, W,
+};
+
+/// The complete FMI 3.0 modelDescription.xml of a model.
+pub fn model_description<M: Model>() -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    write_all::<M>(&mut w).expect("writing XML to memory cannot fail");
+    let mut s = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
+    s.push('\n');
+    s
+}
+
+/// Value references of named variables, sorted, space-separated.
+fn vrs_of<S: Default, O>(t: &Table<S, O>, names: &[&str]) -> String {
+    let mut vrs: Vec<u32> = names
+        .iter()
+        .map(|n| t.by_name(n).expect("checked by Table::check").vr)
+        .collect();
+    vrs.sort_unstable();
+    list(vrs)
+}
+
+fn list(vrs: impl IntoIterator<Item = u32>) -> String {
+    vrs.into_iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The element name of a base type in FMI 3.0.
+fn element(base: BaseType) -> &'static str {
+    match base {
+        BaseType::Real => "Float64",
+        BaseType::Integer => "Int32",
+        BaseType::Boolean => "Boolean",
+    }
+}
+
+fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let token = token::<M>();
+    let t = table::<M>();
+    let vars = M::variables();
+    start(
+        w,
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "3.0"),
+            ("modelName", M::MODEL_IDENTIFIER),
+            ("instantiationToken", &token),
+            ("description", M::DESCRIPTION),
+            ("version", M::VERSION),
+            ("license", M::LICENSE),
+            ("generationTool", M::GENERATION_TOOL),
+            ("variableNamingConvention", "flat"),
+        ],
+    )?;
+    let common = [
+        ("modelIdentifier", M::MODEL_IDENTIFIER),
+        ("needsExecutionTool", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canGetAndSetFMUState", "true"),
+        ("canSerializeFMUState", "true"),
+        ("providesDirectionalDerivatives", "false"),
+        ("providesAdjointDerivatives", "false"),
+        ("providesPerElementDependencies", "false"),
+    ];
+    let mut me = common.to_vec();
+    me.extend([
+        ("needsCompletedIntegratorStep", "false"),
+        ("providesEvaluateDiscreteStates", "false"),
+    ]);
+    empty(w, "ModelExchange", &me)?;
+    let mut cs = common.to_vec();
+    cs.extend([
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("maxOutputDerivativeOrder", "0"),
+        ("providesIntermediateUpdate", "false"),
+        ("mightReturnEarlyFromDoStep", "false"),
+        ("canReturnEarlyAfterIntermediateUpdate", "false"),
+        ("hasEventMode", "false"),
+        ("providesEvaluateDiscreteStates", "false"),
+    ]);
+    empty(w, "CoSimulation", &cs)?;
+    write_units::<M>(w)?;
+    write_log_categories(w, "fmi3")?;
+    write_default_experiment::<M>(w)?;
+
+    start(w, "ModelVariables", &[])?;
+    empty(
+        w,
+        "Float64",
+        &[
+            ("name", "time"),
+            ("valueReference", &M::TIME_VR.to_string()),
+            ("description", "Simulation time [s]"),
+            ("causality", "independent"),
+            ("variability", "continuous"),
+        ],
+    )?;
+    for v in vars {
+        let vr = v.vr.to_string();
+        let mut attrs = vec![
+            ("name", v.name),
+            ("valueReference", vr.as_str()),
+            ("description", v.description),
+            ("causality", v.causality_name()),
+            ("variability", v.variability()),
+        ];
+        if let Some(initial) = v.initial() {
+            attrs.push(("initial", initial));
+        }
+        if let Some(u) = v.unit {
+            attrs.push(("unit", u));
+        }
+        if let Some(d) = v.display_unit {
+            attrs.push(("displayUnit", d));
+        }
+        let start_text = v.start_text();
+        if let Some(s) = &start_text {
+            attrs.push(("start", s.as_str()));
+        }
+        let derivative_of = match v.access {
+            Access::RealDerivative { state, .. } => t.by_name(state).map(|s| s.vr.to_string()),
+            _ => None,
+        };
+        if let Some(d) = &derivative_of {
+            attrs.push(("derivative", d.as_str()));
+        }
+        empty(w, element(v.base_type()), &attrs)?;
+    }
+    end(w, "ModelVariables")?;
+
+    let knowns = list(
+        vars.iter()
+            .filter(|v| matches!(v.causality(), Causality::Parameter | Causality::Input))
+            .map(|v| v.vr),
+    );
+    start(w, "ModelStructure", &[])?;
+    for v in vars {
+        if let Access::RealOutput { depends, .. } = v.access {
+            empty(
+                w,
+                "Output",
+                &[
+                    ("valueReference", &v.vr.to_string()),
+                    ("dependencies", &vrs_of(&t, depends)),
+                ],
+            )?;
+        }
+    }
+    for v in vars {
+        if let Access::RealDerivative { depends, .. } = v.access {
+            empty(
+                w,
+                "ContinuousStateDerivative",
+                &[
+                    ("valueReference", &v.vr.to_string()),
+                    ("dependencies", &vrs_of(&t, depends)),
+                ],
+            )?;
+        }
+    }
+    // InitialUnknowns: every calculated output and derivative, in table order; each
+    // depends on parameters and inputs only.
+    for v in vars {
+        let initial = match v.access {
+            Access::RealOutput { initial, .. } => initial,
+            Access::RealDerivative { .. } => InitialDeps::AllKnowns,
+            _ => continue,
+        };
+        let deps = match initial {
+            InitialDeps::AllKnowns => knowns.clone(),
+            InitialDeps::Only(names) => vrs_of(&t, names),
+        };
+        empty(
+            w,
+            "InitialUnknown",
+            &[
+                ("valueReference", &v.vr.to_string()),
+                ("dependencies", &deps),
+            ],
+        )?;
+    }
+    end(w, "ModelStructure")?;
+    end(w, "fmiModelDescription")
+}
