@@ -82,6 +82,13 @@ pub const CONNECTIONS: [Connection; 2] = [
 /// Default experiment: start [s], stop [s], communication step [s] (fixed-step Jacobi).
 pub const EXPERIMENT: (f64, f64, f64) = (0.0, 5.0, 1e-3);
 
+/// Relative tolerance a host passes to the FMUs (`fmi2SetupExperiment`), written to the
+/// SSD's OMSimulator annotation: the FMUs' own default, ode-solver's `rtol` (1e-8). Set, it
+/// also sets the FMUs' absolute tolerance to 1e-2 of it (1e-10, their default too).
+pub fn tolerance() -> f64 {
+    ode_solver::Options::default().rtol
+}
+
 /// Throttle of the delivered run: 22 rad/s (3.5 Hz) at the constant-speed mean load on a
 /// fresh battery (`flapping-design drive` uses the same).
 pub const THROTTLE: f64 = 0.843;

@@ -29,7 +29,8 @@ pub struct FmuInterface {
     pub units: BTreeMap<String, Vec<(String, String)>>,
 }
 
-fn attrs(e: &quick_xml::events::BytesStart) -> Result<BTreeMap<String, String>, String> {
+/// The attributes of an element, by name, values normalized.
+pub(super) fn attrs(e: &quick_xml::events::BytesStart) -> Result<BTreeMap<String, String>, String> {
     e.attributes()
         .map(|a| {
             let a = a.map_err(|e| e.to_string())?;

@@ -3,7 +3,8 @@
 //! read it back from the package's `SystemStructure.ssd`.
 //!
 //! The package holds `SystemStructure.ssd` (both components, their connectors with the units
-//! of the FMUs' own modelDescription.xml, the two connections, the default experiment),
+//! of the FMUs' own modelDescription.xml, the two connections, OMSimulator's annotation of
+//! the system with its fixed-step master, step and tolerance, the default experiment),
 //! `resources/FlappingWing.fmu`, `resources/DcMotorDrive.fmu` and one parameter set (`.ssv`)
 //! per component with the spin-up from rest. Every real crosses the file boundary in Rust's
 //! shortest round-trip form (`{:?}`), which parses back to the same bits.
@@ -24,13 +25,13 @@ use std::path::Path;
 
 pub use connectors::{connectors, Connector};
 pub use coupling::{
-    drive_inertia, starts, Component, Connection, End, Start, COMPONENTS, CONNECTIONS, EXPERIMENT,
-    SYSTEM, THROTTLE,
+    drive_inertia, starts, tolerance, Component, Connection, End, Start, COMPONENTS, CONNECTIONS,
+    EXPERIMENT, SYSTEM, THROTTLE,
 };
 pub use interface::{parse_model_description, read_fmu_interface, FmuInterface, FmuVariable};
 pub use ssd::system_structure;
 pub use ssv::{parameter_set, parameter_set_path, PARAMETER_SET};
-pub use xml_writing::real;
+pub use xml_writing::{decimal, real};
 
 /// Writes `<dir>/FlappingVehicle.ssp` from the FMUs in `fmu_dir` (`<ID>.fmu`); returns its path.
 pub fn write_package(fmu_dir: &Path, dir: &Path) -> Result<std::path::PathBuf, String> {

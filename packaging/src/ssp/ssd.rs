@@ -1,16 +1,20 @@
 //! `SystemStructure.ssd`: the components with their connectors and parameter bindings, the
-//! connections (units checked equal at both ends), the units and the default experiment with
-//! libcosim's fixed-step annotation.
+//! connections (units checked equal at both ends), OMSimulator's annotation of the system
+//! (fixed-step master, step, tolerance), the units and the default experiment with libcosim's
+//! fixed-step annotation.
 
 use quick_xml::events::attributes::Attribute;
 use quick_xml::Writer;
 
 use super::connectors::{connectors, Connector};
-use super::coupling::{starts, Component, End, COMPONENTS, CONNECTIONS, EXPERIMENT, SYSTEM};
+use super::coupling::{
+    starts, tolerance, Component, End, COMPONENTS, CONNECTIONS, EXPERIMENT, SYSTEM,
+};
 use super::interface::FmuInterface;
 use super::ssv::parameter_set_path;
 use super::xml_writing::{
-    decl, real, used_units, write_units, XmlResult, NS_OSP, NS_SSC, NS_SSD, NS_SSV, W,
+    decimal, decl, real, used_units, write_units, XmlResult, NS_OMS, NS_OSP, NS_SSC, NS_SSD,
+    NS_SSV, W,
 };
 
 /// `SystemStructure.ssd` for the FMUs' interfaces (in the order of [`COMPONENTS`]).
@@ -30,6 +34,7 @@ pub fn system_structure(fmus: &[FmuInterface; 2]) -> Result<String, String> {
         &[&fmus[0], &fmus[1]],
     )?;
     let (t0, t1, h) = EXPERIMENT;
+    let (oms_h, oms_tol) = (decimal(h)?, decimal(tolerance())?);
     let (t0, t1, h) = (real(t0)?, real(t1)?, real(h)?);
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let io = |e: std::io::Error| e.to_string();
@@ -40,6 +45,7 @@ pub fn system_structure(fmus: &[FmuInterface; 2]) -> Result<String, String> {
             ("xmlns:ssc", NS_SSC),
             ("xmlns:ssv", NS_SSV),
             ("xmlns:osp", NS_OSP),
+            ("xmlns:oms", NS_OMS),
             ("version", "1.0"),
             ("name", SYSTEM),
             ("generationTool", concat!("packaging ", env!("CARGO_PKG_VERSION"))),
@@ -60,7 +66,8 @@ pub fn system_structure(fmus: &[FmuInterface; 2]) -> Result<String, String> {
                         }
                         Ok(())
                     })?;
-                    write_connections(w)
+                    write_connections(w)?;
+                    write_openmodelica_annotation(w, &oms_h, &oms_tol)
                 })?;
             write_units(w, "ssd:Units", &units)?;
             write_default_experiment(w, &t0, &t1, &h)
@@ -143,6 +150,39 @@ fn write_connections(w: &mut W) -> XmlResult {
                     ])
                     .write_empty()?;
             }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The system's `ssd:Annotations`: OMSimulator's, which it reads the system's type from (a
+/// co-simulation system with the fixed-step master `oms-ma`: step every FMU, then pass the
+/// values along the connections in dependency order) with the step `h` [s] and the FMUs'
+/// relative tolerance `tol`, both `xs:decimal`. OMSimulator reads only the first
+/// `ssc:Annotation` here, so this one must stay first.
+fn write_openmodelica_annotation(w: &mut W, h: &str, tol: &str) -> XmlResult {
+    w.create_element("ssd:Annotations")
+        .write_inner_content(|w| {
+            w.create_element("ssc:Annotation")
+                .with_attribute(("type", "org.openmodelica"))
+                .write_inner_content(|w| {
+                    w.create_element("oms:Annotations")
+                        .write_inner_content(|w| {
+                            w.create_element("oms:SimulationInformation")
+                                .write_inner_content(|w| {
+                                    w.create_element("oms:FixedStepMaster")
+                                        .with_attributes([
+                                            ("description", "oms-ma"),
+                                            ("stepSize", h),
+                                            ("relativeTolerance", tol),
+                                        ])
+                                        .write_empty()?;
+                                    Ok(())
+                                })?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
             Ok(())
         })?;
     Ok(())

@@ -1,5 +1,5 @@
 //! What the SSD and the SSV write alike: the XML declaration, the SSP namespaces, reals in
-//! their shortest round-trip form, and the unit definitions copied from the FMUs.
+//! their shortest round-trip form (also as `xs:decimal`), and the unit definitions copied from the FMUs.
 
 use std::collections::BTreeMap;
 
@@ -12,6 +12,16 @@ use super::interface::FmuInterface;
 pub fn real(x: f64) -> Result<String, String> {
     if x.is_finite() {
         Ok(format!("{x:?}"))
+    } else {
+        Err(format!("{x} cannot be written to an SSP file"))
+    }
+}
+
+/// A real as an `xs:decimal` (no exponent: 1e-8 is `0.00000001`), in the shortest digits
+/// that read back to the same bits.
+pub fn decimal(x: f64) -> Result<String, String> {
+    if x.is_finite() {
+        Ok(format!("{x}"))
     } else {
         Err(format!("{x} cannot be written to an SSP file"))
     }
@@ -30,6 +40,9 @@ pub(super) const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCom
 pub(super) const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 /// libcosim reads the fixed step from this annotation of the default experiment.
 pub(super) const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// OMSimulator's annotations (`oms:`; OMSimulator matches the prefix, not the namespace).
+pub(super) const NS_OMS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// Writes the `<tag>` list of `ssc:Unit` elements (nothing if `units` is empty).
 pub(super) fn write_units(
