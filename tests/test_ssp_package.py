@@ -56,6 +56,31 @@ def test_package_validates_against_the_ssp_1_0_schemas():
             assert z.read(f"resources/{fmu}") == (FMU_DIR / fmu).read_bytes()
 
 
+OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+
+
+def test_omsimulator_reads_a_fixed_step_master_at_the_experiments_step(system):
+    """OMSimulator's command line takes the system's type, master, step and tolerance from its
+    own annotation of the system (docs/coupling.md); without it, it refuses the package."""
+    with zipfile.ZipFile(ssp.SSP) as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+    annotations = ssd.find("ssd:System/ssd:Annotations", ssp.NS)
+    assert annotations is not None, "the system has no ssd:Annotations"
+    # OMSimulator reads the first ssc:Annotation only, and matches prefixes (pugixml), not
+    # namespaces: the annotation is the first, with oms: elements.
+    first = annotations[0]
+    assert first.tag == f"{{{ssp.NS['ssc']}}}Annotation" and first.get("type") == "org.openmodelica"
+    assert [e.prefix for e in first.iter() if e is not first] == ["oms"] * 3
+    (master,) = first.findall("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", {"oms": OMS})
+    assert master.get("description") == "oms-ma"  # OMSimulator's fixed-step master
+    # The step is the default experiment's (osp:FixedStepAlgorithm, which libcosim reads).
+    assert float(master.get("stepSize")) == system.step == 1e-3
+    # The FMUs' own default relative tolerance (ode-solver's rtol).
+    assert float(master.get("relativeTolerance")) == 1e-8
+    # oms.xsd types both as xs:decimal: no exponent.
+    assert "e" not in master.get("stepSize").lower() and "e" not in master.get("relativeTolerance").lower()
+
+
 def test_connectors_are_the_fmus_variables_with_their_units(system):
     assert list(system.components) == ["vehicle", "motor"]
     assert system.connections == [(("motor", "crankTorque"), ("vehicle", "crankTorque")),
