@@ -2,7 +2,8 @@
 (`target/ssp/FlappingVehicle.ssp`): its components, connections, start values and default
 experiment (1 ms steps, 5 s, from rest, throttle 0.843).
 
-    python -m cosim.fmpy_master [--scheme gauss-seidel|jacobi] [--set motor.throttle=0.9] [--out DIR]
+    python -m cosim.fmpy_master [--scheme gauss-seidel|jacobi] [--set motor.throttle=0.9]
+        [--tolerance 1e-8] [--out DIR]
 
 Schemes, at each communication point t_k = k h:
 - gauss-seidel (default): the connections are transferred in the order of the components in
@@ -66,11 +67,14 @@ def run(
     parameters: dict[str, float] | None = None,
     record: dict[str, list[str]] | None = None,
     record_bool: dict[str, list[str]] | None = None,
+    tolerance: float | None = None,
 ) -> tuple[dict[str, np.ndarray], dict]:
     """Runs the system from its start time to `t_end` (default: its stop time) with step `h`
     (default: its fixed step); returns the table (`time` and `<component>.<output>` at every
     communication point, after the transfer) and run information. `record` maps component ->
-    output names (default: default_record); `record_bool` Boolean outputs (as 0.0/1.0)."""
+    output names (default: default_record); `record_bool` Boolean outputs (as 0.0/1.0).
+    `tolerance`: the relative tolerance passed to every FMU's fmi2SetupExperiment (default:
+    none defined, the FMUs use their own)."""
     if scheme not in SCHEMES:
         raise ValueError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
     wall0 = time.perf_counter()
@@ -84,7 +88,7 @@ def run(
     order = list(slaves)
     try:
         for name, s in slaves.items():
-            s.fmu.setupExperiment(startTime=t0, stopTime=t_end)
+            s.fmu.setupExperiment(tolerance=tolerance, startTime=t0, stopTime=t_end)
             s.fmu.enterInitializationMode()
             mine = [(n, v) for (c, n), v in starts.items() if c == name]
             unknown = [n for n, _ in mine if not s.has(n)]
@@ -147,6 +151,7 @@ def run(
         "system": str(system.path),
         "step_s": h,
         "t_end_s": t_end,
+        "tolerance": tolerance,
         "start_values": {f"{a}.{b}": v for (a, b), v in starts.items()},
         "wall_time_loop_s": loop_wall,
         "wall_time_total_s": time.perf_counter() - wall0,
@@ -170,13 +175,15 @@ def main(argv=None):
     ap.add_argument("--scheme", choices=SCHEMES, default="gauss-seidel")
     ap.add_argument("--t-end", type=float, help="default: the package's stop time")
     ap.add_argument("--step", type=float, help="default: the package's fixed step")
+    ap.add_argument("--tolerance", type=float,
+                    help="relative tolerance passed to the FMUs (default: none, the FMUs' own)")
     ap.add_argument("--set", action="append", default=[], metavar="COMPONENT.VARIABLE=VALUE",
                     help="override a start value of the package")
     ap.add_argument("--window", type=float, default=common.WINDOW)
     ap.add_argument("--steady-json", type=Path, help="`flapping-design drive` JSON for the plot's f*")
     ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "cosim")
     a = ap.parse_args(argv)
-    table, info = run(a.ssp, a.scheme, a.t_end, a.step, parse_set(a.set))
+    table, info = run(a.ssp, a.scheme, a.t_end, a.step, parse_set(a.set), tolerance=a.tolerance)
     result = {"run": info, **common.analyse(table, min(a.window, info["t_end_s"]))}
     a.out.mkdir(parents=True, exist_ok=True)
     tag = "fmpy" if a.scheme == "gauss-seidel" else "fmpy_jacobi"

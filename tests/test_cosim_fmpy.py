@@ -17,6 +17,9 @@ Tolerances (cosim/README.md and docs/coupling.md give the measured values):
   ripple (the monolithic run settles 0.45 % below f*).
 """
 
+import json
+
+import numpy as np
 import pytest
 
 from cosim import common, fmpy_master, ssp
@@ -80,3 +83,20 @@ def test_a_start_value_of_an_unknown_component_is_refused():
         fmpy_master.run(parameters={"nosuch.throttle": 0.5}, t_end=0.01)
     with pytest.raises(KeyError, match="no variables"):
         fmpy_master.run(parameters={"motor.nosuch": 0.5}, t_end=0.01)
+
+
+def test_the_tolerance_reaches_the_fmus(tmp_path):
+    """`tolerance` is passed to every FMU's fmi2SetupExperiment: 1e-8, the FMUs' own default,
+    runs bit for bit as none (the run OMSimulator's `--tolerance=1e-8` matches, docs/coupling.md);
+    1e-4 (OMSimulator's command-line default) changes the run."""
+    t_end = 0.5
+    none, info = fmpy_master.run(t_end=t_end)
+    same, info8 = fmpy_master.run(t_end=t_end, tolerance=1e-8)
+    coarse, _ = fmpy_master.run(t_end=t_end, tolerance=1e-4)
+    assert info["tolerance"] is None and info8["tolerance"] == 1e-8
+    for k in none:
+        assert np.array_equal(none[k], same[k]), k
+    assert not np.array_equal(none["vehicle.crankSpeed"], coarse["vehicle.crankSpeed"])
+    # The command line's --tolerance.
+    fmpy_master.main(["--tolerance", "1e-4", "--t-end", "1", "--out", str(tmp_path)])
+    assert json.loads((tmp_path / "fmpy.json").read_text())["run"]["tolerance"] == 1e-4
