@@ -96,9 +96,9 @@ def test_agrees_with_the_fmpy_jacobi_master_bit_for_bit(coupled):
 def test_one_ulp_of_drive_inertia_is_what_moved_the_crank_speed(coupled, tmp_path):
     """The package with the old OSP file's decimal 1.07325e-4 (one ulp above the drive's
     N^2 J_rotor): libcosim still equals the fmpy master given the same value, and the final
-    crank speed moves, by 7e-13 relative. (Before the FMU located the stall flips it moved by
-    the 6e-7 that the earlier comparison had put down to libcosim: the integrator's steps
-    straddled the flips, and one ulp changed which.)"""
+    crank speed moves, by 5.5e-14 relative (docs/coupling.md). (Before the FMU located the
+    stall flips it moved by the 6e-7 that the earlier comparison had put down to libcosim: the
+    integrator's steps straddled the flips, and one ulp changed which.)"""
     from cosim import libcosim_run
 
     table, _, _ = coupled
