@@ -52,51 +52,51 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="batteryCells" valueReference="100" description="Battery cells in series (pack open-circuit voltage = cells x the cell OCV table)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="batteryCapacity" valueReference="0" description="Battery capacity C (1S 240 mAh LiPo)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="A.h" displayUnit="mA.h" start="0.24"/>
+      <Real unit="A.h" displayUnit="mA.h" min="2.2250738585072014e-308" max="1000" start="0.24"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="batteryResistance" valueReference="1" description="Internal resistance of the whole pack R_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Ohm" start="0.08"/>
+      <Real unit="Ohm" min="2.2250738585072014e-308" max="100" start="0.08"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="socStart" valueReference="2" description="State of charge at the start time, in [0, 1]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1"/>
+      <Real min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="torqueConstant" valueReference="3" description="Motor torque constant k_t = back-EMF constant k_e (FAULHABER 1524 T 003 SR)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/A" start="0.00267"/>
+      <Real unit="N.m/A" min="2.2250738585072014e-308" max="10" start="0.00267"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="motorResistance" valueReference="4" description="Motor terminal resistance R_m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Ohm" start="1.1"/>
+      <Real unit="Ohm" min="2.2250738585072014e-308" max="1000" start="1.1"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="noLoadCurrent" valueReference="5" description="Motor no-load current I0 (friction torque k_t*I0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="A" start="0.03"/>
+      <Real unit="A" min="0" max="100" start="0.03"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="rotorInertia" valueReference="6" description="Motor rotor inertia J_rotor (not in the equations: set the vehicle&apos;s driveInertia to reflectedInertia)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" displayUnit="g.cm2" start="5.3e-8"/>
+      <Real unit="kg.m2" displayUnit="g.cm2" min="0" max="1" start="5.3e-8"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="gearRatio" valueReference="7" description="Gear ratio N: motorSpeed = N*crankSpeed" causality="parameter" variability="fixed" initial="exact">
-      <Real start="45"/>
+      <Real min="2.2250738585072014e-308" max="10000" start="45"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="gearEfficiency" valueReference="8" description="Gear efficiency eta, in (0, 1]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real min="2.2250738585072014e-308" max="1" start="0.7"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="frictionSmoothingSpeed" valueReference="9" description="Speed scale w_s of the smooth Coulomb friction k_t*I0*tanh(motorSpeed/w_s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="11.100294042683934"/>
+      <Real unit="rad/s" displayUnit="rpm" min="2.2250738585072014e-308" max="100000" start="11.100294042683934"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="cutoffVoltage" valueReference="10" description="Discharge cut-off voltage of one cell: the drive opens its bridge (no current, no motor torque) when the loaded battery voltage would fall below batteryCells*cutoffVoltage, or the battery is empty; 0 disables the voltage limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" start="3"/>
+      <Real unit="V" min="0" max="5" start="3"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="crankSpeed" valueReference="20" description="Crank speed (from the vehicle); held over a communication step, or extrapolated linearly after fmi2SetRealInputDerivatives" causality="input" variability="continuous">

@@ -81,63 +81,63 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="flappingFrequency" valueReference="0" description="Crank (flapping) frequency f of the prescribed-speed drive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="3.5"/>
+      <Real unit="Hz" min="2.2250738585072014e-308" max="1000" start="3.5"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="crankLength" valueReference="1" description="Crank length l1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.006"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="10" start="0.006"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="couplerLength" valueReference="2" description="Coupler length l2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.02"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="10" start="0.02"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="rockerLength" valueReference="3" description="Rocker length l3 (pivot C to joint B)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.015"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="10" start="0.015"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wingLength" valueReference="4" description="Wing semi-span l4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.33"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="10" start="0.33"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="pivotX" valueReference="5" description="Lateral offset dx of the right rocker pivot C_R = (dx, dy)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.015"/>
+      <Real unit="m" min="-10" max="10" start="0.015"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="pivotY" valueReference="6" description="Vertical offset dy of the rocker pivots" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.01"/>
+      <Real unit="m" min="-10" max="10" start="0.01"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="crankMass" valueReference="7" description="Crank mass m1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0005"/>
+      <Real unit="kg" min="2.2250738585072014e-308" max="100" start="0.0005"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="couplerMass" valueReference="8" description="Coupler mass m2, each side" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0005"/>
+      <Real unit="kg" min="2.2250738585072014e-308" max="100" start="0.0005"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="rockerMass" valueReference="9" description="Rocker mass m3, each side" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0005"/>
+      <Real unit="kg" min="2.2250738585072014e-308" max="100" start="0.0005"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="wingMass" valueReference="10" description="Wing mass m4, each side" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.005"/>
+      <Real unit="kg" min="2.2250738585072014e-308" max="100" start="0.005"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="driveInertia" valueReference="11" description="Motor rotor and gearbox inertia reflected to the crank J_drive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0001"/>
+      <Real unit="kg.m2" min="0" max="100" start="0.0001"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="wingChord" valueReference="12" description="Wing chord c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.16356"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="10" start="0.16356"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="flightSpeed" valueReference="13" description="Flight speed U" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="5"/>
+      <Real unit="m/s" min="2.2250738585072014e-308" max="100" start="5"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="airDensity" valueReference="14" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1.225"/>
+      <Real unit="kg/m3" min="0" max="10" start="1.225"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="flappingAxisAngle" valueReference="15" description="Pitch of the flapping axis to the stream theta_a" causality="parameter" variability="fixed" initial="exact">
@@ -145,27 +145,27 @@
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="twistRate" valueReference="16" description="Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/m" displayUnit="deg/m" start="0.9161826655663914"/>
+      <Real unit="rad/m" displayUnit="deg/m" min="-1000" max="1000" start="0.9161826655663914"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="strips" valueReference="100" description="Number of aerodynamic strips per wing N" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="20"/>
+      <Integer min="1" max="1000" start="20"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="suctionEfficiency" valueReference="17" description="Leading-edge suction efficiency eta_s" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.24652"/>
+      <Real min="0" max="1" start="0.24652"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="springStiffness" valueReference="18" description="Spring stiffness ks (0: no springs)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="springFreeLength" valueReference="19" description="Spring free length l0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.04"/>
+      <Real unit="m" min="2.2250738585072014e-308" max="10" start="0.04"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="springAttachment" valueReference="20" description="Spring attachment distance r along the wing from the pivot" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.04"/>
+      <Real unit="m" min="0" max="10" start="0.04"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="torsionStiffness" valueReference="32" description="Torsion spring stiffness kt at each rocker pivot: torque -kt*(phi - phi0) on the wing (0: no torsion springs)" causality="parameter" variability="fixed" initial="exact">
@@ -181,47 +181,47 @@
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="crankAngleStart" valueReference="21" description="Crank angle at the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="crankSpeedStart" valueReference="22" description="Crank speed at the start time in the torque-driven mode (default 2*pi*f of the default parameters)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="21.991148575128552"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-100000" max="100000" start="21.991148575128552"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="zeroLiftAngle" valueReference="23" description="Zero-lift angle alpha0 of the section (camber)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="meanPitch" valueReference="24" description="Mean pitch of the chord to the flapping axis theta_w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="crossFlowDrag" valueReference="25" description="Post-stall cross-flow drag coefficient Cdcf" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.98"/>
+      <Real min="0" max="5" start="1.98"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="stallAngleMin" valueReference="26" description="Lower stall limit of the leading-edge angle of attack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.22689280275926285"/>
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="-0.22689280275926285"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="stallAngleMax" valueReference="27" description="Upper stall limit of the leading-edge angle of attack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.22689280275926285"/>
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0.22689280275926285"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="separatedApparentMass" valueReference="28" description="Factor on the apparent-mass force in separated flow" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5"/>
+      <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="gravity" valueReference="29" description="Gravitational acceleration g" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="kinematicViscosity" valueReference="30" description="Kinematic viscosity of air nu (skin-friction Reynolds number)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2/s" start="1.5e-5"/>
+      <Real unit="m2/s" min="2.2250738585072014e-308" max="1" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="frictionCoefficient" valueReference="31" description="Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real max="1" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="crankTorque" valueReference="40" description="Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults" causality="input" variability="continuous">

@@ -31,22 +31,24 @@ fn defaults_are_valid() {
 type Case = (fn(&mut Params), &'static str, &'static str);
 
 #[test]
+/// The ranges are checked first (src/model/ranges.rs): a non-positive length is refused for
+/// its published interval.
 fn non_positive_lengths_masses_and_chord_are_rejected() {
     #[rustfmt::skip] // one case a row
     let cases: [Case; 13] = [
-        (|p| p.geometry.crank_length = 0.0,     "geometry.crank_length",   "must be > 0, got 0"),
-        (|p| p.geometry.coupler_length = -0.02, "geometry.coupler_length", "must be > 0"),
-        (|p| p.geometry.rocker_length = 0.0,    "geometry.rocker_length",  "must be > 0"),
-        (|p| p.geometry.wing_length = -1.0,     "geometry.wing_length",    "must be > 0"),
-        (|p| p.masses.crank = 0.0,              "masses.crank",            "must be > 0"),
-        (|p| p.masses.coupler = -1e-3,          "masses.coupler",          "must be > 0"),
-        (|p| p.masses.rocker = 0.0,             "masses.rocker",           "must be > 0"),
-        (|p| p.masses.wing = 0.0,               "masses.wing",             "must be > 0"),
-        (|p| p.aero.chord = 0.0,                "aero.chord",              "must be > 0"),
-        (|p| p.flight.speed = 0.0,              "flight.speed",            "must be > 0"),
-        (|p| p.drive.frequency = 0.0,           "drive.frequency",         "must be > 0"),
-        (|p| p.spring.stiffness = -1.0,         "spring.stiffness",        "must be >= 0"),
-        (|p| p.drive.inertia = -1e-4,           "drive.inertia",           "must be >= 0"),
+        (|p| p.geometry.crank_length = 0.0,     "geometry.crank_length",   "must be in (0, 10], got 0"),
+        (|p| p.geometry.coupler_length = -0.02, "geometry.coupler_length", "must be in (0, 10]"),
+        (|p| p.geometry.rocker_length = 0.0,    "geometry.rocker_length",  "must be in (0, 10]"),
+        (|p| p.geometry.wing_length = -1.0,     "geometry.wing_length",    "must be in (0, 10]"),
+        (|p| p.masses.crank = 0.0,              "masses.crank",            "must be in (0, 100]"),
+        (|p| p.masses.coupler = -1e-3,          "masses.coupler",          "must be in (0, 100]"),
+        (|p| p.masses.rocker = 0.0,             "masses.rocker",           "must be in (0, 100]"),
+        (|p| p.masses.wing = 0.0,               "masses.wing",             "must be in (0, 100]"),
+        (|p| p.aero.chord = 0.0,                "aero.chord",              "must be in (0, 10]"),
+        (|p| p.flight.speed = 0.0,              "flight.speed",            "must be in (0, 100]"),
+        (|p| p.drive.frequency = 0.0,           "drive.frequency",         "must be in (0, 1000]"),
+        (|p| p.spring.stiffness = -1.0,         "spring.stiffness",        "must be in [0, 1000000]"),
+        (|p| p.drive.inertia = -1e-4,           "drive.inertia",           "must be in [0, 100]"),
     ];
     for (edit, field, needle) in cases {
         rejects(edit, field, needle);
@@ -71,7 +73,11 @@ fn nan_and_infinity_are_rejected() {
 
 #[test]
 fn fewer_than_one_strip_is_rejected() {
-    rejects(|p| p.aero.strips = 0, "aero.strips", "must be >= 1, got 0");
+    rejects(
+        |p| p.aero.strips = 0,
+        "aero.strips",
+        "must be in [1, 1000], got 0",
+    );
 }
 
 #[test]

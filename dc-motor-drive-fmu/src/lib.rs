@@ -23,7 +23,7 @@ pub mod variables;
 pub use fmi_slave::types;
 
 use dc_motor_drive::{operating_point, soc_rate, DriveParams, Operating};
-use fmi_slave::variables::{Unit, Variable};
+use fmi_slave::variables::{Bounds, Unit, Variable};
 use fmi_slave::Model;
 
 /// The continuous states: state of charge [1], then the energies [J] battery (chemical),
@@ -83,6 +83,13 @@ impl Model for DriveFmu {
 
     fn units() -> &'static [Unit] {
         variables::UNITS
+    }
+
+    /// From the validators' table ([`dc_motor_drive::bounds_of`]).
+    fn bounds(v: &Variable<DriveParams, DriveOutputs>) -> Bounds {
+        v.field
+            .and_then(dc_motor_drive::bounds_of)
+            .map_or(Bounds::NONE, |(min, max)| Bounds { min, max })
     }
 
     fn guid_text() -> String {

@@ -26,7 +26,10 @@ mod params;
 pub use drive::{
     crank_torque_speed_curve, operating_point, soc_rate, try_operating_point, Operating,
 };
-pub use params::{BatteryParams, DriveParams, GearboxParams, MotorParams, OcvPoint, RPM};
+pub use params::{
+    bounds_of, BatteryParams, DriveParams, GearboxParams, MotorParams, OcvPoint, Range, MAX_CELLS,
+    RANGES, RPM,
+};
 
 /// Errors of parameter validation and of the strict entry point.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -36,8 +39,8 @@ pub enum DriveError {
     InvalidParameter {
         /// Dotted path of the parameter.
         field: String,
-        /// The condition it breaks, e.g. "finite and > 0".
-        condition: &'static str,
+        /// The condition it breaks, e.g. "finite and in (0, 1000] A h".
+        condition: String,
         /// The value given, in the parameter's SI unit.
         value: f64,
     },

@@ -147,24 +147,113 @@ impl Default for GearboxParams {
     }
 }
 
-fn check(ok: bool, field: &str, condition: &'static str, value: f64) -> Result<(), DriveError> {
+fn check(ok: bool, field: &str, condition: &str, value: f64) -> Result<(), DriveError> {
     if ok {
         Ok(())
     } else {
         Err(DriveError::InvalidParameter {
             field: field.to_string(),
-            condition,
+            condition: condition.to_string(),
             value,
         })
     }
 }
 
-fn positive(field: &str, v: f64) -> Result<(), DriveError> {
-    check(v.is_finite() && v > 0.0, field, "finite and > 0", v)
+/// One scalar parameter's range: finite and `min <= value <= max` (`min_open`: `min <
+/// value`, checked as at least the next normal double, see [`Range::lowest`]).
+pub struct Range {
+    /// Dotted field path, as in [`DriveError::InvalidParameter`].
+    pub field: &'static str,
+    /// Reads the value.
+    pub get: fn(&DriveParams) -> f64,
+    /// Lower bound.
+    pub min: f64,
+    /// Whether the lower bound itself is excluded.
+    pub min_open: bool,
+    /// Upper bound (inclusive).
+    pub max: f64,
+    /// Unit of the bounds, for messages (empty: dimensionless).
+    pub unit: &'static str,
+    /// Why these bounds (may be empty).
+    pub reason: &'static str,
 }
 
-fn non_negative(field: &str, v: f64) -> Result<(), DriveError> {
-    check(v.is_finite() && v >= 0.0, field, "finite and >= 0", v)
+impl Range {
+    /// The smallest accepted value: `min`, or above an open bound the next normal double
+    /// (2.2250738585072014e-308 above 0), so that the range is a closed interval of normal
+    /// doubles, which a modelDescription.xml `min` states exactly.
+    pub fn lowest(&self) -> f64 {
+        match (self.min_open, self.min) {
+            (false, m) => m,
+            (true, 0.0) => f64::MIN_POSITIVE,
+            (true, m) => m.next_up(),
+        }
+    }
+
+    /// The condition as text, e.g. `finite and in (0, 1000] A h`.
+    pub fn condition(&self) -> String {
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        let reason = if self.reason.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", self.reason)
+        };
+        format!(
+            "finite and in {}{}, {}]{unit}{reason}",
+            if self.min_open { "(" } else { "[" },
+            self.min,
+            self.max
+        )
+    }
+
+    fn contains(&self, v: f64) -> bool {
+        v >= self.lowest() && v <= self.max
+    }
+}
+
+macro_rules! range {
+    ($field:literal, $($path:ident).+, $min:expr, $open:expr, $max:expr, $unit:expr, $reason:expr) => {
+        Range { field: $field, get: |p| p.$($path).+, min: $min, min_open: $open, max: $max, unit: $unit, reason: $reason }
+    };
+}
+
+/// Most cells in series: a 420 V pack.
+pub const MAX_CELLS: u32 = 100;
+
+/// Every scalar Real parameter's range, checked by [`DriveParams::validate`] and published
+/// as the FMU's `min` and `max` (dc-motor-drive/README.md, "Parameter ranges", gives the
+/// same table). The open-circuit-voltage table and the cell count are checked on their own.
+#[rustfmt::skip]
+pub static RANGES: &[Range] = &[
+    range!("battery.capacity_ah", battery.capacity_ah, 0.0, true, 1000.0, "A h", ""),
+    range!("battery.internal_resistance", battery.internal_resistance, 0.0, true, 100.0, "Ohm", ""),
+    range!("battery.initial_soc", battery.initial_soc, 0.0, false, 1.0, "", ""),
+    range!("battery.cutoff_voltage", battery.cutoff_voltage, 0.0, false, 5.0, "V per cell", "0 disables the voltage limit"),
+    range!("motor.torque_constant", motor.torque_constant, 0.0, true, 10.0, "N m/A", ""),
+    range!("motor.terminal_resistance", motor.terminal_resistance, 0.0, true, 1000.0, "Ohm", ""),
+    range!("motor.no_load_current", motor.no_load_current, 0.0, false, 100.0, "A", ""),
+    range!("motor.rotor_inertia", motor.rotor_inertia, 0.0, false, 1.0, "kg m^2", "N^2 J stays finite"),
+    range!("motor.nominal_voltage", motor.nominal_voltage, 0.0, true, 1000.0, "V", "reported only"),
+    range!("motor.friction_smoothing_speed", motor.friction_smoothing_speed, 0.0, true, 1e5, "rad/s", ""),
+    range!("gearbox.ratio", gearbox.ratio, 0.0, true, 1e4, "", "multi-stage gearheads reach a few thousand"),
+    range!("gearbox.efficiency", gearbox.efficiency, 0.0, true, 1.0, "", ""),
+];
+
+/// The range a field is checked against as (smallest, largest) accepted value, for
+/// publishing: [`RANGES`] and `battery.cells` in [1, [`MAX_CELLS`]]; `None` for a field
+/// without one.
+pub fn bounds_of(field: &str) -> Option<(Option<f64>, Option<f64>)> {
+    match field {
+        "battery.cells" => Some((Some(1.0), Some(f64::from(MAX_CELLS)))),
+        f => RANGES
+            .iter()
+            .find(|r| r.field == f)
+            .map(|r| (Some(r.lowest()), Some(r.max))),
+    }
 }
 
 impl DriveParams {
@@ -172,9 +261,16 @@ impl DriveParams {
     /// (e.g. `battery.ocv_table[2].soc`) and the condition it breaks.
     pub fn validate(&self) -> Result<(), DriveError> {
         let b = &self.battery;
-        check(b.cells >= 1, "battery.cells", ">= 1", f64::from(b.cells))?;
-        positive("battery.capacity_ah", b.capacity_ah)?;
-        positive("battery.internal_resistance", b.internal_resistance)?;
+        check(
+            (1..=MAX_CELLS).contains(&b.cells),
+            "battery.cells",
+            &format!("in [1, {MAX_CELLS}] (a 420 V pack)"),
+            f64::from(b.cells),
+        )?;
+        for r in RANGES {
+            let v = (r.get)(self);
+            check(r.contains(v), r.field, &r.condition(), v)?;
+        }
         check(
             b.ocv_table.len() >= 2,
             "battery.ocv_table",
@@ -188,7 +284,12 @@ impl DriveParams {
                 "finite",
                 pt.soc,
             )?;
-            positive(&format!("battery.ocv_table[{i}].voltage"), pt.voltage)?;
+            check(
+                pt.voltage.is_finite() && pt.voltage > 0.0 && pt.voltage <= 5.0,
+                &format!("battery.ocv_table[{i}].voltage"),
+                "finite and in (0, 5] V (one lithium cell)",
+                pt.voltage,
+            )?;
             if i > 0 {
                 check(
                     pt.soc > b.ocv_table[i - 1].soc,
@@ -211,105 +312,7 @@ impl DriveParams {
             &format!("battery.ocv_table[{}].soc", b.ocv_table.len() - 1),
             ">= 1 (the table must cover [0, 1])",
             last,
-        )?;
-        check(
-            b.initial_soc.is_finite() && (0.0..=1.0).contains(&b.initial_soc),
-            "battery.initial_soc",
-            "finite and in [0, 1]",
-            b.initial_soc,
-        )?;
-
-        let m = &self.motor;
-        positive("motor.torque_constant", m.torque_constant)?;
-        positive("motor.terminal_resistance", m.terminal_resistance)?;
-        non_negative("motor.no_load_current", m.no_load_current)?;
-        non_negative("motor.rotor_inertia", m.rotor_inertia)?;
-        positive("motor.nominal_voltage", m.nominal_voltage)?;
-        positive("motor.friction_smoothing_speed", m.friction_smoothing_speed)?;
-
-        let g = &self.gearbox;
-        positive("gearbox.ratio", g.ratio)?;
-        check(
-            g.efficiency.is_finite() && g.efficiency > 0.0 && g.efficiency <= 1.0,
-            "gearbox.efficiency",
-            "finite and in (0, 1]",
-            g.efficiency,
-        )?;
-        self.validate_ranges()
-    }
-
-    /// The upper bounds (and the cut-off's range) that keep every operating point and its
-    /// integration finite and bounded; dc-motor-drive/README.md ("Parameter ranges") gives the reasons.
-    fn validate_ranges(&self) -> Result<(), DriveError> {
-        let (b, m, g) = (&self.battery, &self.motor, &self.gearbox);
-        let at_most = |field: &str, v: f64, max: f64, condition: &'static str| {
-            check(v <= max, field, condition, v)
-        };
-        at_most(
-            "battery.cells",
-            f64::from(b.cells),
-            100.0,
-            "<= 100 (a 420 V pack)",
-        )?;
-        at_most("battery.capacity_ah", b.capacity_ah, 1000.0, "<= 1000 A h")?;
-        at_most(
-            "battery.internal_resistance",
-            b.internal_resistance,
-            100.0,
-            "<= 100 Ohm",
-        )?;
-        for (i, pt) in b.ocv_table.iter().enumerate() {
-            at_most(
-                &format!("battery.ocv_table[{i}].voltage"),
-                pt.voltage,
-                5.0,
-                "<= 5 V (one lithium cell)",
-            )?;
-        }
-        check(
-            b.cutoff_voltage.is_finite() && (0.0..=5.0).contains(&b.cutoff_voltage),
-            "battery.cutoff_voltage",
-            "finite and in [0, 5] V per cell",
-            b.cutoff_voltage,
-        )?;
-        at_most(
-            "motor.torque_constant",
-            m.torque_constant,
-            10.0,
-            "<= 10 N m/A",
-        )?;
-        at_most(
-            "motor.terminal_resistance",
-            m.terminal_resistance,
-            1000.0,
-            "<= 1000 Ohm",
-        )?;
-        at_most(
-            "motor.no_load_current",
-            m.no_load_current,
-            100.0,
-            "<= 100 A",
-        )?;
-        at_most("motor.rotor_inertia", m.rotor_inertia, 1.0, "<= 1 kg m^2")?;
-        at_most(
-            "motor.nominal_voltage",
-            m.nominal_voltage,
-            1000.0,
-            "<= 1000 V",
-        )?;
-        at_most(
-            "motor.friction_smoothing_speed",
-            m.friction_smoothing_speed,
-            1e5,
-            "<= 1e5 rad/s",
-        )?;
-        at_most(
-            "gearbox.ratio",
-            g.ratio,
-            1e4,
-            "<= 10000 (multi-stage gearheads reach a few thousand)",
-        )?;
-        Ok(())
+        )
     }
 
     /// Open-circuit voltage of the pack [V] at state of charge `soc`: `cells` x the linear

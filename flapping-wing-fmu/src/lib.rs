@@ -27,7 +27,7 @@ pub mod variables;
 pub use fmi_slave::types;
 
 use flapping_wing::model::{Rates, Snapshot, Vehicle};
-use fmi_slave::variables::{Unit, Variable};
+use fmi_slave::variables::{Bounds, Unit, Variable};
 use fmi_slave::Model;
 use settings::Settings;
 
@@ -113,6 +113,59 @@ impl Model for VehicleFmu {
 
     fn units() -> &'static [Unit] {
         variables::UNITS
+    }
+
+    fn arrays() -> &'static [fmi_slave::variables::ArrayOutput] {
+        variables::ARRAYS
+    }
+
+    /// The spanwise loads of the full strip model at the state (prescribed: at 2 pi f and no
+    /// acceleration; torque-driven: at the solved acceleration), or the strips' stations.
+    fn array_output(
+        &self,
+        _t: f64,
+        x: &VehicleStates,
+        u: &[f64],
+        index: usize,
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let [angle, speed, _, _] = *x;
+        if index == 0 {
+            out.iter_mut()
+                .zip(self.vehicle.strip_stations())
+                .for_each(|(o, y)| *o = y);
+            return Ok(());
+        }
+        let d = match self.prescribed_speed {
+            Some(w) => self.vehicle.spanwise(angle, w, 0.0),
+            None => self
+                .vehicle
+                .spanwise_torque_driven(angle, speed, u[0])
+                .map_err(|e| e.to_string())?,
+        };
+        let values = match index {
+            1 => &d.lift[0],
+            2 => &d.lift[1],
+            3 => &d.thrust[0],
+            4 => &d.thrust[1],
+            i => return Err(format!("no array {i}")),
+        };
+        out.iter_mut().zip(values).for_each(|(o, v)| *o = *v);
+        Ok(())
+    }
+
+    /// From the validators' tables: the model's ranges
+    /// ([`flapping_wing::model::ranges::bounds_of`]) and the FMU-level ones of
+    /// [`settings`].
+    fn bounds(v: &Variable<Settings, VehicleOutputs>) -> Bounds {
+        let range = match v.field {
+            Some(f) => match f.strip_prefix("params.") {
+                Some(model_field) => flapping_wing::model::ranges::bounds_of(model_field),
+                None => settings::bounds_of(f),
+            },
+            None => None,
+        };
+        range.map_or(Bounds::NONE, |(min, max)| Bounds { min, max })
     }
 
     fn guid_text() -> String {

@@ -37,6 +37,16 @@ impl Default for Settings {
     }
 }
 
+/// The range of an FMU-level setting by its field name (the variable table's `field`), as
+/// (smallest, largest) accepted value: what [`Settings::validate`] checks.
+pub fn bounds_of(field: &str) -> Option<(Option<f64>, Option<f64>)> {
+    match field {
+        "crank_angle_start" => Some((Some(-MAX_CRANK_ANGLE_START), Some(MAX_CRANK_ANGLE_START))),
+        "crank_speed_start" => Some((Some(-MAX_CRANK_SPEED_START), Some(MAX_CRANK_SPEED_START))),
+        _ => None,
+    }
+}
+
 impl Settings {
     /// Checks the FMU-level settings; the model's parameters are checked by
     /// [`flapping_wing::model::Vehicle::new`].

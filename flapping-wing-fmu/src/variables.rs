@@ -7,7 +7,7 @@ use super::settings::{crank_torque_start, Settings};
 use super::VehicleOutputs;
 use fmi_slave::units::display::{DEG, DEG_PER_M, DEG_PER_S, DEG_PER_S2, G, MM, RPM};
 use fmi_slave::units::*;
-use fmi_slave::variables::{InitialDeps::Only, Table, Unit};
+use fmi_slave::variables::{ArrayOutput, InitialDeps::Only, Table, Unit};
 use fmi_slave::{derivative, real_param};
 
 /// A variable of this FMU.
@@ -68,7 +68,7 @@ pub static VARIABLES: &[Variable] = &[
     real_param!(14, "airDensity", params.flight.air_density).unit(&KG_PER_M3).doc("Air density rho"),
     real_param!(15, "flappingAxisAngle", params.flight.axis_angle).unit(&RAD).display("deg").doc("Pitch of the flapping axis to the stream theta_a"),
     real_param!(16, "twistRate", params.aero.twist_rate).unit(&RAD_PER_M).display("deg/m").doc("Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)"),
-    Variable::integer_parameter(100, "strips", |s| i32::try_from(s.params.aero.strips).unwrap_or(i32::MAX), set_strips).field("params.aero.strips").doc("Number of aerodynamic strips per wing N"),
+    Variable::integer_parameter(100, "strips", |s| i32::try_from(s.params.aero.strips).unwrap_or(i32::MAX), set_strips).field("params.aero.strips").structural().doc("Number of aerodynamic strips per wing N"),
     real_param!(17, "suctionEfficiency", params.aero.suction_efficiency).doc("Leading-edge suction efficiency eta_s"),
     real_param!(18, "springStiffness", params.spring.stiffness).unit(&N_PER_M).doc("Spring stiffness ks (0: no springs)"),
     real_param!(19, "springFreeLength", params.spring.free_length).unit(&M).doc("Spring free length l0"),
@@ -118,6 +118,18 @@ pub static VARIABLES: &[Variable] = &[
     derivative!(81, "crankSpeed", 1).unit(&RAD_PER_S2).depends(DRIVEN).doc("Derivative of crankSpeed: crankAcceleration (prescribed speed: 0)"),
     derivative!(82, "crankWork", 2).unit(&W).depends(DRIVEN).doc("Derivative of crankWork: crankTorque*crankSpeed (prescribed speed: crankPower)"),
     derivative!(83, "aeroWork", 3).unit(&W).depends(DRIVEN).doc("Derivative of aeroWork: aeroPower"),
+];
+
+/// The FMI 3.0 arrays: the spanwise loads, one value per strip (root to tip), their
+/// dimension the structural parameter `strips`. Each wing's strips sum to its `lift...` and
+/// `thrust...` outputs to rounding (tests/arrays.rs).
+#[rustfmt::skip]
+pub static ARRAYS: &[ArrayOutput] = &[
+    ArrayOutput { vr: 300, name: "stripSpan", description: "Mid-span station y of each strip from the flapping axis, root to tip (both wings)", unit: Some("m"), dimension: "strips", index: 0, depends: &[] },
+    ArrayOutput { vr: 301, name: "stripLiftRight", description: "Lift of each strip of the right wing, root to tip (sums to liftRight)", unit: Some("N"), dimension: "strips", index: 1, depends: DRIVEN },
+    ArrayOutput { vr: 302, name: "stripLiftLeft", description: "Lift of each strip of the left wing, root to tip (sums to liftLeft)", unit: Some("N"), dimension: "strips", index: 2, depends: DRIVEN },
+    ArrayOutput { vr: 303, name: "stripThrustRight", description: "Thrust of each strip of the right wing, root to tip (sums to thrustRight)", unit: Some("N"), dimension: "strips", index: 3, depends: DRIVEN },
+    ArrayOutput { vr: 304, name: "stripThrustLeft", description: "Thrust of each strip of the left wing, root to tip (sums to thrustLeft)", unit: Some("N"), dimension: "strips", index: 4, depends: DRIVEN },
 ];
 
 /// `strips` is a u32 of the model: a negative value is refused when set.

@@ -1,7 +1,7 @@
 //! What a model provides to the FMI layer: the [`Model`] trait (hooks only, no FMI) and the
 //! [`States`] vector of its continuous states.
 
-use crate::variables::{Table, Unit, Variable};
+use crate::variables::{ArrayOutput, Bounds, Table, Unit, Variable};
 use ode_solver::{Options, SolverError};
 
 /// The continuous-state vector of a model: `[f64; N]`.
@@ -114,16 +114,58 @@ pub trait Model: Sized + 'static {
     /// The units the table uses.
     fn units() -> &'static [Unit];
 
+    /// The published range of a variable (modelDescription.xml `min` and `max`, both
+    /// standards): the smallest and largest value [`Model::build`] accepts, taken from the
+    /// validators' own range table so that the description and the refusal cannot disagree.
+    /// None by default.
+    fn bounds(_v: &Variable<Self::Settings, Self::Outputs>) -> Bounds {
+        Bounds::NONE
+    }
+
     /// The text hashed into the GUID: by default the model identifier and the canonical text
     /// of the table.
     fn guid_text() -> String {
         Table(Self::variables()).canonical_text(&format!("{} FMI 2.0", Self::MODEL_IDENTIFIER))
     }
 
-    /// The text hashed into the FMI 3.0 instantiation token: by default the model identifier
-    /// and the canonical text of the table under an FMI 3.0 header.
+    /// The FMI 3.0 array outputs (none by default).
+    fn arrays() -> &'static [ArrayOutput] {
+        &[]
+    }
+
+    /// Fills array `index` of [`Model::arrays`] at time `t`, states `x` and inputs `u`;
+    /// `out` has the array's current length.
+    fn array_output(
+        &self,
+        _t: f64,
+        _x: &Self::States,
+        _u: &[f64],
+        index: usize,
+        _out: &mut [f64],
+    ) -> Result<(), String> {
+        Err(format!("the model has no array {index}"))
+    }
+
+    /// The text hashed into the FMI 3.0 instantiation token: by default the model identifier,
+    /// the canonical text of the table under an FMI 3.0 header, its structural parameters
+    /// and its arrays.
     fn token_text() -> String {
-        Table(Self::variables()).canonical_text(&format!("{} FMI 3.0", Self::MODEL_IDENTIFIER))
+        let mut t =
+            Table(Self::variables()).canonical_text(&format!("{} FMI 3.0", Self::MODEL_IDENTIFIER));
+        for v in Self::variables().iter().filter(|v| v.structural) {
+            t.push_str(&format!("structural|{}\n", v.name));
+        }
+        for a in Self::arrays() {
+            t.push_str(&format!(
+                "array|{}|{}|{}|{}|{}\n",
+                a.vr,
+                a.name,
+                a.unit.unwrap_or("-"),
+                a.dimension,
+                a.depends.join(",")
+            ));
+        }
+        t
     }
 
     /// Validates the settings and builds the model (at fmi2ExitInitializationMode, and to

@@ -135,6 +135,10 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
         if let Some(d) = v.display_unit {
             type_attrs.push(("displayUnit", d));
         }
+        let bounds = M::bounds(v).attributes(v.base_type());
+        for (name, value) in &bounds {
+            type_attrs.push((name, value.as_str()));
+        }
         if let Some(s) = &start_text {
             type_attrs.push(("start", s.as_str()));
         }

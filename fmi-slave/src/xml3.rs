@@ -8,7 +8,7 @@ use quick_xml::Writer;
 
 use crate::instance::table;
 use crate::model::{token, Model};
-use crate::variables::{Access, BaseType, Causality, InitialDeps, Table};
+use crate::variables::{Access, BaseType, Causality, InitialDeps, Table, Variable};
 use crate::xml::{
     empty, end, start, write_default_experiment, write_log_categories, write_units, W,
 };
@@ -39,9 +39,13 @@ fn list(vrs: impl IntoIterator<Item = u32>) -> String {
         .join(" ")
 }
 
-/// The element name of a base type in FMI 3.0.
-fn element(base: BaseType) -> &'static str {
-    match base {
+/// The element name of a variable in FMI 3.0 (a structural parameter is a UInt64).
+fn element<S, O>(v: &Variable<S, O>) -> &'static str
+where
+    S: Default,
+{
+    match v.base_type() {
+        _ if v.structural => "UInt64",
         BaseType::Real => "Float64",
         BaseType::Integer => "Int32",
         BaseType::Boolean => "Boolean",
@@ -112,11 +116,16 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
     )?;
     for v in vars {
         let vr = v.vr.to_string();
+        let causality = if v.structural {
+            "structuralParameter"
+        } else {
+            v.causality_name()
+        };
         let mut attrs = vec![
             ("name", v.name),
             ("valueReference", vr.as_str()),
             ("description", v.description),
-            ("causality", v.causality_name()),
+            ("causality", causality),
             ("variability", v.variability()),
         ];
         if let Some(initial) = v.initial() {
@@ -127,6 +136,10 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
         }
         if let Some(d) = v.display_unit {
             attrs.push(("displayUnit", d));
+        }
+        let bounds = M::bounds(v).attributes(v.base_type());
+        for (name, value) in &bounds {
+            attrs.push((name, value.as_str()));
         }
         let start_text = v.start_text();
         if let Some(s) = &start_text {
@@ -139,7 +152,29 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
         if let Some(d) = &derivative_of {
             attrs.push(("derivative", d.as_str()));
         }
-        empty(w, element(v.base_type()), &attrs)?;
+        empty(w, element(v), &attrs)?;
+    }
+    for a in M::arrays() {
+        let vr = a.vr.to_string();
+        let mut attrs = vec![
+            ("name", a.name),
+            ("valueReference", vr.as_str()),
+            ("description", a.description),
+            ("causality", "output"),
+            ("variability", "continuous"),
+            ("initial", "calculated"),
+        ];
+        if let Some(u) = a.unit {
+            attrs.push(("unit", u));
+        }
+        start(w, "Float64", &attrs)?;
+        let dim = t
+            .by_name(a.dimension)
+            .expect("an array's dimension is a variable of the table")
+            .vr
+            .to_string();
+        empty(w, "Dimension", &[("valueReference", &dim)])?;
+        end(w, "Float64")?;
     }
     end(w, "ModelVariables")?;
 
@@ -160,6 +195,16 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
                 ],
             )?;
         }
+    }
+    for a in M::arrays() {
+        empty(
+            w,
+            "Output",
+            &[
+                ("valueReference", &a.vr.to_string()),
+                ("dependencies", &vrs_of(&t, a.depends)),
+            ],
+        )?;
     }
     for v in vars {
         if let Access::RealDerivative { depends, .. } = v.access {
@@ -191,6 +236,16 @@ fn write_all<M: Model>(w: &mut W) -> std::io::Result<()> {
             &[
                 ("valueReference", &v.vr.to_string()),
                 ("dependencies", &deps),
+            ],
+        )?;
+    }
+    for a in M::arrays() {
+        empty(
+            w,
+            "InitialUnknown",
+            &[
+                ("valueReference", &a.vr.to_string()),
+                ("dependencies", &knowns),
             ],
         )?;
     }

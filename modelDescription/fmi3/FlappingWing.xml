@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlappingWing" instantiationToken="{60dc540f-a3c8-b406-27ec-a361853f8443}" description="Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flapping-wing 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlappingWing" instantiationToken="{ea4e64c5-4678-37c0-9c08-a4f5a66de6dd}" description="Flapping-wing micro air vehicle (Madangopal, Khan, Agrawal 2005): crank-driven four-bar wings, rigid-link dynamics, DeLaurier strip aerodynamics, tension springs" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flapping-wing 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FlappingWing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="FlappingWing" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -77,42 +77,42 @@
   <ModelVariables>
     <Float64 name="time" valueReference="1000" description="Simulation time [s]" causality="independent" variability="continuous"/>
     <Boolean name="prescribedSpeed" valueReference="200" description="true: crank turns at 2*pi*flappingFrequency from crankAngleStart and loadTorque is the required motor torque; false: crank driven by crankTorque" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="flappingFrequency" valueReference="0" description="Crank (flapping) frequency f of the prescribed-speed drive" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="3.5"/>
-    <Float64 name="crankLength" valueReference="1" description="Crank length l1" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.006"/>
-    <Float64 name="couplerLength" valueReference="2" description="Coupler length l2" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.02"/>
-    <Float64 name="rockerLength" valueReference="3" description="Rocker length l3 (pivot C to joint B)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.015"/>
-    <Float64 name="wingLength" valueReference="4" description="Wing semi-span l4" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.33"/>
-    <Float64 name="pivotX" valueReference="5" description="Lateral offset dx of the right rocker pivot C_R = (dx, dy)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.015"/>
-    <Float64 name="pivotY" valueReference="6" description="Vertical offset dy of the rocker pivots" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.01"/>
-    <Float64 name="crankMass" valueReference="7" description="Crank mass m1" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.0005"/>
-    <Float64 name="couplerMass" valueReference="8" description="Coupler mass m2, each side" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.0005"/>
-    <Float64 name="rockerMass" valueReference="9" description="Rocker mass m3, each side" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.0005"/>
-    <Float64 name="wingMass" valueReference="10" description="Wing mass m4, each side" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.005"/>
-    <Float64 name="driveInertia" valueReference="11" description="Motor rotor and gearbox inertia reflected to the crank J_drive" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.0001"/>
-    <Float64 name="wingChord" valueReference="12" description="Wing chord c" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.16356"/>
-    <Float64 name="flightSpeed" valueReference="13" description="Flight speed U" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="5"/>
-    <Float64 name="airDensity" valueReference="14" description="Air density rho" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" start="1.225"/>
+    <Float64 name="flappingFrequency" valueReference="0" description="Crank (flapping) frequency f of the prescribed-speed drive" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="2.2250738585072014e-308" max="1000" start="3.5"/>
+    <Float64 name="crankLength" valueReference="1" description="Crank length l1" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" max="10" start="0.006"/>
+    <Float64 name="couplerLength" valueReference="2" description="Coupler length l2" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" max="10" start="0.02"/>
+    <Float64 name="rockerLength" valueReference="3" description="Rocker length l3 (pivot C to joint B)" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" max="10" start="0.015"/>
+    <Float64 name="wingLength" valueReference="4" description="Wing semi-span l4" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" max="10" start="0.33"/>
+    <Float64 name="pivotX" valueReference="5" description="Lateral offset dx of the right rocker pivot C_R = (dx, dy)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10" max="10" start="0.015"/>
+    <Float64 name="pivotY" valueReference="6" description="Vertical offset dy of the rocker pivots" causality="parameter" variability="fixed" initial="exact" unit="m" min="-10" max="10" start="0.01"/>
+    <Float64 name="crankMass" valueReference="7" description="Crank mass m1" causality="parameter" variability="fixed" initial="exact" unit="kg" min="2.2250738585072014e-308" max="100" start="0.0005"/>
+    <Float64 name="couplerMass" valueReference="8" description="Coupler mass m2, each side" causality="parameter" variability="fixed" initial="exact" unit="kg" min="2.2250738585072014e-308" max="100" start="0.0005"/>
+    <Float64 name="rockerMass" valueReference="9" description="Rocker mass m3, each side" causality="parameter" variability="fixed" initial="exact" unit="kg" min="2.2250738585072014e-308" max="100" start="0.0005"/>
+    <Float64 name="wingMass" valueReference="10" description="Wing mass m4, each side" causality="parameter" variability="fixed" initial="exact" unit="kg" min="2.2250738585072014e-308" max="100" start="0.005"/>
+    <Float64 name="driveInertia" valueReference="11" description="Motor rotor and gearbox inertia reflected to the crank J_drive" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="100" start="0.0001"/>
+    <Float64 name="wingChord" valueReference="12" description="Wing chord c" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" max="10" start="0.16356"/>
+    <Float64 name="flightSpeed" valueReference="13" description="Flight speed U" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="2.2250738585072014e-308" max="100" start="5"/>
+    <Float64 name="airDensity" valueReference="14" description="Air density rho" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" min="0" max="10" start="1.225"/>
     <Float64 name="flappingAxisAngle" valueReference="15" description="Pitch of the flapping axis to the stream theta_a" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.06981317007977318"/>
-    <Float64 name="twistRate" valueReference="16" description="Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)" causality="parameter" variability="fixed" initial="exact" unit="rad/m" displayUnit="deg/m" start="0.9161826655663914"/>
-    <Int32 name="strips" valueReference="100" description="Number of aerodynamic strips per wing N" causality="parameter" variability="fixed" initial="exact" start="20"/>
-    <Float64 name="suctionEfficiency" valueReference="17" description="Leading-edge suction efficiency eta_s" causality="parameter" variability="fixed" initial="exact" start="0.24652"/>
-    <Float64 name="springStiffness" valueReference="18" description="Spring stiffness ks (0: no springs)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="springFreeLength" valueReference="19" description="Spring free length l0" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.04"/>
-    <Float64 name="springAttachment" valueReference="20" description="Spring attachment distance r along the wing from the pivot" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.04"/>
+    <Float64 name="twistRate" valueReference="16" description="Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)" causality="parameter" variability="fixed" initial="exact" unit="rad/m" displayUnit="deg/m" min="-1000" max="1000" start="0.9161826655663914"/>
+    <UInt64 name="strips" valueReference="100" description="Number of aerodynamic strips per wing N" causality="structuralParameter" variability="fixed" initial="exact" min="1" max="1000" start="20"/>
+    <Float64 name="suctionEfficiency" valueReference="17" description="Leading-edge suction efficiency eta_s" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.24652"/>
+    <Float64 name="springStiffness" valueReference="18" description="Spring stiffness ks (0: no springs)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="1000000" start="0"/>
+    <Float64 name="springFreeLength" valueReference="19" description="Spring free length l0" causality="parameter" variability="fixed" initial="exact" unit="m" min="2.2250738585072014e-308" max="10" start="0.04"/>
+    <Float64 name="springAttachment" valueReference="20" description="Spring attachment distance r along the wing from the pivot" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" max="10" start="0.04"/>
     <Float64 name="torsionStiffness" valueReference="32" description="Torsion spring stiffness kt at each rocker pivot: torque -kt*(phi - phi0) on the wing (0: no torsion springs)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="0"/>
     <Float64 name="torsionNeutralRight" valueReference="33" description="Neutral flap angle phi0 of the right wing&apos;s torsion spring" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="torsionNeutralLeft" valueReference="34" description="Neutral flap angle phi0 of the left wing&apos;s torsion spring" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="crankAngleStart" valueReference="21" description="Crank angle at the start time" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="crankSpeedStart" valueReference="22" description="Crank speed at the start time in the torque-driven mode (default 2*pi*f of the default parameters)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" start="21.991148575128552"/>
-    <Float64 name="zeroLiftAngle" valueReference="23" description="Zero-lift angle alpha0 of the section (camber)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="meanPitch" valueReference="24" description="Mean pitch of the chord to the flapping axis theta_w" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="crossFlowDrag" valueReference="25" description="Post-stall cross-flow drag coefficient Cdcf" causality="parameter" variability="fixed" initial="exact" start="1.98"/>
-    <Float64 name="stallAngleMin" valueReference="26" description="Lower stall limit of the leading-edge angle of attack" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.22689280275926285"/>
-    <Float64 name="stallAngleMax" valueReference="27" description="Upper stall limit of the leading-edge angle of attack" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.22689280275926285"/>
-    <Float64 name="separatedApparentMass" valueReference="28" description="Factor on the apparent-mass force in separated flow" causality="parameter" variability="fixed" initial="exact" start="0.5"/>
-    <Float64 name="gravity" valueReference="29" description="Gravitational acceleration g" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
-    <Float64 name="kinematicViscosity" valueReference="30" description="Kinematic viscosity of air nu (skin-friction Reynolds number)" causality="parameter" variability="fixed" initial="exact" unit="m2/s" start="1.5e-5"/>
-    <Float64 name="frictionCoefficient" valueReference="31" description="Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Float64 name="crankAngleStart" valueReference="21" description="Crank angle at the start time" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="crankSpeedStart" valueReference="22" description="Crank speed at the start time in the torque-driven mode (default 2*pi*f of the default parameters)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="-100000" max="100000" start="21.991148575128552"/>
+    <Float64 name="zeroLiftAngle" valueReference="23" description="Zero-lift angle alpha0 of the section (camber)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
+    <Float64 name="meanPitch" valueReference="24" description="Mean pitch of the chord to the flapping axis theta_w" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="crossFlowDrag" valueReference="25" description="Post-stall cross-flow drag coefficient Cdcf" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1.98"/>
+    <Float64 name="stallAngleMin" valueReference="26" description="Lower stall limit of the leading-edge angle of attack" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1000" max="1000" start="-0.22689280275926285"/>
+    <Float64 name="stallAngleMax" valueReference="27" description="Upper stall limit of the leading-edge angle of attack" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1000" max="1000" start="0.22689280275926285"/>
+    <Float64 name="separatedApparentMass" valueReference="28" description="Factor on the apparent-mass force in separated flow" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.5"/>
+    <Float64 name="gravity" valueReference="29" description="Gravitational acceleration g" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" max="100" start="9.81"/>
+    <Float64 name="kinematicViscosity" valueReference="30" description="Kinematic viscosity of air nu (skin-friction Reynolds number)" causality="parameter" variability="fixed" initial="exact" unit="m2/s" min="2.2250738585072014e-308" max="1" start="1.5e-5"/>
+    <Float64 name="frictionCoefficient" valueReference="31" description="Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58" causality="parameter" variability="fixed" initial="exact" max="1" start="0"/>
     <Float64 name="crankTorque" valueReference="40" description="Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults" causality="input" variability="continuous" unit="N.m" start="0.0627"/>
     <Float64 name="crankAngle" valueReference="50" description="Crank angle t1, continuous (not wrapped to one turn)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="crankSpeed" valueReference="51" description="Crank speed" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
@@ -144,6 +144,21 @@
     <Float64 name="der(crankSpeed)" valueReference="81" description="Derivative of crankSpeed: crankAcceleration (prescribed speed: 0)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="51"/>
     <Float64 name="der(crankWork)" valueReference="82" description="Derivative of crankWork: crankTorque*crankSpeed (prescribed speed: crankPower)" causality="local" variability="continuous" initial="calculated" unit="W" derivative="74"/>
     <Float64 name="der(aeroWork)" valueReference="83" description="Derivative of aeroWork: aeroPower" causality="local" variability="continuous" initial="calculated" unit="W" derivative="75"/>
+    <Float64 name="stripSpan" valueReference="300" description="Mid-span station y of each strip from the flapping axis, root to tip (both wings)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension valueReference="100"/>
+    </Float64>
+    <Float64 name="stripLiftRight" valueReference="301" description="Lift of each strip of the right wing, root to tip (sums to liftRight)" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension valueReference="100"/>
+    </Float64>
+    <Float64 name="stripLiftLeft" valueReference="302" description="Lift of each strip of the left wing, root to tip (sums to liftLeft)" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension valueReference="100"/>
+    </Float64>
+    <Float64 name="stripThrustRight" valueReference="303" description="Thrust of each strip of the right wing, root to tip (sums to thrustRight)" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension valueReference="100"/>
+    </Float64>
+    <Float64 name="stripThrustLeft" valueReference="304" description="Thrust of each strip of the left wing, root to tip (sums to thrustLeft)" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension valueReference="100"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="50" dependencies="50"/>
@@ -172,6 +187,11 @@
     <Output valueReference="73" dependencies="50"/>
     <Output valueReference="74" dependencies="74"/>
     <Output valueReference="75" dependencies="75"/>
+    <Output valueReference="300" dependencies=""/>
+    <Output valueReference="301" dependencies="40 50 51"/>
+    <Output valueReference="302" dependencies="40 50 51"/>
+    <Output valueReference="303" dependencies="40 50 51"/>
+    <Output valueReference="304" dependencies="40 50 51"/>
     <ContinuousStateDerivative valueReference="80" dependencies="51"/>
     <ContinuousStateDerivative valueReference="81" dependencies="40 50 51"/>
     <ContinuousStateDerivative valueReference="82" dependencies="40 50 51"/>
@@ -206,5 +226,10 @@
     <InitialUnknown valueReference="81" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
     <InitialUnknown valueReference="82" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
     <InitialUnknown valueReference="83" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
+    <InitialUnknown valueReference="300" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
+    <InitialUnknown valueReference="301" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
+    <InitialUnknown valueReference="302" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
+    <InitialUnknown valueReference="303" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
+    <InitialUnknown valueReference="304" dependencies="200 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 100 17 18 19 20 32 33 34 21 22 23 24 25 26 27 28 29 30 31 40"/>
   </ModelStructure>
 </fmiModelDescription>

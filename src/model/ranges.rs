@@ -89,25 +89,63 @@ impl Range {
         )
     }
 
+    /// The smallest accepted value: `min`, or above an open bound the next normal double
+    /// (for `(0, max]` the smallest positive normal double, 2.2250738585072014e-308; the
+    /// subnormal numbers below it are refused). A closed interval of doubles is what a
+    /// modelDescription.xml `min` can state exactly, and normal numbers are what every XML
+    /// reader's strtod parses without a range error.
+    pub fn lowest(&self) -> f64 {
+        match (self.min_open, self.min) {
+            (false, m) => m,
+            (true, 0.0) => f64::MIN_POSITIVE,
+            (true, m) => m.next_up(),
+        }
+    }
+
     fn contains(&self, v: f64) -> bool {
-        (if self.min_open {
-            v > self.min
-        } else {
-            v >= self.min
-        }) && v <= self.max
+        v >= self.lowest() && v <= self.max
+    }
+}
+
+/// The range a model field is checked against as (smallest, largest) accepted value, for
+/// publishing (modelDescription.xml `min`, `max`): [`RANGES`] ([`Range::lowest`] for open
+/// bounds), `aero.strips` in [1, [`MAX_STRIPS`]] and `aero.friction_coefficient` at most
+/// [`MAX_FRICTION_COEFFICIENT`] (any value <= 0 means "computed"). `None` for a field
+/// without a range. `field` is the dotted path of [`ParamError::Invalid`].
+pub fn bounds_of(field: &str) -> Option<(Option<f64>, Option<f64>)> {
+    match field {
+        "aero.strips" => Some((Some(1.0), Some(f64::from(MAX_STRIPS)))),
+        "aero.friction_coefficient" => Some((None, Some(MAX_FRICTION_COEFFICIENT))),
+        f => RANGES
+            .iter()
+            .find(|r| r.field == f)
+            .map(|r| (Some(r.lowest()), Some(r.max))),
     }
 }
 
 impl Params {
-    /// Checks every parameter against its range ([`RANGES`], [`MAX_STRIPS`],
-    /// [`MAX_FRICTION_COEFFICIENT`]); the first one out of range is returned.
+    /// Checks every finite parameter against its range ([`RANGES`], [`MAX_STRIPS`],
+    /// [`MAX_FRICTION_COEFFICIENT`]); the first one out of range is returned. NaN and
+    /// infinities are left to [`Params::validate`]'s finiteness checks.
     pub fn validate_ranges(&self) -> Result<(), ParamError> {
         for r in RANGES {
             let v = (r.get)(self);
-            if !r.contains(v) {
+            if v.is_finite() && !r.contains(v) {
+                let subnormal = if v > r.min && v < r.lowest() {
+                    format!(
+                        "; {v} is subnormal: the smallest accepted value is {}",
+                        r.lowest()
+                    )
+                } else {
+                    String::new()
+                };
                 return Err(ParamError::invalid(
                     r.field,
-                    format!("must be in {}, got {v} ({})", r.interval(), r.reason),
+                    format!(
+                        "must be in {}, got {v} ({}){subnormal}",
+                        r.interval(),
+                        r.reason
+                    ),
                 ));
             }
         }
@@ -120,7 +158,7 @@ impl Params {
                 ),
             ));
         }
-        if let Some(cdf) = self.aero.friction_coefficient {
+        if let Some(cdf) = self.aero.friction_coefficient.filter(|c| c.is_finite()) {
             if !(0.0..=MAX_FRICTION_COEFFICIENT).contains(&cdf) {
                 return Err(ParamError::invalid(
                     "aero.friction_coefficient",

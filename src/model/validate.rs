@@ -47,6 +47,10 @@ impl Params {
     /// |OC| + l1 < l2 + l3 and ||OC| - l1| > |l2 - l3| (strict, so no dead-centre lock), and the
     /// crank must be the strictly shortest link: a Grashof crank-rocker.
     pub fn validate(&self) -> Result<(), ParamError> {
+        // The ranges first (the finite values; NaN and infinities are named as such below),
+        // so that a value outside its published range is refused for its range, not for a
+        // relation it breaks with another parameter.
+        self.validate_ranges()?;
         let g = &self.geometry;
         finite_positive("geometry.crank_length", g.crank_length)?;
         finite_positive("geometry.coupler_length", g.coupler_length)?;
@@ -119,7 +123,6 @@ impl Params {
         let d = &self.drive;
         finite_positive("drive.frequency", d.frequency)?;
         finite_non_negative("drive.inertia", d.inertia)?;
-        self.validate_ranges()?;
         self.validate_linkage()
     }
 

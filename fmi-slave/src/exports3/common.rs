@@ -340,7 +340,7 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
     with_instance3::<M>(c, "fmi3GetFloat64", Call::GetReal, |inst| {
         let vrs = slice(vr, nvr, "valueReferences[]")?;
         inst.check_value_count(BaseType::Real, vrs, n_values)?;
-        inst.get_real(vrs, slice_mut(values, n_values, "values[]")?)
+        inst.get_float64(vrs, slice_mut(values, n_values, "values[]")?)
     })
 }
 
@@ -396,6 +396,7 @@ pub unsafe fn fmi3SetFloat64<M: Model>(
 ) -> Fmi3Status {
     with_instance3::<M>(c, "fmi3SetFloat64", Call::SetReal, |inst| {
         let vrs = slice(vr, nvr, "valueReferences[]")?;
+        inst.refuse_arrays(vrs)?;
         inst.check_value_count(BaseType::Real, vrs, n_values)?;
         inst.set_real(vrs, slice(values, n_values, "values[]")?)
     })
@@ -439,6 +440,46 @@ pub unsafe fn fmi3SetBoolean<M: Model>(
     })
 }
 
+/// fmi3GetUInt64: the structural parameters.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` must hold `nvr` and `values` `n_values`
+/// elements.
+pub unsafe fn fmi3GetUInt64<M: Model>(
+    c: Fmi3Instance,
+    vr: *const u32,
+    nvr: usize,
+    values: *mut u64,
+    n_values: usize,
+) -> Fmi3Status {
+    with_instance3::<M>(c, "fmi3GetUInt64", Call::GetInteger, |inst| {
+        inst.get_uint64(
+            slice(vr, nvr, "valueReferences[]")?,
+            slice_mut(values, n_values, "values[]")?,
+        )
+    })
+}
+
+/// fmi3SetUInt64: a structural parameter, in Configuration Mode only.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` must hold `nvr` and `values` `n_values`
+/// elements.
+pub unsafe fn fmi3SetUInt64<M: Model>(
+    c: Fmi3Instance,
+    vr: *const u32,
+    nvr: usize,
+    values: *const u64,
+    n_values: usize,
+) -> Fmi3Status {
+    with_instance3::<M>(c, "fmi3SetUInt64", Call::SetInteger, |inst| {
+        inst.set_uint64(
+            slice(vr, nvr, "valueReferences[]")?,
+            slice(values, n_values, "values[]")?,
+        )
+    })
+}
+
 /// The get and set functions of the types this FMU has no variable of: every value
 /// reference is refused (none is refused when there are none).
 macro_rules! no_variables_of {
@@ -467,7 +508,6 @@ no_variables_of! {
     fmi3GetUInt16, Call::GetInteger, *mut u16, "UInt16";
     fmi3GetUInt32, Call::GetInteger, *mut u32, "UInt32";
     fmi3GetInt64, Call::GetInteger, *mut i64, "Int64";
-    fmi3GetUInt64, Call::GetInteger, *mut u64, "UInt64";
     fmi3GetString, Call::GetString, *mut Fmi3String, "String";
     fmi3SetFloat32, Call::SetReal, *const f32, "Float32";
     fmi3SetInt8, Call::SetInteger, *const i8, "Int8";
@@ -476,7 +516,6 @@ no_variables_of! {
     fmi3SetUInt16, Call::SetInteger, *const u16, "UInt16";
     fmi3SetUInt32, Call::SetInteger, *const u32, "UInt32";
     fmi3SetInt64, Call::SetInteger, *const i64, "Int64";
-    fmi3SetUInt64, Call::SetInteger, *const u64, "UInt64";
     fmi3SetString, Call::SetString, *const Fmi3String, "String";
 }
 

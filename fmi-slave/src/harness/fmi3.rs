@@ -98,13 +98,35 @@ pub fn check_model_description3<M: Model>(f: &Fixture) {
         t.0.iter()
             .filter(|v| matches!(v.access, Access::RealOutput { .. }))
             .count();
-    assert_eq!(outputs_read, outputs);
+    assert_eq!(outputs_read, outputs + M::arrays().len());
     assert_eq!(derivatives_read, M::States::LEN);
     for v in t.0 {
         let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
         assert!(x.contains(&needle), "{} missing", v.name);
     }
     assert!(x.contains("causality=\"independent\""));
+    for a in M::arrays() {
+        let dim = t
+            .by_name(a.dimension)
+            .unwrap_or_else(|| panic!("{}: dimension {} is not a variable", a.name, a.dimension));
+        assert!(
+            dim.structural,
+            "{}: dimension {} is not structural",
+            a.name, a.dimension
+        );
+        assert!(
+            t.0.iter().all(|v| v.vr != a.vr) && a.vr != M::TIME_VR,
+            "{}: value reference {} is taken",
+            a.name,
+            a.vr
+        );
+        assert!(
+            x.contains(&format!("name=\"{}\" valueReference=\"{}\"", a.name, a.vr)),
+            "{} missing",
+            a.name
+        );
+        assert!(x.contains(&format!("<Dimension valueReference=\"{}\"/>", dim.vr)));
+    }
 }
 
 /// NULL with a logged reason for a wrong token, a blank name, event mode asked for and
@@ -316,32 +338,81 @@ pub fn check_state_machine3<M: Model>(f: &Fixture) {
     );
     assert_eq!(s.reset(), Fmi3Status::Ok);
 
-    // Configuration Mode: only structural parameters can be set.
+    // Configuration Mode: only structural parameters can be set, and only there; an FMU
+    // without structural parameters refuses to enter it.
+    let structural = table::<M>().0.iter().find(|v| v.structural);
     // SAFETY: live instance.
-    unsafe {
-        assert_eq!(
-            crate::exports3::fmi3EnterConfigurationMode::<M>(s.c),
-            Fmi3Status::Ok
-        );
-    }
-    assert_eq!(s.set_real(param.name, 1.0), Fmi3Status::Error);
-    assert!(
-        s.last_message()
-            .contains("in state ConfigurationMode only structural parameters can be set"),
-        "{}",
-        s.messages()
-    );
-    assert_eq!(s.reset(), Fmi3Status::Ok);
-    // SAFETY: live instance.
-    unsafe {
-        assert_eq!(
-            crate::exports3::fmi3EnterConfigurationMode::<M>(s.c),
-            Fmi3Status::Ok
-        );
-        assert_eq!(
-            crate::exports3::fmi3ExitConfigurationMode::<M>(s.c),
-            Fmi3Status::Ok
-        );
+    let entered = unsafe { crate::exports3::fmi3EnterConfigurationMode::<M>(s.c) };
+    match structural {
+        None => {
+            assert_eq!(entered, Fmi3Status::Error);
+            assert!(
+                s.last_message().contains("no structural parameters"),
+                "{}",
+                s.messages()
+            );
+            assert_eq!(s.reset(), Fmi3Status::Ok);
+        }
+        Some(sp) => {
+            assert_eq!(entered, Fmi3Status::Ok, "{}", s.messages());
+            assert_eq!(s.set_real(param.name, 1.0), Fmi3Status::Error);
+            assert!(
+                s.last_message()
+                    .contains("in state ConfigurationMode only structural parameters can be set"),
+                "{}",
+                s.messages()
+            );
+            assert_eq!(s.reset(), Fmi3Status::Ok);
+            let start: u64 = sp.start_text().unwrap().parse().unwrap();
+            let mut n = 0u64;
+            // SAFETY: live instance; one reference and one value each.
+            unsafe {
+                // Outside Configuration Mode a structural parameter is refused...
+                assert_eq!(
+                    crate::exports3::fmi3SetUInt64::<M>(s.c, &sp.vr, 1, &(start + 1), 1),
+                    Fmi3Status::Error
+                );
+                assert!(
+                    s.last_message().contains("ConfigurationMode only"),
+                    "{}",
+                    s.messages()
+                );
+                assert_eq!(s.reset(), Fmi3Status::Ok);
+                // ...through Int32 too...
+                let mut i = 0i32;
+                assert_eq!(
+                    crate::exports3::fmi3GetInt32::<M>(s.c, &sp.vr, 1, &mut i, 1),
+                    Fmi3Status::Error
+                );
+                assert!(
+                    s.last_message().contains("UInt64 structural parameter"),
+                    "{}",
+                    s.messages()
+                );
+                assert_eq!(s.reset(), Fmi3Status::Ok);
+                // ...and set in it.
+                assert_eq!(
+                    crate::exports3::fmi3EnterConfigurationMode::<M>(s.c),
+                    Fmi3Status::Ok
+                );
+                assert_eq!(
+                    crate::exports3::fmi3SetUInt64::<M>(s.c, &sp.vr, 1, &(start + 1), 1),
+                    Fmi3Status::Ok,
+                    "{}",
+                    s.messages()
+                );
+                assert_eq!(
+                    crate::exports3::fmi3ExitConfigurationMode::<M>(s.c),
+                    Fmi3Status::Ok
+                );
+                assert_eq!(
+                    crate::exports3::fmi3GetUInt64::<M>(s.c, &sp.vr, 1, &mut n, 1),
+                    Fmi3Status::Ok
+                );
+            }
+            assert_eq!(n, start + 1);
+            assert_eq!(s.reset(), Fmi3Status::Ok);
+        }
     }
     // A wrong nValues.
     let mut v = [0.0; 2];
@@ -391,6 +462,9 @@ pub fn check_state_machine3<M: Model>(f: &Fixture) {
     // Integers and Booleans read back their start values in Instantiated.
     assert_eq!(s.reset(), Fmi3Status::Ok);
     for v in table::<M>().0 {
+        if v.structural {
+            continue; // read as UInt64 above
+        }
         let mut one = [0i32; 1];
         let mut b = [7u8; 1];
         // SAFETY: live instance; one reference and one value each.

@@ -76,6 +76,7 @@ pub fn check_model<M: Model>(f: &Fixture) {
         ("setters and getters", table::check_setters_and_getters::<M>),
         ("GUID", table::check_guid::<M>),
         ("modelDescription.xml", table::check_model_description::<M>),
+        ("published ranges", table::check_published_ranges::<M>),
         ("README variable table", table::check_readme::<M>),
         ("exported symbols", |f| {
             exported_symbols_are_the_fmi_functions(f.cdylib)

@@ -185,3 +185,104 @@ pub fn check_readme<M: Model>(f: &Fixture) {
         f.print_variables
     );
 }
+
+/// The published ranges: every parameter with [`Model::bounds`] carries them as `min` and
+/// `max` in both modelDescription.xml files, and in both standards each bound is accepted by
+/// the range check (fmiExitInitializationMode succeeds, or refuses for another reason than
+/// this variable's range) while the next value beyond it is refused with the message that
+/// names the variable.
+pub fn check_published_ranges<M: Model>(_: &Fixture) {
+    use crate::instance::{Instance, Quiet, Standard};
+    use crate::types::Fmi2Type;
+    use crate::variables::{Access, BaseType, Bounds};
+    let (x2, x3) = (
+        xml::model_description::<M>(),
+        crate::xml3::model_description::<M>(),
+    );
+    let element = |x: &str, name: &str, end: &str| -> String {
+        let at = x
+            .find(&format!("name=\"{name}\""))
+            .unwrap_or_else(|| panic!("{name} missing"));
+        let rest = &x[at..];
+        rest[..rest.find(end).expect("element end")].to_owned()
+    };
+    let exit_with =
+        |standard: Standard, v: &crate::variables::Variable<M::Settings, M::Outputs>, x: f64| {
+            let mut inst = Instance::<M>::with_standard(
+                "ranges",
+                Fmi2Type::CoSimulation,
+                standard,
+                Box::new(Quiet),
+                false,
+            );
+            match (v.base_type(), v.access) {
+                (BaseType::Integer, _) => inst.set_integer(&[v.vr], &[x as i32]),
+                (BaseType::Real, Access::RealParameter { .. }) => inst.set_real(&[v.vr], &[x]),
+                _ => panic!(
+                    "{}: bounds on a variable that is not a numeric parameter",
+                    v.name
+                ),
+            }
+            .map_err(|f| f.message)?;
+            inst.enter_initialization_mode().map_err(|f| f.message)?;
+            inst.exit_initialization_mode().map_err(|f| f.message)
+        };
+    let mut checked = 0;
+    for v in table::<M>().0 {
+        let b = M::bounds(v);
+        if b == Bounds::NONE {
+            continue;
+        }
+        let (e2, e3) = (
+            element(&x2, v.name, "</ScalarVariable>"),
+            element(&x3, v.name, "/>"),
+        );
+        for (attr, value) in b.attributes(v.base_type()) {
+            let a = format!("{attr}=\"{value}\"");
+            assert!(e2.contains(&a), "FMI 2.0 {}: {a} missing in {e2}", v.name);
+            assert!(e3.contains(&a), "FMI 3.0 {}: {a} missing in {e3}", v.name);
+        }
+        let integer = v.base_type() == BaseType::Integer;
+        let pairs = [
+            b.min
+                .map(|m| (m, if integer { m - 1.0 } else { m.next_down() })),
+            b.max
+                .map(|m| (m, if integer { m + 1.0 } else { m.next_up() })),
+        ];
+        // The range refusal names the variable and its interval ("must be in [a, b]", the
+        // drive's "must be finite and in (a, b]"); a relation to another parameter that a
+        // bound breaks (stallAngleMin = 1000 above stallAngleMax) is another refusal.
+        let ours = format!("invalid parameter `{}`", v.name);
+        let for_range = |m: &str| {
+            m.contains(&ours) && (m.contains("must be in ") || m.contains("finite and in "))
+        };
+        for (bound, beyond) in pairs.into_iter().flatten() {
+            for standard in [Standard::Fmi2, Standard::Fmi3] {
+                if let Err(m) = exit_with(standard, v, bound) {
+                    assert!(
+                        !for_range(&m),
+                        "{standard:?}: the bound {bound} of {} is refused: {m}",
+                        v.name
+                    );
+                }
+                let m = exit_with(standard, v, beyond).err().unwrap_or_else(|| {
+                    panic!(
+                        "{standard:?}: {beyond} beyond the bound {bound} of {} is accepted",
+                        v.name
+                    )
+                });
+                assert!(
+                    for_range(&m),
+                    "{standard:?}: {beyond} for {} refused with {m}",
+                    v.name
+                );
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked > 0, "no published range");
+    eprintln!(
+        "{}: {checked} published ranges, bounds accepted and beyond refused in both standards",
+        M::MODEL_IDENTIFIER
+    );
+}

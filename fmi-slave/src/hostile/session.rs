@@ -354,6 +354,8 @@ impl<M: Model> Session<M> {
                 let before_init = matches!(self.state, S::Instantiated | S::Configuration);
                 let data_dependent = match op {
                     Op::WrongValueCount => true,
+                    // fmi3EnterConfigurationMode refuses an FMU without structural parameters.
+                    Op::EnterConfiguration => !M::variables().iter().any(|v| v.structural),
                     Op::SetInputs(_) | Op::SetParameter | Op::BadParameter
                         if self.state == S::Configuration =>
                     {

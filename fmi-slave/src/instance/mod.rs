@@ -267,24 +267,23 @@ impl<M: Model> Instance<M> {
         if self.core.phase == Phase::Fatal {
             return Err(Failure { status: Fmi2Status::Fatal, message: format!("the instance is in state Fatal after an earlier fatal error; only {} is allowed", self.api("FreeInstance")) });
         }
-        let instantiated = match self.standard {
-            Standard::Fmi2 => ["fmi2CoSimulation", "fmi2ModelExchange"],
-            Standard::Fmi3 => [
-                "fmi3InstantiateCoSimulation",
-                "fmi3InstantiateModelExchange",
-            ],
-        };
         match (call.interface(), self.kind) {
             (Interface::ModelExchange, Fmi2Type::CoSimulation) => {
                 return Err(Failure::error(format!(
                     "a model-exchange function; this instance was instantiated for co-simulation ({})",
-                    instantiated[0]
+                    match self.standard {
+                        Standard::Fmi2 => "fmi2CoSimulation",
+                        Standard::Fmi3 => "fmi3InstantiateCoSimulation",
+                    }
                 )))
             }
             (Interface::CoSimulation, Fmi2Type::ModelExchange) => {
                 return Err(Failure::error(format!(
                     "a co-simulation function; this instance was instantiated for model exchange ({})",
-                    instantiated[1]
+                    match self.standard {
+                        Standard::Fmi2 => "fmi2ModelExchange",
+                        Standard::Fmi3 => "fmi3InstantiateModelExchange",
+                    }
                 )))
             }
             _ => {}
@@ -365,6 +364,11 @@ impl<M: Model> Instance<M> {
     /// fmi3EnterConfigurationMode: only structural parameters may be set until
     /// fmi3ExitConfigurationMode.
     pub fn enter_configuration_mode(&mut self) -> CallResult {
+        if !self.has_structural_parameters() {
+            return Err(Failure::error(
+                "this FMU has no structural parameters: there is nothing to configure (FMI 3.0 section 2.3.3)",
+            ));
+        }
         self.core.phase = Phase::ConfigurationMode;
         self.outputs = None;
         Ok(())

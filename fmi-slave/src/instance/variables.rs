@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::model::Model;
-use crate::variables::{Access, BaseType, Variable};
+use crate::variables::{Access, ArrayOutput, BaseType, Variable};
 
 impl<M: Model> Instance<M> {
     /// The value reference of the independent variable `time` (FMI 3.0 only).
@@ -176,16 +176,48 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// FMI 3.0: the array output with this value reference.
+    fn array(&self, vr: u32) -> Option<&'static ArrayOutput> {
+        if self.standard != Standard::Fmi3 {
+            return None;
+        }
+        M::arrays().iter().find(|a| a.vr == vr)
+    }
+
+    /// FMI 3.0: the current length of an array, the value of its dimension (a structural
+    /// parameter of the table).
+    fn array_len(&self, a: &ArrayOutput) -> usize {
+        match table::<M>().by_name(a.dimension).map(|v| v.access) {
+            Some(Access::IntegerParameter { get, .. }) => {
+                usize::try_from(get(&self.core.settings)).unwrap_or(0)
+            }
+            _ => 0,
+        }
+    }
+
     /// FMI 3.0: checks that `n_values` is the number of values the references of `base`
-    /// hold (one per scalar variable) before anything is read or written.
+    /// hold (one per scalar variable, the current length for an array) before anything is
+    /// read or written; refuses the structural parameters through Int32 (they are UInt64).
     pub fn check_value_count(&self, base: BaseType, vrs: &[u32], n_values: usize) -> CallResult {
+        let mut expected = 0usize;
         for &vr in vrs {
             if base == BaseType::Real && Some(vr) == self.time_vr() {
+                expected += 1;
                 continue;
             }
-            self.lookup(base, vr)?;
+            if let Some(a) = self.array(vr).filter(|_| base == BaseType::Real) {
+                expected += self.array_len(a);
+                continue;
+            }
+            let v = self.lookup(base, vr)?;
+            if v.structural && self.standard == Standard::Fmi3 {
+                return Err(Failure::error(format!(
+                    "value reference {vr} is not an Int32 variable (it is the UInt64 structural parameter `{}`)",
+                    v.name
+                )));
+            }
+            expected += 1;
         }
-        let expected = vrs.len();
         if n_values != expected {
             return Err(Failure::error(format!(
                 "nValues is {n_values}; the {} value references hold {expected} values",
@@ -193,6 +225,136 @@ impl<M: Model> Instance<M> {
             )));
         }
         Ok(())
+    }
+
+    /// fmi3GetFloat64: the scalars as fmi2GetReal, each array's current elements in turn
+    /// (after [`Instance::check_value_count`]).
+    pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        if !vrs.iter().any(|&vr| self.array(vr).is_some()) {
+            return self.get_real(vrs, values);
+        }
+        let mut at = 0;
+        for &vr in vrs {
+            let Some(a) = self.array(vr) else {
+                self.get_real(&[vr], &mut values[at..at + 1])?;
+                at += 1;
+                continue;
+            };
+            if matches!(
+                self.core.phase,
+                Phase::Instantiated | Phase::ConfigurationMode
+            ) {
+                return Err(Failure::error(format!(
+                    "`{}` is calculated and has no value in state {}; outputs are computed from {}",
+                    a.name,
+                    self.core.phase.name_in(self.standard),
+                    self.api("EnterInitializationMode")
+                )));
+            }
+            let n = self.array_len(a);
+            let (t, u) = (self.time(), self.core.inputs.clone());
+            let out = &mut values[at..at + n];
+            self.with_model(a.name, |m, x| m.array_output(t, x, &u, a.index, out))?;
+            at += n;
+        }
+        Ok(())
+    }
+
+    /// fmi3SetFloat64: arrays are outputs and cannot be set.
+    pub fn refuse_arrays(&self, vrs: &[u32]) -> CallResult {
+        match vrs.iter().find_map(|&vr| self.array(vr)) {
+            Some(a) => Err(Failure::error(format!(
+                "`{}` (value reference {}) is an output; only inputs and parameters can be set",
+                a.name, a.vr
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// The structural parameter with this value reference (FMI 3.0's UInt64 variables).
+    fn structural(&self, vr: u32) -> CallResult<&'static Variable<M::Settings, M::Outputs>> {
+        let t = table::<M>();
+        t.0.iter()
+            .find(|v| v.vr == vr && v.structural)
+            .ok_or_else(|| {
+                let all: Vec<String> =
+                    t.0.iter()
+                        .filter(|v| v.structural)
+                        .map(|v| format!("{} ({})", v.name, v.vr))
+                        .collect();
+                Failure::error(if all.is_empty() {
+                    format!("value reference {vr} is not a UInt64 variable; this FMU has no UInt64 variables")
+                } else {
+                    format!(
+                        "value reference {vr} is not a UInt64 variable; the UInt64 variables are the structural parameters {}",
+                        all.join(", ")
+                    )
+                })
+            })
+    }
+
+    /// fmi3GetUInt64: the structural parameters.
+    pub fn get_uint64(&self, vrs: &[u32], values: &mut [u64]) -> CallResult {
+        for &vr in vrs {
+            self.structural(vr)?;
+        }
+        if values.len() != vrs.len() {
+            return Err(Failure::error(format!(
+                "nValues is {}; the {} value references hold {} values",
+                values.len(),
+                vrs.len(),
+                vrs.len()
+            )));
+        }
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            if let Access::IntegerParameter { get, .. } = self.structural(vr)?.access {
+                *out = u64::try_from(get(&self.core.settings)).unwrap_or(0);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi3SetUInt64: a structural parameter, in Configuration Mode only (FMI 3.0 section
+    /// 2.3.3); its range is checked with the other parameters at fmi3ExitInitializationMode.
+    pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> CallResult {
+        if values.len() != vrs.len() {
+            return Err(Failure::error(format!(
+                "nValues is {}; the {} value references hold {} values",
+                values.len(),
+                vrs.len(),
+                vrs.len()
+            )));
+        }
+        let mut next = self.core.settings.clone();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.structural(vr)?;
+            if self.core.phase != Phase::ConfigurationMode {
+                return Err(Failure::error(format!(
+                    "structural parameter `{}` (value reference {vr}) can be set in state ConfigurationMode only (fmi3EnterConfigurationMode from Instantiated), not in {}",
+                    v.name,
+                    self.core.phase.name_in(self.standard)
+                )));
+            }
+            let x = i32::try_from(x).map_err(|_| {
+                Failure::error(format!(
+                    "structural parameter `{}` must be at most {}, got {x}",
+                    v.name,
+                    i32::MAX
+                ))
+            })?;
+            if let Access::IntegerParameter { set, .. } = v.access {
+                set(&mut next, x).map_err(Failure::error)?;
+            }
+        }
+        self.core.settings = next;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// Whether the table has a structural parameter (fmi3EnterConfigurationMode is for
+    /// those only).
+    pub fn has_structural_parameters(&self) -> bool {
+        M::variables().iter().any(|v| v.structural)
     }
 
     fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {

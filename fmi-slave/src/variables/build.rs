@@ -23,6 +23,7 @@ impl<S, O> Variable<S, O> {
             display_unit: None,
             access,
             field: None,
+            structural: false,
         }
     }
 
@@ -118,6 +119,13 @@ impl<S, O> Variable<S, O> {
     /// The settings field a parameter sets, when its setter is not a plain field path.
     pub const fn field(mut self, path: &'static str) -> Self {
         self.field = Some(path);
+        self
+    }
+
+    /// An Integer parameter that sizes arrays: in FMI 3.0 a UInt64 structural parameter,
+    /// set in Configuration Mode only (FMI 2.0 keeps it an Integer parameter).
+    pub const fn structural(mut self) -> Self {
+        self.structural = true;
         self
     }
 

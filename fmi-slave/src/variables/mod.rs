@@ -139,6 +139,30 @@ pub struct Variable<S: 'static, O: 'static> {
     /// so that a validation error about that field names this variable, the one the host
     /// set ([`Table::parameter_of_field`]).
     pub field: Option<&'static str>,
+    /// An Integer parameter that sizes the FMI 3.0 arrays: a UInt64 structural parameter
+    /// there (set in Configuration Mode only).
+    pub structural: bool,
+}
+
+/// An FMI 3.0 array output: Float64 values, one per element, its length the current value
+/// of a structural parameter of the table (its `Dimension`). FMI 2.0 has no arrays and
+/// does not see these.
+#[derive(Debug, Clone, Copy)]
+pub struct ArrayOutput {
+    /// Value reference (distinct from every variable of the table).
+    pub vr: u32,
+    /// Name.
+    pub name: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// Unit, one of the model's units; `None` for dimensionless.
+    pub unit: Option<&'static str>,
+    /// The structural parameter whose value is the length.
+    pub dimension: &'static str,
+    /// Which array [`crate::Model::array_output`] fills.
+    pub index: usize,
+    /// The continuous states and inputs it depends on (ModelStructure), by name.
+    pub depends: &'static [&'static str],
 }
 
 impl<S, O> Clone for Variable<S, O> {
@@ -210,6 +234,41 @@ impl<S: Default, O> Variable<S, O> {
             Access::RealInput { start } => Some(format_real(start())),
             Access::RealOutput { .. } | Access::RealDerivative { .. } => None,
         }
+    }
+}
+
+/// The published range of a numeric variable (modelDescription.xml `min` and `max`): the
+/// smallest and largest value the model's validation accepts, from the validators' own
+/// range table (a model's [`crate::Model::bounds`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Bounds {
+    /// Smallest accepted value, if bounded below.
+    pub min: Option<f64>,
+    /// Largest accepted value, if bounded above.
+    pub max: Option<f64>,
+}
+
+impl Bounds {
+    /// No published range.
+    pub const NONE: Bounds = Bounds {
+        min: None,
+        max: None,
+    };
+
+    /// The bounds as XML attributes of a variable of `base` (integers without a fraction).
+    pub fn attributes(&self, base: BaseType) -> Vec<(&'static str, String)> {
+        let text = |x: f64| match base {
+            BaseType::Integer => format!("{}", x as i64),
+            _ => format_real(x),
+        };
+        let mut a = Vec::new();
+        if let Some(m) = self.min {
+            a.push(("min", text(m)));
+        }
+        if let Some(m) = self.max {
+            a.push(("max", text(m)));
+        }
+        a
     }
 }
 

@@ -347,6 +347,25 @@ impl StripModel {
         }
     }
 
+    /// One wing's spanwise loads at the motion `m`: each strip's contribution to the wing's
+    /// lift and thrust [N], root to tip (the terms [`Self::wing_loads`] sums, lift with the
+    /// wing's cos(phi)). `lift` and `thrust` hold one value per strip.
+    pub fn wing_distribution(&self, m: &WingMotion, lift: &mut [f64], thrust: &mut [f64]) {
+        let frame = self.wing_frame(m);
+        for ((f, l), t) in frame.strips.iter().zip(lift).zip(thrust) {
+            let s = self.strip_loads(f, frame.f_prime, frame.g_over_k, 0.0);
+            *l = frame.cos_phi * s.lift;
+            *t = s.thrust;
+        }
+    }
+
+    /// The strips' mid-span stations y [m] from the flapping axis, root to tip (the same on
+    /// both wings): (j + 1/2) l4 / N.
+    pub fn stations(&self) -> impl Iterator<Item = f64> + '_ {
+        let dy = self.span / f64::from(self.strips);
+        (0..self.strips).map(move |j| (f64::from(j) + 0.5) * dy)
+    }
+
     /// Integrated loads on one wing.
     pub fn wing(&self, m: &WingMotion) -> WingLoads {
         self.wing_loads(&self.wing_frame(m), 0.0)

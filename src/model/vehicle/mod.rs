@@ -19,11 +19,13 @@ mod held;
 mod scratch;
 mod snapshot;
 mod solve;
+mod spanwise;
 
 pub use held::{HeldRates, Hints, Limit, StallMode};
 use scratch::{with_scratch, Scratch, SolveKey, Solved, NEXT_VEHICLE_ID};
 pub use snapshot::{LoadTorque, Snapshot};
 use solve::{solve_residual, Acceleration};
+pub use spanwise::Spanwise;
 
 /// The vehicle with its parameters validated and the derived constants precomputed.
 #[derive(Debug, Clone)]

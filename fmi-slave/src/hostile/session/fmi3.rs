@@ -58,13 +58,30 @@ impl<M: Model> Session<M> {
                     fmi3GetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), v.len())
                 }
                 Op::GetOthers => {
-                    let (ints, bools) = (of(BaseType::Integer), of(BaseType::Boolean));
+                    // Int32, UInt64 (the structural parameters) and Boolean.
+                    let structural: Vec<u32> =
+                        t.0.iter().filter(|v| v.structural).map(|v| v.vr).collect();
+                    let ints: Vec<u32> = of(BaseType::Integer)
+                        .into_iter()
+                        .filter(|vr| !structural.contains(vr))
+                        .collect();
+                    let bools = of(BaseType::Boolean);
                     let mut i = vec![0; ints.len()];
+                    let mut n = vec![0u64; structural.len()];
                     let mut b = vec![0u8; bools.len()];
                     let s1 =
                         fmi3GetInt32::<M>(c, ints.as_ptr(), ints.len(), i.as_mut_ptr(), i.len());
+                    let s2 = fmi3GetUInt64::<M>(
+                        c,
+                        structural.as_ptr(),
+                        structural.len(),
+                        n.as_mut_ptr(),
+                        n.len(),
+                    );
                     if s1 != Fmi3Status::Ok {
                         s1
+                    } else if s2 != Fmi3Status::Ok {
+                        s2
                     } else {
                         fmi3GetBoolean::<M>(c, bools.as_ptr(), bools.len(), b.as_mut_ptr(), b.len())
                     }

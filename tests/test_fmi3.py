@@ -1,0 +1,184 @@
+"""The FMI 3.0 FMUs (target/fmu/fmi3/) through fmpy: `fmpy validate` of all four FMUs, the
+same numbers as the FMI 2.0 FMUs (co-simulation bit for bit, model exchange identical), the
+spanwise arrays summing to the totals at several strip counts (the structural parameter
+`strips` set in Configuration Mode), the published ranges, and the FMI 3.0 refusals.
+"""
+
+import ctypes
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi3 import FMU3Model, FMU3Slave
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT, packaged
+
+FMU2 = {m: ROOT / "target" / "fmu" / f"{m}.fmu" for m in ("FlappingWing", "DcMotorDrive")}
+FMU3 = {m: ROOT / "target" / "fmu" / "fmi3" / f"{m}.fmu" for m in ("FlappingWing", "DcMotorDrive")}
+ARRAYS = ["stripSpan", "stripLiftRight", "stripLiftLeft", "stripThrustRight", "stripThrustLeft"]
+
+
+@pytest.mark.parametrize("path", list(FMU2.values()) + list(FMU3.values()), ids=str)
+def test_fmpy_validate_finds_no_problem(path):
+    assert validate_fmu(packaged(path)) == []
+
+
+@pytest.mark.parametrize("model", ["FlappingWing", "DcMotorDrive"])
+@pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
+def test_simulate_fmu_gives_the_fmi2_numbers(model, fmi_type):
+    md = read_model_description(packaged(FMU2[model]))
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    kw = dict(fmi_type=fmi_type, stop_time=0.3, output_interval=1e-3, output=outputs)
+    r2 = simulate_fmu(str(FMU2[model]), **kw)
+    r3 = simulate_fmu(str(FMU3[model]), **kw)
+    assert len(r2) == len(r3) == 301
+    for name in ["time"] + outputs:
+        # Bit for bit: the same core, integrator and steps (CS); the same derivatives, hence
+        # the same CVode run (ME).
+        assert np.array_equal(r2[name], r3[name]), name
+
+
+def slave3(model="FlappingWing", strips=None, **start):
+    """An FMU3Slave initialised with `strips` set in Configuration Mode and Float64 starts."""
+    path = packaged(FMU3[model])
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU3Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model,
+                  instanceName="t3")
+    s.instantiate()
+    if strips is not None:
+        s.enterConfigurationMode()
+        s.setUInt64([vr["strips"]], [strips])
+        s.exitConfigurationMode()
+    for name, x in start.items():
+        s.setFloat64([vr[name]], [x])
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    return s, vr
+
+
+@pytest.mark.parametrize("strips", [1, 7, 20, 80])
+def test_spanwise_arrays_sum_to_the_totals(strips):
+    s, vr = slave3(strips=strips)
+    t, h = 0.0, 1e-3
+    worst = 0.0
+    for k in range(120):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        if k % 20:
+            continue
+        a = {n: np.array(s.getFloat64([vr[n]], nValues=strips)) for n in ARRAYS}
+        tot = dict(zip(["liftRight", "liftLeft", "thrustRight", "thrustLeft", "lift", "thrust"],
+                       s.getFloat64([vr[n] for n in ["liftRight", "liftLeft", "thrustRight",
+                                                     "thrustLeft", "lift", "thrust"]])))
+        for arr, total in [("stripLiftRight", "liftRight"), ("stripLiftLeft", "liftLeft"),
+                           ("stripThrustRight", "thrustRight"), ("stripThrustLeft", "thrustLeft")]:
+            scale = np.abs(a[arr]).sum()
+            err = abs(a[arr].sum() - tot[total])
+            assert err <= 1e-12 * scale, (arr, a[arr].sum(), tot[total])
+            worst = max(worst, err / scale)
+        both = a["stripLiftRight"].sum() + a["stripLiftLeft"].sum()
+        assert abs(both - tot["lift"]) <= 1e-12 * (abs(a["stripLiftRight"]).sum()
+                                                   + abs(a["stripLiftLeft"]).sum())
+        y = a["stripSpan"]
+        assert np.allclose(y, (np.arange(strips) + 0.5) * 0.33 / strips, rtol=0, atol=1e-15)
+    print(f"strips {strips}: worst |sum - total| / sum|terms| = {worst:.1e}")
+    s.terminate()
+    s.freeInstance()
+
+
+def test_a_changed_strips_changes_the_arrays_and_the_old_size_is_refused():
+    s, vr = slave3(strips=20)
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert len(s.getFloat64([vr["stripLiftRight"]], nValues=20)) == 20
+    s.reset()
+    s.enterConfigurationMode()
+    s.setUInt64([vr["strips"]], [5])
+    s.exitConfigurationMode()
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert len(s.getFloat64([vr["stripLiftRight"]], nValues=5)) == 5
+    with pytest.raises(Exception, match="fmi3GetFloat64"):
+        s.getFloat64([vr["stripLiftRight"]], nValues=20)
+    s.freeInstance()
+
+
+def test_strips_outside_configuration_mode_and_beyond_its_range_are_refused():
+    path = packaged(FMU3["FlappingWing"])
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    strips = next(v for v in md.modelVariables if v.name == "strips")
+    assert (strips.type, strips.causality, strips.start) == ("UInt64", "structuralParameter", "20")
+    # fmpy 0.3 does not read min and max of integer variables: the XML itself.
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    e = next(e for e in root.iter("UInt64") if e.get("name") == "strips")
+    assert (e.get("min"), e.get("max")) == ("1", "1000")
+    s = FMU3Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="FlappingWing",
+                  instanceName="t3")
+    s.instantiate()
+    with pytest.raises(Exception, match="fmi3SetUInt64"):
+        s.setUInt64([vr["strips"]], [7])  # in Instantiated: Configuration Mode only
+    s.reset()
+    s.enterConfigurationMode()
+    s.setUInt64([vr["strips"]], [1001])
+    s.exitConfigurationMode()
+    s.enterInitializationMode(startTime=0.0)
+    with pytest.raises(Exception, match="fmi3ExitInitializationMode"):
+        s.exitInitializationMode()
+    s.freeInstance()
+
+
+def test_model_exchange_arrays_and_derivatives():
+    path = packaged(FMU3["FlappingWing"])
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    m = FMU3Model(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="FlappingWing",
+                  instanceName="me3")
+    m.instantiate()
+    m.enterInitializationMode(startTime=0.0)
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+    assert m.getNumberOfContinuousStates() == 4
+    m.setTime(0.01)
+    x = (ctypes.c_double * 4)(0.4, 20.0, 0.0, 0.0)
+    m.setContinuousStates(x, 4)
+    lift = np.array(m.getFloat64([vr["stripLiftRight"]], nValues=20)).sum()
+    (total,) = m.getFloat64([vr["liftRight"]])
+    assert abs(lift - total) <= 1e-12 * abs(lift)
+    dx = (ctypes.c_double * 4)()
+    m.getContinuousStateDerivatives(dx, 4)
+    assert dx[0] == 20.0
+    m.terminate()
+    m.freeInstance()
+
+
+def test_published_ranges_in_both_standards():
+    for model, name, lo, hi in [("FlappingWing", "wingChord", 2.2250738585072014e-308, 10.0),
+                                ("FlappingWing", "suctionEfficiency", 0.0, 1.0),
+                                ("FlappingWing", "crankSpeedStart", -1e5, 1e5),
+                                ("DcMotorDrive", "gearRatio", 2.2250738585072014e-308, 1e4),
+                                ("DcMotorDrive", "socStart", 0.0, 1.0)]:
+        for path in (FMU2[model], FMU3[model]):
+            v = next(v for v in read_model_description(packaged(path)).modelVariables
+                     if v.name == name)
+            assert (float(v.min), float(v.max)) == (lo, hi), (path, name)
+
+
+def test_an_fmi3_error_ends_in_terminated_where_reset_works():
+    s, vr = slave3()
+    with pytest.raises(Exception, match="fmi3SetFloat64"):
+        s.setFloat64([vr["wingChord"]], [0.1])  # a fixed parameter after initialisation
+    with pytest.raises(Exception, match="fmi3DoStep"):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)  # Terminated
+    (chord,) = s.getFloat64([vr["wingChord"]])  # getters stay allowed
+    assert chord == 0.16356
+    s.reset()
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    s.freeInstance()
