@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Cost of one fmi2DoStep of the packaged FlappingWing FMU (issue 8), measured the robust way:
+# Cost of one fmi2DoStep of the packaged FlappingWing FMU (issue 8), and of one fmi3DoStep of
+# the FMI 3.0 FMU (tests/c_host/bench_host3.c, the same binary), measured the robust way:
 # tests/c_host/bench_host.c dlopens the FMU's binary and runs N doSteps of 1 ms; valgrind
 # counts instructions (callgrind) and heap allocations (memcheck) for N = 1200 and N = 200,
 # and the difference / 1000 is the cost of one doStep (instantiation and initialisation
@@ -65,6 +66,32 @@ echo "torque-driven, crankTorque set before and lift read after every doStep: $(
 i_0=$(ir 0 1); i_300=$(ir 300 1); i_1300=$(ir 1300 1)
 a_300=$(allocs 300 1); a_1300=$(allocs 1300 1)
 echo "prescribed speed, the first 300 doSteps (one revolution's table): $(awk -v a="$i_300" -v b="$i_0" 'BEGIN { printf "%.1f", (a - b) / 300 }') Ir/doStep; after them: $(per_step "$i_1300" "$i_300") Ir/doStep, $(per_step "$a_1300" "$a_300") allocations/doStep"
+
+# FMI 3.0: the same binary through fmi3InstantiateCoSimulation and fmi3DoStep.
+rm -rf "$out/fmi3" && mkdir -p "$out/fmi3"
+(cd "$out/fmi3" && unzip -q ../../fmu/fmi3/FlappingWing.fmu)
+md3="$out/fmi3/modelDescription.xml"
+so3="$out/fmi3/binaries/x86_64-linux/FlappingWing.so"
+token=$(sed -n 's/.*instantiationToken="\([^"]*\)".*/\1/p' "$md3" | head -1)
+gcc -O2 -Wall -Wextra -o "$out/bench_host3" tests/c_host/bench_host3.c -ldl \
+    -DVR_CRANK_ANGLE="$(vr_of crankAngle)" -DVR_CRANK_WORK="$(vr_of crankWork)" -DVR_LIFT="$(vr_of lift)"
+ir3() { # total Ir of one FMI 3.0 run: ir3 <steps> <prescribed> [strips] [read_lift]
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$out/bench_host3" "$so3" "$token" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" 2>&1 \
+        | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+allocs3() {
+    valgrind --tool=memcheck "$out/bench_host3" "$so3" "$token" "$1" 1e-3 "$2" "${3:-0}" "${4:-0}" 2>&1 \
+        | sed -n 's/.*total heap usage: \([0-9,]*\) allocs.*/\1/p' | tr -d ,
+}
+for p in 0 1; do
+    mode=$([ "$p" = 1 ] && echo "prescribed speed" || echo "torque-driven")
+    i_hi=$(ir3 1200 "$p"); i_lo=$(ir3 200 "$p")
+    a_hi=$(allocs3 1200 "$p"); a_lo=$(allocs3 200 "$p")
+    end2=$("$host" "$so" "$guid" 2000 1e-3 "$p" | sed 's/.*\(crankAngle.*\)/\1/')
+    end3=$("$out/bench_host3" "$so3" "$token" 2000 1e-3 "$p" | sed 's/.*\(crankAngle.*\)/\1/')
+    same=$([ "$end2" = "$end3" ] && echo "the same $end2 as FMI 2.0 after 2 s" || echo "DIFFERENT from FMI 2.0: $end3 vs $end2")
+    echo "FMI 3.0 $mode: $(per_step "$i_hi" "$i_lo") Ir/doStep, $(per_step "$a_hi" "$a_lo") allocations/doStep; $same"
+done
 
 for n in ${STRIPS:-}; do
     i_hi=$(ir 1200 0 "$n"); i_lo=$(ir 200 0 "$n")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# valgrind memcheck of a small C host (tests/c_host/session_host.c) driving each packaged
-# FMU's shared library: a co-simulation session with FMU states and the error state, a
+# valgrind memcheck of small C hosts (tests/c_host/session_host.c; session_host3.c for the
+# FMI 3.0 FMUs) driving each packaged FMU's shared library: a co-simulation session with
+# FMU states and the error state, a
 # model-exchange session and instantiate/free churn. Fails on any memcheck error or any
 # definitely/indirectly lost block. Needs target/fmu/*.fmu (cargo run --release -p packaging).
 set -euo pipefail
@@ -27,4 +28,29 @@ PY
     # shellcheck disable=SC2086
     valgrind --tool=memcheck --error-exitcode=99 --leak-check=full \
         --errors-for-leak-kinds=definite,indirect --quiet "$work/session_host" $args
+done
+
+# The FMI 3.0 FMUs: the same binary through the FMI 3.0 functions (tests/c_host/session_host3.c),
+# with Configuration Mode, the arrays and an error ending in Terminated.
+gcc -O1 -g -Wall -Wextra -Werror -o "$work/session_host3" tests/c_host/session_host3.c -ldl
+for fmu in target/fmu/fmi3/FlappingWing.fmu target/fmu/fmi3/DcMotorDrive.fmu; do
+    args=$(python3 - "$fmu" "$work" <<'PY'
+import sys, zipfile, xml.etree.ElementTree as ET
+fmu, work = sys.argv[1], sys.argv[2]
+z = zipfile.ZipFile(fmu)
+md = ET.fromstring(z.read("modelDescription.xml"))
+ident = md.find("CoSimulation").get("modelIdentifier")
+lib = z.extract(f"binaries/x86_64-linux/{ident}.so", work + "/fmi3")
+mv = list(md.find("ModelVariables"))
+inp = next(v for v in mv if v.get("causality") == "input")
+structural = next((v.get("valueReference") for v in mv if v.get("causality") == "structuralParameter"), "-1")
+arrays = [v.get("valueReference") for v in mv if v.find("Dimension") is not None]
+outs = [v.get("valueReference") for v in mv if v.get("causality") == "output" and v.find("Dimension") is None]
+print(lib, md.get("instantiationToken"), inp.get("valueReference"), inp.get("start"), structural, len(arrays), *arrays, *outs)
+PY
+)
+    echo "== memcheck FMI 3.0 $(basename "$fmu")"
+    # shellcheck disable=SC2086
+    valgrind --tool=memcheck --error-exitcode=99 --leak-check=full \
+        --errors-for-leak-kinds=definite,indirect --quiet "$work/session_host3" $args
 done

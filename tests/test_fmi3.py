@@ -182,3 +182,38 @@ def test_an_fmi3_error_ends_in_terminated_where_reset_works():
     s.exitInitializationMode()
     s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
     s.freeInstance()
+
+
+@pytest.mark.parametrize("model,members", [
+    ("FlappingWing", {"phi": ("crankAngle", "output"), "w": ("crankSpeed", "output"),
+                      "tau": ("crankTorque", "input")}),
+    ("DcMotorDrive", {"w": ("crankSpeed", "input"), "tau": ("crankTorque", "output")}),
+])
+def test_terminals_and_icons(model, members):
+    """terminalsAndIcons.xml validates against the standard's schema (fmpy's copy), its
+    crank terminal names variables of the model description with the causality of its side
+    of the shaft, both terminals share kind and member names (so a tool matching by
+    `bus` connects w and tau), and both FMUs carry their icon (model.png, icon.png)."""
+    import pathlib
+
+    import fmpy
+    from lxml import etree
+
+    path = packaged(FMU3[model])
+    with zipfile.ZipFile(path) as z:
+        xml = z.read("terminalsAndIcons/terminalsAndIcons.xml")
+        icon = z.read("terminalsAndIcons/icon.png")
+    with zipfile.ZipFile(packaged(FMU2[model])) as z:
+        assert z.read("model.png") == icon
+    assert icon[1:4] == b"PNG"
+    xsd = pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"
+    schema = etree.XMLSchema(etree.parse(str(xsd)))
+    doc = etree.fromstring(xml)
+    schema.assertValid(doc)
+    (terminal,) = doc.iter("Terminal")
+    assert (terminal.get("name"), terminal.get("matchingRule"), terminal.get("terminalKind")) == \
+        ("crank", "bus", "_flapping_wing.RotationalShaft")
+    md = {v.name: v for v in read_model_description(path).modelVariables}
+    got = {m.get("memberName"): (m.get("variableName"), md[m.get("variableName")].causality)
+           for m in terminal.iter("TerminalMemberVariable")}
+    assert got == members

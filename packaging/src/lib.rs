@@ -9,6 +9,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod icons;
 pub mod ssp;
 
 use std::io::Write;
@@ -66,16 +67,17 @@ pub fn html_escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// Writes `out`: modelDescription.xml, binaries/linux64/ID.so (from `so`),
+/// Writes `out`: modelDescription.xml, model.png (`icon`), binaries/linux64/ID.so (from `so`),
 /// documentation/index.html (`html`) and documentation/ID_ref.csv (the default experiment).
-pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), String> {
+pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str, icon: &[u8]) -> Result<(), String> {
     let id = M::MODEL_IDENTIFIER;
     let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    let entries: [(String, Vec<u8>); 4] = [
+    let entries: [(String, Vec<u8>); 5] = [
         (
             "modelDescription.xml".into(),
             xml::model_description::<M>().into_bytes(),
         ),
+        ("model.png".into(), icon.to_vec()),
         (format!("binaries/linux64/{id}.so"), binary),
         ("documentation/index.html".into(), html.as_bytes().to_vec()),
         (
@@ -86,17 +88,23 @@ pub fn write_fmu<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), Stri
     write_zip(out, entries)
 }
 
-/// Writes the FMI 3.0 FMU `out`: modelDescription.xml (FMI 3.0),
+/// Writes the FMI 3.0 FMU `out`: modelDescription.xml (FMI 3.0), terminalsAndIcons/ (the
+/// terminals and the icon of `look`),
 /// binaries/x86_64-linux/ID.so (the same binary: it exports both standards' functions),
 /// documentation/index.html and documentation/ID_ref.csv.
-pub fn write_fmu3<M: Model>(so: &Path, out: &Path, html: &str) -> Result<(), String> {
+pub fn write_fmu3<M: Model>(so: &Path, out: &Path, html: &str, look: &Look) -> Result<(), String> {
     let id = M::MODEL_IDENTIFIER;
     let binary = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    let entries: [(String, Vec<u8>); 4] = [
+    let entries: [(String, Vec<u8>); 6] = [
         (
             "modelDescription.xml".into(),
             xml3::model_description::<M>().into_bytes(),
         ),
+        (
+            "terminalsAndIcons/terminalsAndIcons.xml".into(),
+            look.terminals.as_bytes().to_vec(),
+        ),
+        ("terminalsAndIcons/icon.png".into(), look.icon.clone()),
         (format!("binaries/x86_64-linux/{id}.so"), binary),
         ("documentation/index.html".into(), html.as_bytes().to_vec()),
         (
@@ -127,20 +135,29 @@ pub fn write_zip(
     Ok(())
 }
 
+/// What an FMU shows a tool: its icon (PNG) and its FMI 3.0 terminalsAndIcons.xml.
+pub struct Look {
+    /// The icon, `model.png` (FMI 2.0) and `terminalsAndIcons/icon.png` (FMI 3.0).
+    pub icon: Vec<u8>,
+    /// `terminalsAndIcons/terminalsAndIcons.xml`.
+    pub terminals: String,
+}
+
 /// Builds the cdylib of `package` and writes `<dir>/ID.fmu` (FMI 2.0) and
 /// `<dir>/fmi3/ID.fmu` (FMI 3.0); returns their paths.
 pub fn package<M: Model>(
     package: &str,
     lib_name: &str,
     html: &str,
+    look: &Look,
     dir: &Path,
 ) -> Result<[PathBuf; 2], String> {
     let so = build_cdylib(package, lib_name)?;
     let dir3 = dir.join("fmi3");
     std::fs::create_dir_all(&dir3).map_err(|e| format!("{}: {e}", dir3.display()))?;
     let out = dir.join(format!("{}.fmu", M::MODEL_IDENTIFIER));
-    write_fmu::<M>(&so, &out, html)?;
+    write_fmu::<M>(&so, &out, html, &look.icon)?;
     let out3 = dir3.join(format!("{}.fmu", M::MODEL_IDENTIFIER));
-    write_fmu3::<M>(&so, &out3, html)?;
+    write_fmu3::<M>(&so, &out3, html, look)?;
     Ok([out, out3])
 }

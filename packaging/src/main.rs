@@ -40,7 +40,7 @@ use dc_motor_drive_fmu::DriveFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
 use fmi_slave::{reference, xml, xml3, Model};
-use packaging::{html_escape, package, target_dir};
+use packaging::{html_escape, icons, package, target_dir, Look};
 
 /// documentation/index.html of FlappingWing.fmu.
 fn documentation() -> String {
@@ -118,12 +118,28 @@ fn run(action: Action) -> Result<(), String> {
                         "flapping-wing-cdylib",
                         "flapping_wing_cdylib",
                         &documentation(),
+                        &Look {
+                            icon: icons::vehicle_png()?,
+                            terminals: icons::terminals_and_icons(
+                                "crank",
+                                "The crank shaft: angle and speed out, the motor torque in",
+                                &icons::VEHICLE_SHAFT,
+                            ),
+                        },
                         &fmu_dir,
                     )?,
                     ModelId::DcMotorDrive => package::<DriveFmu>(
                         "dc-motor-drive-cdylib",
                         "dc_motor_drive_cdylib",
                         &drive_documentation(),
+                        &Look {
+                            icon: icons::drive_png()?,
+                            terminals: icons::terminals_and_icons(
+                                "crank",
+                                "The gearbox output shaft at the crank: crank speed in, torque out",
+                                &icons::DRIVE_SHAFT,
+                            ),
+                        },
                         &fmu_dir,
                     )?,
                 };

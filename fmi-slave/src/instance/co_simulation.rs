@@ -47,6 +47,9 @@ impl<M: Model> Instance<M> {
     /// fmi2DoStep: integrates the continuous states from the current communication point to
     /// the next with the adaptive Dormand-Prince integrator; inputs are held, or extrapolated
     /// linearly after fmi2SetRealInputDerivatives.
+    // Inlined into fmi2DoStep and fmi3DoStep alike (one call each; out of line it cost ~20
+    // instructions a step, scripts/bench.sh).
+    #[inline(always)]
     pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
         let now = self.core.clock.time();
         if !(h > 0.0 && h.is_finite()) {

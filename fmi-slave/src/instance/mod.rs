@@ -263,44 +263,63 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks that `call` is allowed for this instance's interface and in the current state.
+    /// Inlined (the call is a constant at each export, so the masks fold); the refusals are
+    /// built out of line.
+    #[inline]
     pub fn check(&self, call: Call) -> CallResult {
+        let wrong_interface = matches!(
+            (call.interface(), self.kind),
+            (Interface::ModelExchange, Fmi2Type::CoSimulation)
+                | (Interface::CoSimulation, Fmi2Type::ModelExchange)
+        );
+        if self.core.phase == Phase::Fatal
+            || wrong_interface
+            || call == Call::CancelStep
+            || call.mask_in(self.standard) & (self.core.phase as u32) == 0
+        {
+            return Err(self.refusal(call));
+        }
+        Ok(())
+    }
+
+    /// Why [`Instance::check`] refuses `call`.
+    #[cold]
+    #[inline(never)]
+    fn refusal(&self, call: Call) -> Failure {
         if self.core.phase == Phase::Fatal {
-            return Err(Failure { status: Fmi2Status::Fatal, message: format!("the instance is in state Fatal after an earlier fatal error; only {} is allowed", self.api("FreeInstance")) });
+            return Failure { status: Fmi2Status::Fatal, message: format!("the instance is in state Fatal after an earlier fatal error; only {} is allowed", self.api("FreeInstance")) };
         }
         match (call.interface(), self.kind) {
             (Interface::ModelExchange, Fmi2Type::CoSimulation) => {
-                return Err(Failure::error(format!(
-                    "a model-exchange function; this instance was instantiated for co-simulation ({})",
-                    match self.standard {
-                        Standard::Fmi2 => "fmi2CoSimulation",
-                        Standard::Fmi3 => "fmi3InstantiateCoSimulation",
-                    }
-                )))
+                return Failure::error(format!(
+                "a model-exchange function; this instance was instantiated for co-simulation ({})",
+                match self.standard {
+                    Standard::Fmi2 => "fmi2CoSimulation",
+                    Standard::Fmi3 => "fmi3InstantiateCoSimulation",
+                }
+            ))
             }
             (Interface::CoSimulation, Fmi2Type::ModelExchange) => {
-                return Err(Failure::error(format!(
-                    "a co-simulation function; this instance was instantiated for model exchange ({})",
-                    match self.standard {
-                        Standard::Fmi2 => "fmi2ModelExchange",
-                        Standard::Fmi3 => "fmi3InstantiateModelExchange",
-                    }
-                )))
+                return Failure::error(format!(
+                "a co-simulation function; this instance was instantiated for model exchange ({})",
+                match self.standard {
+                    Standard::Fmi2 => "fmi2ModelExchange",
+                    Standard::Fmi3 => "fmi3InstantiateModelExchange",
+                }
+            ))
             }
             _ => {}
         }
         if call == Call::CancelStep {
-            return Err(Failure::error(
+            return Failure::error(
                 "no step is ever in progress: fmi2DoStep is synchronous and never returns fmi2Pending",
-            ));
+            );
         }
-        if call.mask_in(self.standard) & (self.core.phase as u32) == 0 {
-            return Err(Failure::error(format!(
-                "not allowed in state {}; allowed in: {}",
-                self.core.phase.name_in(self.standard),
-                call.allowed_states_in(self.kind, self.standard)
-            )));
-        }
-        Ok(())
+        Failure::error(format!(
+            "not allowed in state {}; allowed in: {}",
+            self.core.phase.name_in(self.standard),
+            call.allowed_states_in(self.kind, self.standard)
+        ))
     }
 
     /// fmi2SetDebugLogging.

@@ -277,6 +277,7 @@ impl Call {
     }
 
     /// The states in which the call is allowed in a standard.
+    #[inline]
     pub fn mask_in(self, standard: Standard) -> u32 {
         match standard {
             Standard::Fmi2 => self.mask_fmi2(),
@@ -288,6 +289,7 @@ impl Call {
     /// Reference FMUs write them, narrowed to what this FMU has: no event mode in
     /// co-simulation, no clocks, no reconfiguration). An fmi3Error leads to Terminated, where
     /// the get functions, the FMU-state functions, fmi3Reset and fmi3FreeInstance remain.
+    #[inline]
     fn mask_fmi3(self) -> u32 {
         const ANY: u32 = INST | CONF | INIT | DONE | FAIL | TERM | EVNT | CONT;
         match self {
@@ -329,6 +331,7 @@ impl Call {
         }
     }
 
+    #[inline]
     fn mask_fmi2(self) -> u32 {
         match self {
             Call::SetDebugLogging => ANY_ALIVE,
@@ -372,6 +375,7 @@ impl Call {
     }
 
     /// The interface the call belongs to.
+    #[inline]
     pub fn interface(self) -> Interface {
         match self {
             Call::SetRealInputDerivatives
