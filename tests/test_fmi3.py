@@ -5,6 +5,7 @@ spanwise arrays summing to the totals at several strip counts (the structural pa
 """
 
 import ctypes
+import importlib.util
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -217,3 +218,39 @@ def test_terminals_and_icons(model, members):
     got = {m.get("memberName"): (m.get("variableName"), md[m.get("variableName")].causality)
            for m in terminal.iter("TerminalMemberVariable")}
     assert got == members
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")
+def test_ecos_runs_the_coupled_fmi3_fmus_as_the_fmi2_package():
+    """ecos (ecospy 0.7.2, whose FMI 3.0 support covers co-simulation) couples the two FMI 3.0
+    FMUs with the package's connections and start values: after 0.5 s every recorded value
+    equals, bit for bit, ecos's run of the FMI 2.0 SSP package (the same Jacobi scheme, the
+    same doubles)."""
+    from ecospy import EcosLib
+    from ecospy.EcosSimulation import EcosSimulation
+    from ecospy.EcosSimulationStructure import EcosSimulationStructure
+
+    from cosim import ecos_run, ssp
+
+    EcosLib.set_log_level("warn")
+    system = ssp.read(ssp.SSP)
+    files = {"vehicle": FMU3["FlappingWing"], "motor": FMU3["DcMotorDrive"]}
+    structure = EcosSimulationStructure()
+    for name, c in system.components.items():
+        assert c.fmu.name == files[name].name
+        structure.add_model(name, str(files[name]))
+    for (a, x), (b, y) in system.connections:
+        structure.make_real_connection(f"{a}::{x}", f"{b}::{y}")
+    structure.add_parameter_set(
+        ecos_run.PARAMETER_SET, {f"{c}::{k}": v for (c, k), v in system.parameters().items()})
+    names = ["vehicle::crankAngle", "vehicle::crankSpeed", "vehicle::lift", "vehicle::crankWork",
+             "motor::batteryEnergy", "motor::crankTorque"]
+    n = 500
+    with EcosSimulation(structure=structure, step_size=system.step) as sim:
+        assert sim.init(parameter_set=ecos_run.PARAMETER_SET), EcosLib.get_last_error()
+        for _ in range(n):
+            sim.step()
+        three = [sim.get_real(i) for i in names]
+    two_table, _ = ecos_run.run(ssp.SSP, n * system.step)
+    two = [two_table[i.replace("::", ".")][-1] for i in names]
+    assert three == two, (three, two)

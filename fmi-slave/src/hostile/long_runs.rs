@@ -5,7 +5,7 @@ use super::*;
 use std::time::{Duration, Instant};
 
 use crate::exports::*;
-use crate::instance::table;
+use crate::instance::{table, Standard};
 use crate::model::Model;
 use crate::types::*;
 use crate::variables::BaseType;
@@ -245,8 +245,8 @@ pub fn threads<M: Model>(p: &'static Profile, n: u64, h: f64) -> Result<String, 
 }
 
 /// Runs sequences `first..first + count` (seed = index, even: co-simulation, odd: model
-/// exchange) in this process; prints one summary line.
-pub fn child<M: Model>(first: u64, count: u64, len: usize) -> i32 {
+/// exchange) of `standard` in this process; prints one summary line.
+pub fn child<M: Model>(first: u64, count: u64, len: usize, standard: Standard) -> i32 {
     let mut violations = 0;
     let (mut calls, mut slowest, mut slowest_op, mut over) =
         (0usize, Duration::ZERO, String::new(), 0u32);
@@ -257,7 +257,7 @@ pub fn child<M: Model>(first: u64, count: u64, len: usize) -> i32 {
             Fmi2Type::ModelExchange
         };
         let ops = sequence(seed, len);
-        match Session::<M>::new(kind).run(&ops) {
+        match Session::<M>::with_standard(kind, standard).run(&ops) {
             Ok(r) => {
                 calls += r.calls;
                 if r.slowest > Duration::from_secs(1) {
@@ -282,9 +282,15 @@ pub fn child<M: Model>(first: u64, count: u64, len: usize) -> i32 {
 }
 
 /// The parent of [`child`]: `sequences` sequences in batches, each batch a child process
-/// (`exe child FIRST COUNT LEN`) with a wall-clock limit; a child killed by a signal, or
-/// not done in time, is a crash.
-pub fn parent(exe: &std::path::Path, sequences: u64, batch: u64, len: usize) -> String {
+/// (`exe child FIRST COUNT LEN` or `exe child3 ...` for FMI 3.0) with a wall-clock limit; a
+/// child killed by a signal, or not done in time, is a crash.
+pub fn parent(
+    exe: &std::path::Path,
+    sequences: u64,
+    batch: u64,
+    len: usize,
+    standard: Standard,
+) -> String {
     use std::process::{Command, Stdio};
     let (mut calls, mut over, mut violations, mut crashes, mut slowest, mut slowest_op) =
         (0u64, 0u64, 0u64, 0u64, 0u64, String::new());
@@ -294,7 +300,10 @@ pub fn parent(exe: &std::path::Path, sequences: u64, batch: u64, len: usize) -> 
         let count = batch.min(sequences - first);
         let mut ch = Command::new(exe)
             .args([
-                "child",
+                match standard {
+                    Standard::Fmi2 => "child",
+                    Standard::Fmi3 => "child3",
+                },
                 &first.to_string(),
                 &count.to_string(),
                 &len.to_string(),
@@ -347,29 +356,50 @@ pub fn parent(exe: &std::path::Path, sequences: u64, batch: u64, len: usize) -> 
         first += count;
     }
     format!(
-        "{sequences} sequences of {len} calls ({calls} calls) in {:.0} s: {crashes} crashes, {violations} table violations, {over} sequences with a call over 1 s; slowest call {:.1} ms ({slowest_op})",
+        "{} {sequences} sequences of {len} calls ({calls} calls) in {:.0} s: {crashes} crashes, {violations} table violations, {over} sequences with a call over 1 s; slowest call {:.1} ms ({slowest_op})",
+        match standard {
+            Standard::Fmi2 => "FMI 2.0:",
+            Standard::Fmi3 => "FMI 3.0:",
+        },
         t0.elapsed().as_secs_f64(),
         slowest as f64 / 1e3
     )
 }
 
 /// The command line of the per-FMU runner binaries:
-/// `sequences N [LEN]`, `child FIRST COUNT LEN`, `soak SECONDS H`, `threads N H`, `worst`.
+/// `sequences N [LEN]`, `sequences3 N [LEN]` (FMI 3.0), `child FIRST COUNT LEN`,
+/// `child3 FIRST COUNT LEN`, `soak SECONDS H`, `threads N H`, `worst`.
 pub fn main_for<M: Model>(p: &'static Profile) -> i32 {
     let args: Vec<String> = std::env::args().collect();
     let num = |i: usize, d: f64| args.get(i).and_then(|s| s.parse::<f64>().ok()).unwrap_or(d);
     let name = M::MODEL_IDENTIFIER;
     match args.get(1).map(String::as_str) {
-        Some("child") => child::<M>(
+        Some(c @ ("child" | "child3")) => child::<M>(
             num(2, 0.0) as u64,
             num(3, 1.0) as u64,
             num(4, 40.0) as usize,
+            if c == "child3" {
+                Standard::Fmi3
+            } else {
+                Standard::Fmi2
+            },
         ),
-        Some("sequences") => {
+        Some(c @ ("sequences" | "sequences3")) => {
             let exe = std::env::current_exe().expect("own path");
+            let standard = if c == "sequences3" {
+                Standard::Fmi3
+            } else {
+                Standard::Fmi2
+            };
             println!(
                 "{name}: {}",
-                parent(&exe, num(2, 100_000.0) as u64, 500, num(3, 40.0) as usize)
+                parent(
+                    &exe,
+                    num(2, 100_000.0) as u64,
+                    500,
+                    num(3, 40.0) as usize,
+                    standard
+                )
             );
             0
         }
@@ -399,7 +429,7 @@ pub fn main_for<M: Model>(p: &'static Profile) -> i32 {
         },
         _ => {
             eprintln!(
-                "usage: sequences N [LEN] | child FIRST COUNT LEN | soak SECONDS H | threads N H | worst"
+                "usage: sequences N [LEN] | sequences3 N [LEN] | child FIRST COUNT LEN | child3 FIRST COUNT LEN | soak SECONDS H | threads N H | worst"
             );
             2
         }
