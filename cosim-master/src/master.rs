@@ -1,0 +1,193 @@
+//! The fixed-step loop, call for call as cosim/fmpy_master.py `run`: instantiate every
+//! component in SSD order; for each, fmi2SetupExperiment(start, stop), enter initialisation
+//! and one fmi2SetReal of its start values; exit initialisation for each; then at every
+//! communication point t_k = t0 + k h (k = 0..n, n = round((stop - t0) / h)): the transfer
+//! (Jacobi: every connected output read, then every input set; Gauss-Seidel: connection by
+//! connection, sorted by the order of their start components), the reads (one fmi2GetReal per
+//! component, then the Boolean ones), and for k < n a doStep of every component over [t_k, t_k + h].
+
+use std::time::Instant;
+
+use crate::fmi2::{Instance, Library};
+use crate::job::{Job, RunRequest, Scheme, StartValue, Var};
+
+/// The columns read at every communication point: `values[j][k]` is `reads[j]` at t_k.
+pub struct Recorded {
+    pub times: Vec<f64>,
+    pub reals: Vec<Var>,
+    pub values: Vec<Vec<f64>>,
+    pub booleans: Vec<Var>,
+    /// fmi2Boolean values (0 false).
+    pub flags: Vec<Vec<i32>>,
+    /// [s] the stepping loop's wall time.
+    pub loop_s: f64,
+}
+
+impl Recorded {
+    /// The column of a Real variable (it is read whenever it is a probe or traced).
+    pub fn real(&self, v: Var) -> &[f64] {
+        let j = self
+            .reals
+            .iter()
+            .position(|x| *x == v)
+            .expect("every probe is read");
+        &self.values[j]
+    }
+}
+
+/// The start values of a run: the package's, each overridden in place by the run's value of
+/// the same "component.name", the others appended in the run's order (a Python dict update).
+pub fn start_values(job: &Job, run: &RunRequest) -> Vec<StartValue> {
+    let mut out = job.start_values.clone();
+    for p in &run.parameters {
+        match out
+            .iter_mut()
+            .find(|s| s.component == p.component && s.name == p.name)
+        {
+            Some(s) => s.value = p.value,
+            None => out.push(p.clone()),
+        }
+    }
+    out
+}
+
+/// The number of communication steps: round half to even, as Python's round.
+pub fn steps(job: &Job) -> usize {
+    ((job.stop_time - job.start_time) / job.step).round_ties_even() as usize
+}
+
+/// Runs one co-simulation, reading `reals` and `booleans` at every communication point.
+/// The error is fmpy's wording of the failed call, with the FMUs' log when they logged.
+pub fn run(
+    job: &Job,
+    libraries: &[&Library],
+    run: &RunRequest,
+    reals: &[Var],
+    booleans: &[Var],
+) -> Result<Recorded, String> {
+    let mut instances = Vec::with_capacity(job.components.len());
+    for (c, lib) in job.components.iter().zip(libraries) {
+        instances.push(Instance::new(lib, &c.name, &c.guid, &c.resources)?);
+    }
+    match stepped(job, &mut instances, run, reals, booleans) {
+        Ok(rec) => {
+            for i in instances {
+                i.close()?;
+            }
+            Ok(rec)
+        }
+        Err(e) => {
+            let logs: Vec<String> = instances
+                .iter()
+                .filter_map(|i| i.log_text().map(|t| format!("{}: {t}", i.name)))
+                .collect();
+            drop(instances); // freed without fmi2Terminate, as the fmpy master does
+            Err(if logs.is_empty() {
+                e
+            } else {
+                format!("{e} (FMU log: {})", logs.join("; "))
+            })
+        }
+    }
+}
+
+/// The variables of `vars` per component, as (value references, indices into `vars`).
+fn by_component(n: usize, vars: &[Var]) -> Vec<(Vec<u32>, Vec<usize>)> {
+    let mut out = vec![(Vec::new(), Vec::new()); n];
+    for (j, v) in vars.iter().enumerate() {
+        out[v.component].0.push(v.vr);
+        out[v.component].1.push(j);
+    }
+    out
+}
+
+fn stepped(
+    job: &Job,
+    inst: &mut [Instance],
+    run: &RunRequest,
+    reals: &[Var],
+    booleans: &[Var],
+) -> Result<Recorded, String> {
+    let (t0, h) = (job.start_time, job.step);
+    let starts = start_values(job, run);
+    for (c, i) in inst.iter_mut().enumerate() {
+        i.setup_experiment(t0, job.stop_time)?;
+        i.enter_initialization_mode()?;
+        let mine: Vec<&StartValue> = starts.iter().filter(|s| s.component == c).collect();
+        if !mine.is_empty() {
+            let vr: Vec<u32> = mine.iter().map(|s| s.vr).collect();
+            let v: Vec<f64> = mine.iter().map(|s| s.value).collect();
+            i.set_real(&vr, &v)?;
+        }
+    }
+    for i in inst.iter_mut() {
+        i.exit_initialization_mode()?;
+    }
+
+    let mut transfer = job.connections.clone();
+    if job.scheme == Scheme::GaussSeidel {
+        transfer.sort_by_key(|(out, _)| out.component); // stable, as Python's sort
+    }
+    let n = steps(job);
+    let real_groups = by_component(inst.len(), reals);
+    let bool_groups = by_component(inst.len(), booleans);
+    let mut values = vec![Vec::with_capacity(n + 1); reals.len()];
+    let mut flags = vec![Vec::with_capacity(n + 1); booleans.len()];
+    let mut times = Vec::with_capacity(n + 1);
+    let mut exchanged = vec![0.0; transfer.len()];
+    let mut rbuf = vec![0.0; reals.len()];
+    let mut bbuf = vec![0; booleans.len()];
+    let clock = Instant::now();
+    for k in 0..=n {
+        let t = t0 + k as f64 * h;
+        times.push(t);
+        match job.scheme {
+            Scheme::Jacobi => {
+                for ((out, _), x) in transfer.iter().zip(exchanged.iter_mut()) {
+                    inst[out.component].get_real(&[out.vr], std::slice::from_mut(x))?;
+                }
+                for ((_, inp), x) in transfer.iter().zip(&exchanged) {
+                    inst[inp.component].set_real(&[inp.vr], &[*x])?;
+                }
+            }
+            Scheme::GaussSeidel => {
+                for (out, inp) in &transfer {
+                    let mut x = [0.0];
+                    inst[out.component].get_real(&[out.vr], &mut x)?;
+                    inst[inp.component].set_real(&[inp.vr], &x)?;
+                }
+            }
+        }
+        for (c, (vr, idx)) in real_groups.iter().enumerate() {
+            if !vr.is_empty() {
+                let buf = &mut rbuf[..vr.len()];
+                inst[c].get_real(vr, buf)?;
+                for (x, &j) in buf.iter().zip(idx) {
+                    values[j].push(*x);
+                }
+            }
+        }
+        for (c, (vr, idx)) in bool_groups.iter().enumerate() {
+            if !vr.is_empty() {
+                let buf = &mut bbuf[..vr.len()];
+                inst[c].get_boolean(vr, buf)?;
+                for (x, &j) in buf.iter().zip(idx) {
+                    flags[j].push(*x);
+                }
+            }
+        }
+        if k < n {
+            for i in inst.iter_mut() {
+                i.do_step(t, h)?;
+            }
+        }
+    }
+    Ok(Recorded {
+        times,
+        reals: reals.to_vec(),
+        values,
+        booleans: booleans.to_vec(),
+        flags,
+        loop_s: clock.elapsed().as_secs_f64(),
+    })
+}
