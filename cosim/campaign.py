@@ -1,10 +1,12 @@
 """Parameter campaigns of the coupled vehicle on Dask (dask.distributed):
 
     flapping-campaign SPEC.toml --out DIR [--workers N | --scheduler ADDRESS | --serial]
+                      [--master native|fmpy] [--chunk RUNS]
 
 Without `--scheduler` a local Dask cluster of N worker processes (default 2, one thread each)
 runs on this machine; with an address the same study runs unchanged on an existing cluster
-(its workers need this package, `pip install -e cosim`; the SSP package itself is sent to them).
+(its workers need this package, `pip install -e cosim`, and the built master,
+`cargo build --release -p cosim-master`; the SSP package itself is sent to them).
 `--serial` runs every task in this process, without Dask.
 
 SPEC.toml (cosim/examples/campaign.toml is the documented example):
@@ -30,9 +32,14 @@ SPEC.toml (cosim/examples/campaign.toml is the documented example):
     seed = 1
 
 The runs are the product of the lists and grids (in the spec's order, the last varying
-fastest) with the samples; run_id numbers them in that order. Each task runs one co-simulation
-with the fmpy master (cosim/fmpy_master.py) and reduces it to the metrics of METRICS. A failed
-run is kept with status "failed" and its error. Each finished run is written at once to
+fastest) with the samples; run_id numbers them in that order. Each run is reduced to the
+metrics of METRICS. `--master native` (the default) runs them through the compiled master
+(cosim-master/, `target/release/cosim-master`, see cosim/native.py): a Dask task runs a chunk of
+runs in one master process (`--chunk`), `--serial` one process for all; its steps and metrics
+are bit for bit those of the fmpy master, the reference, which `--master fmpy` runs one
+co-simulation per task (cosim/fmpy_master.py). A failed run is kept with status "failed" and its
+error (the FMU's log); a run whose master process crashed is failed with the signal, and the
+chunk's other runs go on. Each finished run is written at once to
 DIR/runs/<run_id>.json, so an interrupted campaign resumes where it stopped (`--out` the same
 DIR): only the missing runs are computed. The design hash (the package's bytes, the experiment
 and every run's parameters) identifies the campaign: a DIR holding another one is refused, and
@@ -54,6 +61,8 @@ import platform
 import sys
 import time
 import tomllib
+import xml.etree.ElementTree as ET
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -196,7 +205,11 @@ def parse_spec(text: str) -> Spec:
         raise SpecError(f"[system] {kind} = {rel!r}: {path} does not exist (build it with `cargo run --release -p packaging`)")
     exp = d.get("experiment", {})
     _check_keys(exp, {"stop_time", "step", "scheme", "window", "cutoff_output"}, "[experiment]")
-    system = system_of(kind, path, exp.get("stop_time"), exp.get("step"), component)
+    try:
+        system = system_of(kind, path, exp.get("stop_time"), exp.get("step"), component)
+    except (OSError, ValueError, KeyError, AttributeError, zipfile.BadZipFile, ET.ParseError) as e:
+        raise SpecError(f"[system] {kind} = {rel!r}: not a usable {'SSP package' if kind == 'ssp' else 'FMU'}: "
+                        f"{type(e).__name__}: {e}") from e
     stop = float(exp.get("stop_time", system.stop_time))
     step = float(exp.get("step", system.step))
     if not (step > 0 and stop > system.start_time + step):
@@ -371,6 +384,77 @@ def run_one(run_id: int, params: dict[str, float], kind: str, blob: bytes, name:
     return {"row": row, "wall_s": time.perf_counter() - t0}
 
 
+def _failed(run_id: int, params: dict[str, float], error: str, wall_s: float = 0.0) -> dict:
+    row = {"run_id": run_id, **params, "status": "failed", "error": error, **dict.fromkeys(METRICS)}
+    return {"row": row, "wall_s": wall_s}
+
+
+_jobs: dict[str, dict] = {}
+
+
+def native_job(kind: str, blob: bytes, name: str, component: str, stop: float, step: float, scheme: str,
+               window: float, cutoff: str | None) -> tuple[ssp.System, dict]:
+    """The system and the compiled master's job line (cached per process)."""
+    from . import native
+
+    system = _system(kind, blob, name, component, stop, step)
+    key = f"{hashlib.sha256(blob).hexdigest()}:{kind}:{component}:{stop}:{step}:{scheme}:{window}:{cutoff}"
+    if key not in _jobs:
+        _jobs[key] = native.job(system, stop, step, scheme, window, cutoff)
+    return system, _jobs[key]
+
+
+def run_chunk(chunk: list[tuple[int, dict[str, float]]], kind: str, blob: bytes, name: str, component: str,
+              stop: float, step: float, scheme: str, window: float, cutoff: str | None,
+              on_result=None) -> list[dict]:
+    """A chunk of runs through the compiled master (cosim/native.py), one process for the
+    chunk: the same rows as run_one's, in the chunk's order (an error from the master is
+    prefixed "cosim-master: "). `on_result` sees each record as it arrives."""
+    from . import native
+
+    params = dict(chunk)
+    out: dict[int, dict] = {}
+    try:
+        system, job = native_job(kind, blob, name, component, stop, step, scheme, window, cutoff)
+    except native.MasterMissing:
+        raise
+    except Exception as e:  # noqa: BLE001 - every run of the chunk fails for this reason
+        recs = [_failed(i, p, f"{type(e).__name__}: {e}") for i, p in chunk]
+        for r in recs:
+            if on_result is not None:
+                on_result(r)
+        return recs
+    requests = []
+    for i, p in chunk:
+        try:
+            requests.append(native.run_request(job, system, i, p))
+        except Exception as e:  # noqa: BLE001
+            out[i] = _failed(i, p, f"{type(e).__name__}: {e}")
+            if on_result is not None:
+                on_result(out[i])
+
+    def record(r: dict) -> dict:
+        i = r["run_id"]
+        if r["status"] != "ok":
+            return _failed(i, params[i], f"cosim-master: {r['error']}", r["wall_s"])
+        row = {"run_id": i, **params[i], "status": "ok", "error": None, **{m: r["metrics"][m] for m in METRICS}}
+        if row["frequency_Hz"] is None:
+            row["status"] = "unsettled"
+        return {"row": row, "wall_s": r["wall_s"]}
+
+    def arrived(r: dict):
+        out[r["run_id"]] = record(r)
+        if on_result is not None:
+            on_result(out[r["run_id"]])
+
+    native.run_chunk(job, requests, on_result=arrived)
+    return [out[i] for i, _ in chunk]
+
+
+def chunks(todo: list[int], size: int) -> list[list[int]]:
+    return [todo[k:k + size] for k in range(0, len(todo), size)]
+
+
 # ---------------------------------------------------------------------------------------
 # The campaign
 
@@ -416,14 +500,32 @@ def completed(out: Path, design: list[dict]) -> dict[int, dict]:
     return done
 
 
+MASTERS = ("native", "fmpy")
+
+
 def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, scheduler: str | None = None,
-                 serial: bool = False, progress: bool = True, limit: int | None = None) -> dict:
+                 serial: bool = False, progress: bool = True, limit: int | None = None,
+                 master: str = "native", chunk: int | None = None) -> dict:
     """Runs (or resumes) the campaign of `spec_path` into `out`; returns a summary.
-    `limit` stops after that many new runs (an interrupted campaign, for the tests)."""
+    `limit` stops after that many new runs (an interrupted campaign, for the tests).
+    `master`: "native", the compiled master (cosim/native.py; a Dask task runs a chunk of
+    `chunk` runs in one master process, default: the runs spread as about 4 chunks per
+    worker, at most 64 runs each) or "fmpy", the reference (one task per run)."""
+    if master not in MASTERS:
+        raise ValueError(f"master must be one of {MASTERS}, got {master!r}")
     spec_path, out = Path(spec_path), Path(out)
     text = spec_path.read_text()
     spec = parse_spec(text)
     blob = spec.system_path.read_bytes()
+    if master == "native":
+        from . import native
+
+        native.binary()  # a clear error before anything runs
+        try:  # a package the compiled master cannot run is refused before any run
+            native_job(spec.system_kind, blob, spec.system_path.name, spec.component, spec.stop_time, spec.step,
+                       spec.scheme, spec.window, spec.cutoff_output)
+        except KeyError as e:
+            raise SpecError(f"[system] {spec.system_path}: {e.args[0]} is missing") from e
     design = spec.design()
     dhash = design_hash(spec, blob, design)
     out.mkdir(parents=True, exist_ok=True)
@@ -461,7 +563,9 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
     engine = "serial"
     cluster_start = 0.0
     if todo:
-        if serial:
+        if serial and master == "native":
+            run_chunk([(i, design[i]) for i in todo], *args, on_result=finish)
+        elif serial:
             for i in todo:
                 finish(run_one(i, design[i], *args))
         else:
@@ -479,10 +583,20 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
             cluster_start = time.perf_counter() - wall0
             try:
                 shared = client.scatter(blob, broadcast=True)
-                futures = [client.submit(run_one, i, design[i], args[0], shared, *args[2:], key=f"run-{dhash[:12]}-{i}", pure=False)
-                           for i in todo]
-                for fut in as_completed(futures):
-                    finish(fut.result())
+                if master == "native":
+                    n_workers = max(1, len(client.scheduler_info()["workers"]))
+                    size = chunk or max(1, min(64, math.ceil(len(todo) / (4 * n_workers))))
+                    futures = [client.submit(run_chunk, [(i, design[i]) for i in part], args[0], shared, *args[2:],
+                                             key=f"chunk-{dhash[:12]}-{part[0]}", pure=False)
+                               for part in chunks(todo, size)]
+                    for fut in as_completed(futures):
+                        for rec in fut.result():
+                            finish(rec)
+                else:
+                    futures = [client.submit(run_one, i, design[i], args[0], shared, *args[2:],
+                                             key=f"run-{dhash[:12]}-{i}", pure=False) for i in todo]
+                    for fut in as_completed(futures):
+                        finish(fut.result())
             finally:
                 client.close()
                 if cluster is not None:
@@ -491,7 +605,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
         bar.close()
     wall = time.perf_counter() - wall0
     summary = {"runs": len(design), "computed": len(todo), "already_done": n_before,
-               "complete": len(done) == len(design), "engine": engine, "wall_s": wall,
+               "complete": len(done) == len(design), "engine": engine, "master": master, "wall_s": wall,
                "runs_per_s": len(todo) / wall if todo and wall > 0 else None,
                "mean_task_wall_s": float(np.mean(walls)) if walls else None, "cluster_start_s": cluster_start,
                "failed": sum(1 for r in done.values() if r["row"]["status"] == "failed")}
@@ -541,14 +655,21 @@ def main(argv=None):
     g.add_argument("--workers", type=int, default=2, help="worker processes of the local Dask cluster (default 2)")
     g.add_argument("--scheduler", help="address of an existing Dask scheduler, e.g. tcp://host:8786")
     g.add_argument("--serial", action="store_true", help="run the tasks in this process, without Dask")
+    ap.add_argument("--master", choices=MASTERS, default="native",
+                    help="native: the compiled master, target/release/cosim-master (default); fmpy: the reference")
+    ap.add_argument("--chunk", type=int, help="runs per task of the native master (default: about 4 tasks per worker)")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     if a.workers < 1:
         ap.error("--workers must be at least 1")
+    if a.chunk is not None and a.chunk < 1:
+        ap.error("--chunk must be at least 1")
     try:
-        s = run_campaign(a.spec, a.out, a.workers, a.scheduler, a.serial, not a.no_progress)
+        s = run_campaign(a.spec, a.out, a.workers, a.scheduler, a.serial, not a.no_progress, master=a.master, chunk=a.chunk)
     except SpecError as e:
         sys.exit(f"flapping-campaign: {a.spec}: {e}")
+    except RuntimeError as e:  # e.g. the compiled master is missing
+        sys.exit(f"flapping-campaign: {e}")
     print(json.dumps(s, indent=2))
 
 

@@ -12,6 +12,8 @@ echo "== cargo clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 echo "== build the FMU"
 cargo run --release -p packaging
+echo "== build the compiled co-simulation master (flapping-campaign runs target/release/cosim-master)"
+cargo build --release -q -p cosim-master
 echo "== build the design CLI (the co-simulation tests run it; building it inside a test's timeout is fragile)"
 cargo build --release -q -p flapping-design
 echo "== valgrind memcheck of a C host session (about a minute)"
