@@ -1,13 +1,18 @@
-"""Throughput of flapping-campaign: runs per second of a campaign with 1 and 2 local Dask
-workers, and the overhead per task against a bare loop of the same co-simulations through the
-fmpy master in one process (no Dask, no metrics, no files). The campaign times run from the
-start of the cluster to the last result (Parquet and report excluded); the overhead per task
-excludes the cluster's start, which is printed on its own:
+"""The system's speed, measured in one invocation (docs/performance.md, "System speed"):
 
-    python -m cosim.bench_campaign [SPEC.toml] [--stop-time 1.0] [--out out/bench_campaign]
+1. per-step cost of each master and host on one coupled run of the SSP package (1.5 s of
+   1 ms steps, Jacobi, from rest): the fmpy master, the compiled master (cosim-master),
+   libcosim and ecos (when installed); the median of --repeat runs, wall and CPU;
+2. `flapping-campaign --serial` as a command, for each master: the marginal cost of one run
+   and the fixed cost (start to first task, Parquet, report), from two campaign sizes
+   (wall = fixed + runs x marginal), and the fixed cost of a campaign of 2-step runs;
+3. a local Dask cluster of 1 and of 2 workers on the compiled master: runs per second after
+   the cluster's start, and their ratio.
 
-The machine is shared: compare the ratios printed, measured in the same invocation, rather than
-the absolute times. With 2 workers the speed-up is bounded by the cores free at the time.
+    python -m cosim.bench_campaign [--repeat 3] [--stop-time 1.5] [--dask-runs 64] [--out out/bench_campaign]
+
+The load average is printed before and after: on a shared machine compare the ratios of one
+invocation rather than absolute times, and say how idle the machine was.
 """
 
 from __future__ import annotations
@@ -15,69 +20,184 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import re
+import resource
 import shutil
+import statistics
+import subprocess
+import sys
 import time
 from pathlib import Path
 
-from . import campaign, common, fmpy_master
+from . import campaign, common, fmpy_master, native, ssp
 
-EXAMPLE = Path(__file__).resolve().parent / "examples" / "campaign.toml"
+SPEC = """[system]
+ssp = "target/ssp/FlappingVehicle.ssp"
+[experiment]
+stop_time = {stop!r}
+step = 1e-3
+scheme = "jacobi"
+window = {window!r}
+[parameters]
+"motor.throttle" = {{ linspace = [0.75, 0.9, {n1}] }}
+"vehicle.twistRate" = {{ linspace = [0.6, 1.2, {n2}] }}
+"""
 
 
-def with_stop_time(text: str, stop: float) -> str:
-    text = re.sub(r"(?m)^stop_time\s*=.*$", f"stop_time = {stop!r}", text)
-    return re.sub(r"(?m)^window\s*=.*$", f"window = {min(1.0, stop)!r}", text)
+def spec_text(stop: float, n1: int, n2: int) -> str:
+    return SPEC.format(stop=stop, window=min(1.0, stop), n1=n1, n2=n2)
+
+
+def load() -> str:
+    return "load average " + " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def per_step(stop: float, repeat: int) -> dict:
+    """Per-step wall [us] of each master's loop and per-run wall and CPU [ms], medians."""
+    system = ssp.read(ssp.SSP)
+    n = int(round(stop / system.step))
+    params = {"motor.throttle": 0.85}
+    out = {}
+
+    loops, walls, cpus = [], [], []
+    fmpy_master.run(system, "jacobi", 0.01, system.step, params)  # warm caches
+    for _ in range(repeat):
+        c0, t0 = time.process_time(), time.perf_counter()
+        _, info = fmpy_master.run(system, "jacobi", stop, system.step, params)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
+        loops.append(info["wall_time_loop_s"])
+    out["fmpy master"] = {"loop_us_per_step": 1e6 * statistics.median(loops) / n,
+                          "run_ms": 1e3 * statistics.median(walls), "run_cpu_ms": 1e3 * statistics.median(cpus)}
+
+    job = native.job(system, stop, system.step, "jacobi", min(1.0, stop), "motor.driveCutOff")
+    reqs = native.runs(system, job, [(i, params) for i in range(repeat + 1)])
+    c0, t0 = children_cpu(), time.perf_counter()
+    res = native.run_chunk(job, reqs)
+    chunk_wall, chunk_cpu = time.perf_counter() - t0, children_cpu() - c0
+    assert all(r["status"] == "ok" for r in res), [r["error"] for r in res]
+    res = res[1:]  # the first run of a process also loads the libraries
+    out["cosim-master"] = {"loop_us_per_step": 1e6 * statistics.median(r["loop_s"] for r in res) / n,
+                           "run_ms": 1e3 * statistics.median(r["wall_s"] for r in res),
+                           "run_cpu_ms": 1e3 * chunk_cpu / (repeat + 1),
+                           "chunk_process_ms": 1e3 * (chunk_wall - sum(r["wall_s"] for r in res) - res[0]["wall_s"])}
+
+    for name, module in (("libcosim", "libcosim_run"), ("ecos", "ecos_run")):
+        try:
+            mod = __import__(f"cosim.{module}", fromlist=["run"])
+            mod.run(ssp.SSP, 0.01)
+        except Exception as e:  # noqa: BLE001 - a host not installed is reported, not fatal
+            out[name] = {"error": f"{type(e).__name__}: {e}"}
+            continue
+        loops, walls = [], []
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            _, info = mod.run(ssp.SSP, stop)
+            walls.append(time.perf_counter() - t0)
+            loops.append(info["wall_time_loop_s"])
+        out[name] = {"loop_us_per_step": 1e6 * statistics.median(loops) / n, "run_ms": 1e3 * statistics.median(walls)}
+    return out
+
+
+def command(spec: Path, out: Path, *args: str) -> float:
+    """Wall time [s] of one `flapping-campaign` command, from start to exit."""
+    exe = Path(sys.executable).parent / "flapping-campaign"
+    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "cosim.campaign"]
+    if out.exists():
+        shutil.rmtree(out)
+    t0 = time.perf_counter()
+    subprocess.run(cmd + [str(spec), "--out", str(out), "--no-progress", *args], check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def serial(work: Path, stop: float, repeat: int) -> dict:
+    """Marginal and fixed cost of `flapping-campaign --serial` per master, medians of `repeat`."""
+    sizes = {"fmpy": ((2, 2), (4, 4)), "native": ((2, 2), (6, 6))}
+    out = {}
+    for master, ((a1, a2), (b1, b2)) in sizes.items():
+        small, large, tiny = work / f"{master}_small.toml", work / f"{master}_large.toml", work / f"{master}_tiny.toml"
+        small.write_text(spec_text(stop, a1, a2))
+        large.write_text(spec_text(stop, b1, b2))
+        tiny.write_text(spec_text(0.002, b1, b2))
+        ts, tl, tt = [], [], []
+        for _ in range(repeat):
+            ts.append(command(small, work / "o", "--serial", "--master", master))
+            tl.append(command(large, work / "o", "--serial", "--master", master))
+            tt.append(command(tiny, work / "o", "--serial", "--master", master))
+        ns, nl = a1 * a2, b1 * b2
+        s, lg = statistics.median(ts), statistics.median(tl)
+        marginal = (lg - s) / (nl - ns)
+        out[master] = {"runs": [ns, nl], "wall_s": [s, lg], "marginal_ms": 1e3 * marginal, "fixed_s": s - ns * marginal,
+                       "fixed_2_step_runs_s": statistics.median(tt), "walls_s": {"small": ts, "large": tl, "tiny": tt}}
+    out["marginal_native_over_fmpy"] = out["native"]["marginal_ms"] / out["fmpy"]["marginal_ms"]
+    return out
+
+
+def dask(work: Path, stop: float, runs: int) -> dict:
+    n1 = max(1, int(round(runs ** 0.5)))
+    spec = work / "dask.toml"
+    spec.write_text(spec_text(stop, n1, max(1, runs // n1)))
+    out = {}
+    for workers in (1, 2):
+        d = work / f"dask_{workers}"
+        if d.exists():
+            shutil.rmtree(d)
+        s = campaign.run_campaign(spec, d, workers=workers, progress=False)
+        tasks = s["wall_s"] - s["cluster_start_s"]
+        out[f"{workers}_worker"] = {"runs": s["computed"], "cluster_start_s": s["cluster_start_s"], "tasks_wall_s": tasks,
+                                    "runs_per_s": s["computed"] / tasks}
+    out["speedup_2_over_1"] = out["2_worker"]["runs_per_s"] / out["1_worker"]["runs_per_s"]
+    return out
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("spec", type=Path, nargs="?", default=EXAMPLE)
-    ap.add_argument("--stop-time", type=float, default=1.0, help="simulated time per run [s] (default 1.0)")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--stop-time", type=float, default=1.5, help="simulated time per run [s] (default 1.5)")
+    ap.add_argument("--dask-runs", type=int, default=64)
     ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "bench_campaign")
     a = ap.parse_args(argv)
-    if a.out.exists():
-        shutil.rmtree(a.out)
-    a.out.mkdir(parents=True)
-    spec_file = a.out / "spec.toml"
-    spec_file.write_text(with_stop_time(a.spec.read_text(), a.stop_time))
-    spec = campaign.parse_spec(spec_file.read_text())
-    design = spec.design()
+    native.binary()
+    a.out.mkdir(parents=True, exist_ok=True)
+    results = {"cpus": os.cpu_count(), "stop_time_s": a.stop_time, "load_before": load()}
+    print(f"{os.cpu_count()} CPUs, {results['load_before']}", flush=True)
 
-    # Bare fmpy loop: the same runs, one process, nothing but the master.
-    fmpy_master.run(spec.system_path, spec.scheme, spec.step * 10, spec.step, design[0])  # warm caches
-    t0 = time.perf_counter()
-    for params in design:
-        try:
-            fmpy_master.run(spec.system_path, spec.scheme, spec.stop_time, spec.step, params)
-        except Exception:  # noqa: BLE001 - a failing run costs what it costs
-            pass
-    bare = time.perf_counter() - t0
+    results["per_step"] = steps = per_step(a.stop_time, a.repeat)
+    print(f"\none coupled run of {a.stop_time} s (1 ms steps, Jacobi), median of {a.repeat}:")
+    print(f"{'':14s} {'loop [us/step]':>14s} {'run [ms]':>9s} {'run CPU [ms]':>13s}")
+    for name, r in steps.items():
+        if "error" in r:
+            print(f"{name:14s} not run: {r['error']}")
+        else:
+            cpu = f"{r['run_cpu_ms']:13.1f}" if "run_cpu_ms" in r else f"{'-':>13s}"
+            print(f"{name:14s} {r['loop_us_per_step']:14.1f} {r['run_ms']:9.1f} {cpu}")
+    f, c = steps["fmpy master"], steps["cosim-master"]
+    print(f"cosim-master / fmpy master per run: wall {c['run_ms'] / f['run_ms']:.3f} (1/{f['run_ms'] / c['run_ms']:.1f}), "
+          f"CPU {c['run_cpu_ms'] / f['run_cpu_ms']:.3f} (1/{f['run_cpu_ms'] / c['run_cpu_ms']:.1f})", flush=True)
 
-    results = {"runs": len(design), "stop_time_s": spec.stop_time, "cpus": os.cpu_count(),
-               "bare_fmpy_loop": {"wall_s": bare, "runs_per_s": len(design) / bare}}
-    for label, kw in (("serial", {"serial": True}), ("dask_1_worker", {"workers": 1}), ("dask_2_workers", {"workers": 2})):
-        out = a.out / label
-        t0 = time.perf_counter()
-        s = campaign.run_campaign(spec_file, out, progress=False, **kw)
-        total = time.perf_counter() - t0
-        wall = s["wall_s"]  # the tasks, from the cluster's start to the last result (no report)
-        tasks = wall - s["cluster_start_s"]
-        results[label] = {"wall_s": wall, "cluster_start_s": s["cluster_start_s"], "tasks_wall_s": tasks,
-                          "wall_with_parquet_and_report_s": total, "runs_per_s": len(design) / wall,
-                          "runs_per_s_after_start": len(design) / tasks,
-                          "overhead_per_task_s": (tasks - bare) / len(design), "mean_task_wall_s": s["mean_task_wall_s"]}
-    b = results["bare_fmpy_loop"]["runs_per_s"]
-    for label in ("serial", "dask_1_worker", "dask_2_workers"):
-        results[label]["throughput_vs_bare"] = results[label]["runs_per_s"] / b
+    results["serial"] = ser = serial(a.out, a.stop_time, a.repeat)
+    print(f"\nflapping-campaign --serial (the command, start to exit), median of {a.repeat}:")
+    print(f"{'master':8s} {'runs':>7s} {'wall [s]':>13s} {'marginal [ms/run]':>18s} {'fixed [s]':>10s} {'fixed, 2-step runs [s]':>23s}")
+    for m in ("fmpy", "native"):
+        r = ser[m]
+        print(f"{m:8s} {r['runs'][0]:>3d},{r['runs'][1]:<3d} {r['wall_s'][0]:6.2f},{r['wall_s'][1]:<6.2f} "
+              f"{r['marginal_ms']:18.1f} {r['fixed_s']:10.2f} {r['fixed_2_step_runs_s']:23.2f}")
+    print(f"marginal native / fmpy: {ser['marginal_native_over_fmpy']:.3f} (1/{1 / ser['marginal_native_over_fmpy']:.1f})", flush=True)
+
+    if a.dask_runs > 0:
+        results["dask"] = dk = dask(a.out, a.stop_time, a.dask_runs)
+        print(f"\nlocal Dask cluster, compiled master, {dk['1_worker']['runs']} runs:")
+        for k in ("1_worker", "2_worker"):
+            r = dk[k]
+            print(f"{k:9s} start {r['cluster_start_s']:5.2f} s, tasks {r['tasks_wall_s']:6.2f} s, {r['runs_per_s']:7.2f} runs/s")
+        print(f"2 workers / 1 worker: {dk['speedup_2_over_1']:.2f}x")
+    results["load_after"] = load()
+    print(f"\n{results['load_after']}")
     (a.out / "bench.json").write_text(json.dumps(results, indent=2) + "\n")
-    print(f"{len(design)} runs of {spec.stop_time} s each, {os.cpu_count()} CPUs")
-    print(f"{'':16s} {'wall [s]':>9s} {'start [s]':>9s} {'runs/s':>8s} {'vs bare':>8s} {'runs/s after start':>19s} {'overhead/task [s]':>18s}")
-    print(f"{'bare fmpy loop':16s} {bare:9.2f} {0.0:9.2f} {b:8.3f} {1.0:8.2f} {b:19.3f} {'-':>18s}")
-    for label in ("serial", "dask_1_worker", "dask_2_workers"):
-        r = results[label]
-        print(f"{label:16s} {r['wall_s']:9.2f} {r['cluster_start_s']:9.2f} {r['runs_per_s']:8.3f} {r['throughput_vs_bare']:8.2f} "
-              f"{r['runs_per_s_after_start']:19.3f} {r['overhead_per_task_s']:18.3f}")
     print(f"wrote {a.out / 'bench.json'}")
 
 

@@ -57,7 +57,10 @@ def scatter(rows: list[dict], params: list[str], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(len(PLOTTED), len(params), figsize=(3.6 * len(params), 2.6 * len(PLOTTED)), squeeze=False)
+    w, h = 3.6 * len(params), 2.6 * len(PLOTTED)
+    fig, axes = plt.subplots(len(PLOTTED), len(params), figsize=(w, h), squeeze=False, sharex="col")
+    # Fixed margins [in] instead of tight_layout (which draws the figure once more: ~0.15 s).
+    fig.subplots_adjust(left=0.95 / w, right=1 - 0.15 / w, bottom=0.55 / h, top=1 - 0.15 / h, wspace=0.9 / 3.6, hspace=0.35)
     for j, p in enumerate(params):
         for i, m in enumerate(PLOTTED):
             pts = [(r[p], r[m]) for r in rows if r[m] is not None]
@@ -69,7 +72,6 @@ def scatter(rows: list[dict], params: list[str], path: Path) -> None:
                 ax.set_xlabel(p)
             if j == 0:
                 ax.set_ylabel(m)
-    fig.tight_layout()
     fig.savefig(path, dpi=80)
     plt.close(fig)
 
