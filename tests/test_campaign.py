@@ -89,7 +89,7 @@ def test_serial_campaign_rows_metrics_and_failures(serial):
             assert r["time_to_cutoff_s"] is None
     ok = [r for r in rows if r["status"] == "ok"]
     assert ok[1]["frequency_Hz"] > ok[0]["frequency_Hz"]  # more throttle, faster
-    assert (out / "report.md").exists() and (out / "metrics.png").exists()
+    assert (out / "report.md").exists() and (out / "metrics.svg").exists()
 
 
 def test_time_to_cutoff_of_a_battery_that_empties(tmp_path):
