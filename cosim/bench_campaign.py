@@ -81,6 +81,10 @@ def per_step(stop: float, repeat: int) -> dict:
     chunk_wall, chunk_cpu = time.perf_counter() - t0, children_cpu() - c0
     assert all(r["status"] == "ok" for r in res), [r["error"] for r in res]
     res = res[1:]  # the first run of a process also loads the libraries
+    out["FMUs' doSteps"] = {"loop_us_per_step": 1e6 * statistics.median(sum(r["do_step_s"]) for r in res) / n,
+                            "components_us_per_step": [1e6 * statistics.median(r["do_step_s"][c] for r in res) / n
+                                                       for c in range(len(res[0]["do_step_s"]))],
+                            "run_ms": 1e3 * statistics.median(sum(r["do_step_s"]) for r in res)}
     out["cosim-master"] = {"loop_us_per_step": 1e6 * statistics.median(r["loop_s"] for r in res) / n,
                            "run_ms": 1e3 * statistics.median(r["wall_s"] for r in res),
                            "run_cpu_ms": 1e3 * chunk_cpu / (repeat + 1),
@@ -103,15 +107,16 @@ def per_step(stop: float, repeat: int) -> dict:
     return out
 
 
-def command(spec: Path, out: Path, *args: str) -> float:
-    """Wall time [s] of one `flapping-campaign` command, from start to exit."""
+def command(spec: Path, out: Path, *args: str) -> tuple[float, float]:
+    """Wall and CPU time [s] of one `flapping-campaign` command (its master processes
+    included), from start to exit."""
     exe = Path(sys.executable).parent / "flapping-campaign"
     cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "cosim.campaign"]
     if out.exists():
         shutil.rmtree(out)
-    t0 = time.perf_counter()
+    c0, t0 = children_cpu(), time.perf_counter()
     subprocess.run(cmd + [str(spec), "--out", str(out), "--no-progress", *args], check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, children_cpu() - c0
 
 
 def serial(work: Path, stop: float, repeat: int) -> dict:
@@ -123,17 +128,22 @@ def serial(work: Path, stop: float, repeat: int) -> dict:
         small.write_text(spec_text(stop, a1, a2))
         large.write_text(spec_text(stop, b1, b2))
         tiny.write_text(spec_text(0.002, b1, b2))
-        ts, tl, tt = [], [], []
+        ts, tl, tt, cs, cl = [], [], [], [], []
         for _ in range(repeat):
-            ts.append(command(small, work / "o", "--serial", "--master", master))
-            tl.append(command(large, work / "o", "--serial", "--master", master))
-            tt.append(command(tiny, work / "o", "--serial", "--master", master))
+            for times, cpus, spec in ((ts, cs, small), (tl, cl, large), (tt, None, tiny)):
+                wall, cpu = command(spec, work / "o", "--serial", "--master", master)
+                times.append(wall)
+                if cpus is not None:
+                    cpus.append(cpu)
         ns, nl = a1 * a2, b1 * b2
         s, lg = statistics.median(ts), statistics.median(tl)
         marginal = (lg - s) / (nl - ns)
+        marginal_cpu = (statistics.median(cl) - statistics.median(cs)) / (nl - ns)
         out[master] = {"runs": [ns, nl], "wall_s": [s, lg], "marginal_ms": 1e3 * marginal, "fixed_s": s - ns * marginal,
-                       "fixed_2_step_runs_s": statistics.median(tt), "walls_s": {"small": ts, "large": tl, "tiny": tt}}
+                       "marginal_cpu_ms": 1e3 * marginal_cpu, "fixed_2_step_runs_s": statistics.median(tt),
+                       "walls_s": {"small": ts, "large": tl, "tiny": tt}, "cpus_s": {"small": cs, "large": cl}}
     out["marginal_native_over_fmpy"] = out["native"]["marginal_ms"] / out["fmpy"]["marginal_ms"]
+    out["marginal_cpu_native_over_fmpy"] = out["native"]["marginal_cpu_ms"] / out["fmpy"]["marginal_cpu_ms"]
     return out
 
 
@@ -181,12 +191,14 @@ def main(argv=None):
 
     results["serial"] = ser = serial(a.out, a.stop_time, a.repeat)
     print(f"\nflapping-campaign --serial (the command, start to exit), median of {a.repeat}:")
-    print(f"{'master':8s} {'runs':>7s} {'wall [s]':>13s} {'marginal [ms/run]':>18s} {'fixed [s]':>10s} {'fixed, 2-step runs [s]':>23s}")
+    print(f"{'master':8s} {'runs':>7s} {'wall [s]':>13s} {'marginal [ms/run]':>18s} {'CPU [ms/run]':>13s} {'fixed [s]':>10s} "
+          f"{'fixed, 2-step runs [s]':>23s}")
     for m in ("fmpy", "native"):
         r = ser[m]
         print(f"{m:8s} {r['runs'][0]:>3d},{r['runs'][1]:<3d} {r['wall_s'][0]:6.2f},{r['wall_s'][1]:<6.2f} "
-              f"{r['marginal_ms']:18.1f} {r['fixed_s']:10.2f} {r['fixed_2_step_runs_s']:23.2f}")
-    print(f"marginal native / fmpy: {ser['marginal_native_over_fmpy']:.3f} (1/{1 / ser['marginal_native_over_fmpy']:.1f})", flush=True)
+              f"{r['marginal_ms']:18.1f} {r['marginal_cpu_ms']:13.1f} {r['fixed_s']:10.2f} {r['fixed_2_step_runs_s']:23.2f}")
+    print(f"marginal native / fmpy: wall {ser['marginal_native_over_fmpy']:.3f} (1/{1 / ser['marginal_native_over_fmpy']:.1f}), "
+          f"CPU {ser['marginal_cpu_native_over_fmpy']:.3f} (1/{1 / ser['marginal_cpu_native_over_fmpy']:.1f})", flush=True)
 
     if a.dask_runs > 0:
         results["dask"] = dk = dask(a.out, a.stop_time, a.dask_runs)

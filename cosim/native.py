@@ -221,7 +221,7 @@ def run_chunk(job_: dict, requests: list[dict], on_result: Callable[[dict], None
         if pending:
             culprit = pending.pop(0)
             r = {"run_id": culprit["run_id"], "status": "failed", "error": _died(code, stderr), "metrics": {},
-                 "wall_s": time.perf_counter() - clock, "loop_s": None, "steps": 0}
+                 "wall_s": time.perf_counter() - clock, "loop_s": None, "do_step_s": [], "steps": 0}
             clock = time.perf_counter()
             results[r["run_id"]] = r
             if on_result is not None:

@@ -168,6 +168,8 @@ pub struct RunResult {
     pub wall_s: f64,
     /// [s] the wall time of the stepping loop alone.
     pub loop_s: f64,
+    /// [s] the wall time of each component's doSteps within it (the FMUs' own cost).
+    pub do_step_s: Vec<f64>,
     /// Communication steps taken.
     pub steps: usize,
     /// The trace columns, in [`Job::trace`] order, when asked for (non-finite values as

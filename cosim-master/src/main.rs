@@ -62,6 +62,7 @@ fn answer(job: &Job, libs: &Result<Vec<Library>, String>, run: &RunRequest) -> R
         metrics: Vec::new(),
         wall_s: 0.0,
         loop_s: 0.0,
+        do_step_s: Vec::new(),
         steps: 0,
         trace: None,
     };
@@ -80,6 +81,7 @@ fn answer(job: &Job, libs: &Result<Vec<Library>, String>, run: &RunRequest) -> R
                 .map(|(n, v)| (*n, Value::from(v)))
                 .collect();
             res.loop_s = rec.loop_s;
+            res.do_step_s = rec.do_step_s.clone();
             res.steps = rec.times.len() - 1;
             if run.trace {
                 res.trace = Some(

@@ -21,6 +21,8 @@ pub struct Recorded {
     pub flags: Vec<Vec<i32>>,
     /// [s] the stepping loop's wall time.
     pub loop_s: f64,
+    /// [s] the wall time of each component's doSteps (the FMUs' own cost), in component order.
+    pub do_step_s: Vec<f64>,
 }
 
 impl Recorded {
@@ -137,6 +139,7 @@ fn stepped(
     let mut exchanged = vec![0.0; transfer.len()];
     let mut rbuf = vec![0.0; reals.len()];
     let mut bbuf = vec![0; booleans.len()];
+    let mut do_step_s = vec![0.0; inst.len()];
     let clock = Instant::now();
     for k in 0..=n {
         let t = t0 + k as f64 * h;
@@ -177,8 +180,10 @@ fn stepped(
             }
         }
         if k < n {
-            for i in inst.iter_mut() {
+            for (i, spent) in inst.iter_mut().zip(do_step_s.iter_mut()) {
+                let c = Instant::now();
                 i.do_step(t, h)?;
+                *spent += c.elapsed().as_secs_f64();
             }
         }
     }
@@ -189,5 +194,6 @@ fn stepped(
         booleans: booleans.to_vec(),
         flags,
         loop_s: clock.elapsed().as_secs_f64(),
+        do_step_s,
     })
 }
