@@ -123,6 +123,21 @@ def test_campaign_rows_equal_the_fmpy_masters(serial_native, spec_file, tmp_path
             assert "must be >= 0" in got["error"]
 
 
+def test_the_vehicle_fmu_alone_equals_the_fmpy_master(tmp_path):
+    spec = tmp_path / "alone.toml"
+    spec.write_text('[system]\nfmu = "target/fmu/FlappingWing.fmu"\n[experiment]\nstop_time = 0.7\nwindow = 0.6\n'
+                    '[parameters]\n"vehicle.crankTorque" = { values = [0.06, 0.07] }\n')
+    rows = {}
+    for master in campaign.MASTERS:
+        campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
+        rows[master] = rows_of(tmp_path / master / "results.parquet")
+    assert [r["status"] for r in rows["native"]] == ["ok", "ok"]
+    for got, ref in zip(rows["native"], rows["fmpy"]):
+        assert got.keys() == ref.keys()
+        for k in ref:
+            assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (k, got[k], ref[k])
+
+
 def test_scheduler_started_apart_gives_the_serial_rows(serial_native, spec_file, tmp_path):
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

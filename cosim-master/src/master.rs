@@ -5,6 +5,8 @@
 //! (Jacobi: every connected output read, then every input set; Gauss-Seidel: connection by
 //! connection, sorted by the order of their start components), the reads (one fmi2GetReal per
 //! component, then the Boolean ones), and for k < n a doStep of every component over [t_k, t_k + h].
+//! The reads are the caller's: the metrics' variables (the fmpy master reads every output; a
+//! getReal does not change an FMU's state, and the tests compare both ways of reading).
 
 use std::time::Instant;
 
@@ -196,4 +198,68 @@ fn stepped(
         loop_s: clock.elapsed().as_secs_f64(),
         do_step_s,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A job of two components with two start values, doubles as bit patterns.
+    fn job(start: f64, stop: f64, step: f64) -> Job {
+        let v = |c: usize, vr: u32| serde_json::json!({"component": c, "vr": vr});
+        let comp =
+            |n: &str| serde_json::json!({"name": n, "library": "", "guid": "", "resources": ""});
+        let text = serde_json::json!({
+            "components": [comp("vehicle"), comp("motor")],
+            "connections": [[v(1, 30), v(0, 40)], [v(0, 51), v(1, 20)]],
+            "start_values": [
+                {"component": 0, "name": "driveInertia", "vr": 11, "value": 1.0732499999999999e-4f64.to_bits()},
+                {"component": 1, "name": "throttle", "vr": 21, "value": 0.843f64.to_bits()},
+            ],
+            "start_time": start.to_bits(), "stop_time": stop.to_bits(), "step": step.to_bits(),
+            "scheme": "gauss-seidel", "window": 0.5f64.to_bits(),
+            "probes": {"crank_angle": v(0, 0), "crank_speed": v(0, 1), "lift": v(0, 2), "thrust": v(0, 3),
+                       "kinetic_energy": v(0, 4), "potential_energy": v(0, 5), "aero_work": v(0, 6),
+                       "crank_work": v(0, 7), "motor": null, "cutoff": null},
+        });
+        serde_json::from_value(text).expect("a valid job")
+    }
+
+    #[test]
+    fn doubles_cross_as_bit_patterns() {
+        let j = job(0.0, 0.7, 1e-3);
+        assert_eq!(
+            j.start_values[0].value.to_bits(),
+            1.0732499999999999e-4f64.to_bits()
+        );
+        assert_eq!((j.step, j.scheme), (1e-3, Scheme::GaussSeidel));
+    }
+
+    #[test]
+    fn run_values_override_in_place_and_new_ones_follow() {
+        let j = job(0.0, 0.7, 1e-3);
+        let run: RunRequest =
+            serde_json::from_value(serde_json::json!({"run_id": 3, "parameters": [
+                {"component": 1, "name": "twist", "vr": 9, "value": 2.0f64.to_bits()},
+                {"component": 1, "name": "throttle", "vr": 21, "value": 0.9f64.to_bits()},
+            ]}))
+            .expect("a valid run");
+        let s = start_values(&j, &run);
+        let got: Vec<(&str, f64)> = s.iter().map(|x| (x.name.as_str(), x.value)).collect();
+        assert_eq!(
+            got,
+            [
+                ("driveInertia", 1.0732499999999999e-4),
+                ("throttle", 0.9),
+                ("twist", 2.0)
+            ]
+        );
+    }
+
+    #[test]
+    fn steps_round_half_to_even_as_python() {
+        assert_eq!(steps(&job(0.0, 0.7, 1e-3)), 700); // 699.9999999999999
+        assert_eq!(steps(&job(0.0, 2.5, 1.0)), 2);
+        assert_eq!(steps(&job(0.0, 3.5, 1.0)), 4);
+    }
 }
