@@ -210,6 +210,14 @@ def parse_spec(text: str) -> Spec:
     except (OSError, ValueError, KeyError, AttributeError, zipfile.BadZipFile, ET.ParseError) as e:
         raise SpecError(f"[system] {kind} = {rel!r}: not a usable {'SSP package' if kind == 'ssp' else 'FMU'}: "
                         f"{type(e).__name__}: {e}") from e
+    from .slave import model_description
+
+    for c in system.components.values():
+        try:
+            model_description(c.fmu)
+        except Exception as e:  # noqa: BLE001 - whatever fmpy raises, the package is refused before any run
+            raise SpecError(f"[system] {kind} = {rel!r}: component {c.name}: {c.source} is not a usable FMU: "
+                            f"{type(e).__name__}: {e}") from e
     stop = float(exp.get("stop_time", system.stop_time))
     step = float(exp.get("step", system.step))
     if not (step > 0 and stop > system.start_time + step):
@@ -220,8 +228,6 @@ def parse_spec(text: str) -> Spec:
     window = float(exp.get("window", min(common.WINDOW, stop - system.start_time)))
     if not 0 < window <= stop - system.start_time:
         raise SpecError(f"[experiment] window must be in (0, stop_time - start time], got {window}")
-
-    from .slave import model_description
 
     params_t = d.get("parameters", {})
     if not params_t:
@@ -525,7 +531,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
             native_job(spec.system_kind, blob, spec.system_path.name, spec.component, spec.stop_time, spec.step,
                        spec.scheme, spec.window, spec.cutoff_output)
         except KeyError as e:
-            raise SpecError(f"[system] {spec.system_path}: {e.args[0]} is missing") from e
+            raise SpecError(f"[system] {spec.system_path}: the package names {e.args[0]}, which its FMU does not have") from e
     design = spec.design()
     dhash = design_hash(spec, blob, design)
     out.mkdir(parents=True, exist_ok=True)

@@ -192,17 +192,36 @@ def test_a_discarded_step_and_a_missing_binary_are_failed_runs(system):
     assert a["error"].startswith("cannot load /nonexistent/FlappingWing.so") and b["error"] == a["error"]
 
 
-def test_a_wrong_package_is_refused_before_any_run(tmp_path):
-    bad = tmp_path / "bad.ssp"
-    with zipfile.ZipFile(ssp.SSP) as src, zipfile.ZipFile(bad, "w") as dst:
+def package_variant(path: Path, change) -> Path:
+    """A copy of the package with each entry passed through change(name, bytes) (None: left out)."""
+    with zipfile.ZipFile(ssp.SSP) as src, zipfile.ZipFile(path, "w") as dst:
         for item in src.infolist():
-            data = src.read(item)
-            if item.filename == "SystemStructure.ssd":
-                data = data.replace(b'endConnector="crankTorque"', b'endConnector="crankTorq"')
-            dst.writestr(item, data)
+            data = change(item.filename, src.read(item))
+            if data is not None:
+                dst.writestr(item, data)
+    return path
+
+
+@pytest.mark.parametrize("case, message", [
+    ("connection", r"not a usable SSP package: ValueError: connection .*no connector vehicle.crankTorq"),
+    ("variable", r"the package names motor.crankTorq, which its FMU does not have"),
+    ("fmu", r"component motor: resources/DcMotorDrive.fmu is not a usable FMU: FileNotFoundError"),
+    ("zip", r"not a usable SSP package: BadZipFile"),
+])
+def test_a_wrong_package_is_refused_before_any_run(tmp_path, case, message):
+    bad = tmp_path / "bad.ssp"
+    ssd = "SystemStructure.ssd"
+    if case == "connection":  # a connection to a connector the SSD does not declare
+        package_variant(bad, lambda f, b: b.replace(b'endConnector="crankTorque"', b'endConnector="crankTorq"') if f == ssd else b)
+    elif case == "variable":  # connectors and connections agree, the FMUs have no such variable
+        package_variant(bad, lambda f, b: b.replace(b'"crankTorque"', b'"crankTorq"') if f == ssd else b)
+    elif case == "fmu":
+        package_variant(bad, lambda f, b: None if f == "resources/DcMotorDrive.fmu" else b)
+    else:
+        bad.write_text("not a zip")
     spec = tmp_path / "bad.toml"
     spec.write_text(SPEC.replace("target/ssp/FlappingVehicle.ssp", str(bad)))
-    with pytest.raises(campaign.SpecError, match=r"not a usable SSP package: ValueError: connection .*crankTorq"):
+    with pytest.raises(campaign.SpecError, match=message):
         campaign.run_campaign(spec, tmp_path / "out", serial=True, progress=False)
     assert not (tmp_path / "out").exists()
 
