@@ -6,10 +6,10 @@
 2. `flapping-campaign --serial` as a command, for each master: the marginal cost of one run
    and the fixed cost (start to first task, Parquet, report), from two campaign sizes
    (wall = fixed + runs x marginal), and the fixed cost of a campaign of 2-step runs;
-3. a local Dask cluster of 1 and of 2 workers on the compiled master: runs per second after
-   the cluster's start, and their ratio.
+3. a local Dask cluster of 1 and of 2 workers on the compiled master: runs per second once
+   each worker has run a first task (imports, the package), and their ratio.
 
-    python -m cosim.bench_campaign [--repeat 3] [--stop-time 1.5] [--dask-runs 64] [--out out/bench_campaign]
+    python -m cosim.bench_campaign [--repeat 3] [--stop-time 1.5] [--dask-runs 144] [--out out/bench_campaign]
 
 The load average is printed before and after: on a shared machine compare the ratios of one
 invocation rather than absolute times, and say how idle the machine was.
@@ -148,17 +148,30 @@ def serial(work: Path, stop: float, repeat: int) -> dict:
 
 
 def dask(work: Path, stop: float, runs: int) -> dict:
+    """Runs per second of a campaign on a local cluster of 1 and of 2 workers, after the
+    cluster's start and after each worker ran a first task (its imports, the package)."""
+    from dask.distributed import LocalCluster
+
     n1 = max(1, int(round(runs ** 0.5)))
-    spec = work / "dask.toml"
+    spec, warm = work / "dask.toml", work / "dask_warm.toml"
     spec.write_text(spec_text(stop, n1, max(1, runs // n1)))
+    warm.write_text(spec_text(0.002, 2, 2))
     out = {}
     for workers in (1, 2):
-        d = work / f"dask_{workers}"
-        if d.exists():
-            shutil.rmtree(d)
-        s = campaign.run_campaign(spec, d, workers=workers, progress=False)
-        tasks = s["wall_s"] - s["cluster_start_s"]
-        out[f"{workers}_worker"] = {"runs": s["computed"], "cluster_start_s": s["cluster_start_s"], "tasks_wall_s": tasks,
+        t0 = time.perf_counter()
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=40)
+        try:
+            start = time.perf_counter() - t0
+            for name, path, chunk in (("warm", warm, 1), ("timed", spec, None)):
+                d = work / f"dask_{workers}_{name}"
+                if d.exists():
+                    shutil.rmtree(d)
+                s = campaign.run_campaign(path, d, scheduler=cluster.scheduler_address, progress=False, chunk=chunk)
+            tasks = s["wall_s"] - s["cluster_start_s"]
+        finally:
+            cluster.close()
+        out[f"{workers}_worker"] = {"runs": s["computed"], "cluster_start_s": start, "tasks_wall_s": tasks,
                                     "runs_per_s": s["computed"] / tasks}
     out["speedup_2_over_1"] = out["2_worker"]["runs_per_s"] / out["1_worker"]["runs_per_s"]
     return out
@@ -168,7 +181,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--stop-time", type=float, default=1.5, help="simulated time per run [s] (default 1.5)")
-    ap.add_argument("--dask-runs", type=int, default=64)
+    ap.add_argument("--dask-runs", type=int, default=144)
     ap.add_argument("--out", type=Path, default=common.ROOT / "out" / "bench_campaign")
     a = ap.parse_args(argv)
     native.binary()
@@ -202,7 +215,7 @@ def main(argv=None):
 
     if a.dask_runs > 0:
         results["dask"] = dk = dask(a.out, a.stop_time, a.dask_runs)
-        print(f"\nlocal Dask cluster, compiled master, {dk['1_worker']['runs']} runs:")
+        print(f"\nlocal Dask cluster, compiled master, {dk['1_worker']['runs']} runs, after each worker's first task:")
         for k in ("1_worker", "2_worker"):
             r = dk[k]
             print(f"{k:9s} start {r['cluster_start_s']:5.2f} s, tasks {r['tasks_wall_s']:6.2f} s, {r['runs_per_s']:7.2f} runs/s")
