@@ -80,7 +80,8 @@ def job(system: ssp.System, stop: float, step: float, scheme: str, window: float
     variables = {c: _variables(system.components[c].fmu) for c in names}
 
     def var(comp: str, name: str) -> dict:
-        v = variables[comp].get(name)
+        """The variable as the master names it; KeyError("comp.name") where there is none."""
+        v = variables.get(comp, {}).get(name)
         if v is None:
             raise KeyError(f"{comp}.{name}")
         return {"component": names.index(comp), "vr": v.valueReference}
@@ -93,14 +94,7 @@ def job(system: ssp.System, stop: float, step: float, scheme: str, window: float
         lib = d / "binaries" / platform / (md.coSimulation.modelIdentifier + sharedLibraryExtension)
         components.append({"name": c, "library": str(lib), "guid": md.guid,
                            "resources": Path(d, "resources").as_uri()})
-    starts = []
-    for c in names:
-        mine = [(n, v) for (cc, n), v in system.parameters().items() if cc == c]
-        unknown = [n for n, _ in mine if n not in variables[c]]
-        if unknown:  # the fmpy master's refusal, word for word
-            raise KeyError(f"{c}: no variables {unknown} in {system.components[c].fmu.name}")
-    for (c, n), v in system.parameters().items():
-        starts.append({**var(c, n), "name": n, "value": bits(v)})
+    starts = [{**var(c, n), "name": n, "value": bits(v)} for (c, n), v in system.parameters().items()]
     vehicle = "vehicle"
     probes: dict = {role: var(vehicle, n) for role, n in VEHICLE_PROBES.items()}
     motor = variables.get("motor", {})
