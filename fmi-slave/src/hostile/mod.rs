@@ -231,7 +231,9 @@ pub fn allowed3(kind: Fmi2Type, s: S, op: Op) -> bool {
         | Op::NullArgument
         | Op::UnknownReference
         | Op::WrongValueCount => only(ME | CS, &alive),
-        Op::SetInputs(_) | Op::SetParameter | Op::BadParameter => only(
+        // fmi3SetFloat64 is allowed in these states; a fixed parameter only before
+        // initialisation ends, an input not in Configuration Mode (there: an error).
+        Op::SetInputs(_) => only(
             ME | CS,
             &[
                 Instantiated,
@@ -242,6 +244,7 @@ pub fn allowed3(kind: Fmi2Type, s: S, op: Op) -> bool {
                 Continuous,
             ],
         ),
+        Op::SetParameter | Op::BadParameter => only(ME | CS, &[Instantiated, Init]),
         Op::GetState
         | Op::SetState(_)
         | Op::FreeState(_)

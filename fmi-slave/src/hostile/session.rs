@@ -356,11 +356,7 @@ impl<M: Model> Session<M> {
                     Op::WrongValueCount => true,
                     // fmi3EnterConfigurationMode refuses an FMU without structural parameters.
                     Op::EnterConfiguration => !M::variables().iter().any(|v| v.structural),
-                    Op::SetInputs(_) | Op::SetParameter | Op::BadParameter
-                        if self.state == S::Configuration =>
-                    {
-                        true
-                    }
+                    Op::SetInputs(_) if self.state == S::Configuration => true,
                     Op::GetReals if before_init && self.standard == Standard::Fmi3 => true,
                     Op::DoStep(h) => !(h > 0.0 && h.is_finite()),
                     Op::SetInputs(x) | Op::SetTime(x) | Op::MoveStates(x) => !x.is_finite(),
