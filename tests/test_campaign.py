@@ -1,5 +1,6 @@
 """flapping-campaign (cosim/campaign.py) on a small campaign of the SSP package: 2 throttles x
-2 drive inertias (one of them negative, which the vehicle FMU refuses), 0.7 s from rest.
+2 crank lengths (one of them, 5 cm, longer than the coupler: inside the published range
+(0, 10] m, so the campaign takes it, but the vehicle FMU refuses the linkage), 0.7 s from rest.
 
 - a local Dask cluster with 2 workers gives the serial result bit for bit;
 - the failing runs are rows with status "failed" and the FMU's reason, not dropped;
@@ -32,7 +33,7 @@ window = 0.7
 
 [parameters]
 "motor.throttle" = { values = [0.8, 0.9] }
-"vehicle.driveInertia" = { values = [1.0732499999999999e-4, -1.0] }
+"vehicle.crankLength" = { values = [0.006, 0.05] }
 """
 
 
@@ -72,12 +73,12 @@ def test_serial_campaign_rows_metrics_and_failures(serial):
     out, summary, rows = serial
     assert summary["complete"] and summary["computed"] == 4 and summary["failed"] == 2
     assert [r["run_id"] for r in rows] == [0, 1, 2, 3]
-    assert [(r["motor.throttle"], r["vehicle.driveInertia"]) for r in rows] == [
-        (0.8, 1.0732499999999999e-4), (0.8, -1.0), (0.9, 1.0732499999999999e-4), (0.9, -1.0)]
+    assert [(r["motor.throttle"], r["vehicle.crankLength"]) for r in rows] == [
+        (0.8, 0.006), (0.8, 0.05), (0.9, 0.006), (0.9, 0.05)]
     for r in rows:
-        if r["vehicle.driveInertia"] < 0:
+        if r["vehicle.crankLength"] > 0.01:
             assert r["status"] == "failed"
-            assert "fmi2ExitInitializationMode" in r["error"] and "must be >= 0" in r["error"], r["error"]
+            assert "fmi2ExitInitializationMode" in r["error"] and "invalid linkage" in r["error"], r["error"]
             assert all(r[m] is None for m in campaign.METRICS)
         else:
             assert r["status"] == "ok" and r["error"] is None
@@ -97,7 +98,7 @@ def test_time_to_cutoff_of_a_battery_that_empties(tmp_path):
     # (driveCutOff) opens within the 0.7 s run; the battery then delivers nothing more.
     spec = tmp_path / "empty.toml"
     spec.write_text(SPEC.replace(
-        '"vehicle.driveInertia" = { values = [1.0732499999999999e-4, -1.0] }',
+        '"vehicle.crankLength" = { values = [0.006, 0.05] }',
         '"motor.batteryCapacity" = { values = [5e-5] }').replace("[0.8, 0.9]", "[0.9]"))
     campaign.run_campaign(spec, tmp_path / "out", serial=True, progress=False)
     (r,) = rows_of(tmp_path / "out" / "results.parquet")
@@ -180,7 +181,7 @@ def test_the_command_reports_a_bad_spec(tmp_path):
 
 
 def test_sampled_designs_are_reproducible_latin_hypercubes():
-    text = SPEC.replace('"vehicle.driveInertia" = { values = [1.0732499999999999e-4, -1.0] }',
+    text = SPEC.replace('"vehicle.crankLength" = { values = [0.006, 0.05] }',
                         '"motor.batteryCapacity" = { uniform = [0.2, 0.3] }\n'
                         '"vehicle.twistRate" = { uniform = [0.6, 1.2] }\n'
                         '[sampling]\nmethod = "lhs"\nsamples = 5\nseed = 7')

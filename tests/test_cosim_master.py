@@ -79,7 +79,7 @@ window = {WINDOW}
 
 [parameters]
 "motor.throttle" = {{ values = [0.8, 0.9] }}
-"vehicle.driveInertia" = {{ values = [1.0732499999999999e-4, -1.0] }}
+"vehicle.crankLength" = {{ values = [0.006, 0.05] }}
 """
 
 
@@ -120,7 +120,7 @@ def test_campaign_rows_equal_the_fmpy_masters(serial_native, spec_file, tmp_path
             # The same FMU message; the reference says it through fmpy's exception.
             assert got["error"].startswith("cosim-master: fmi2ExitInitializationMode failed with status 3 (error).")
             assert got["error"].split(": ", 1)[1] == ref["error"].split(": ", 1)[1]
-            assert "must be >= 0" in got["error"]
+            assert "invalid linkage" in got["error"]
 
 
 def test_the_vehicle_fmu_alone_equals_the_fmpy_master(tmp_path):

@@ -19,6 +19,7 @@ def test_archive_contents(fmu_path):
         names = set(z.namelist())
         assert names == {
             "modelDescription.xml",
+            "model.png",
             "binaries/linux64/FlappingWing.so",
             "documentation/index.html",
             "documentation/FlappingWing_ref.csv",
@@ -55,7 +56,9 @@ def test_contract_names_are_present(model_description):
     assert set(contract) <= names, set(contract) - names
 
 
-def test_only_fmi2_functions_are_exported(unzipped):
+def test_the_fmi2_and_fmi3_functions_are_exported(unzipped):
+    """The 44 FMI 2.0 functions and the 75 of fmi3Functions.h (the same binary serves the FMI
+    3.0 FMU; fmi_slave::harness lists the 3.0 names), nothing else."""
     so = pathlib.Path(unzipped) / "binaries" / "linux64" / "FlappingWing.so"
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
     symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
@@ -67,4 +70,7 @@ def test_only_fmi2_functions_are_exported(unzipped):
     SetContinuousStates GetDerivatives GetEventIndicators GetContinuousStates
     GetNominalsOfContinuousStates SetRealInputDerivatives GetRealOutputDerivatives DoStep
     CancelStep GetStatus GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
-    assert symbols == {"fmi2" + f for f in fmi2}
+    three = {x for x in symbols if x.startswith("fmi3")}
+    assert symbols - three == {"fmi2" + f for f in fmi2}
+    assert len(three) == 75 and {"fmi3InstantiateCoSimulation", "fmi3InstantiateModelExchange",
+                                 "fmi3DoStep", "fmi3EnterConfigurationMode"} <= three

@@ -32,6 +32,7 @@ def test_archive_and_capabilities(motor_fmu):
     with zipfile.ZipFile(motor_fmu) as z:
         assert set(z.namelist()) == {
             "modelDescription.xml",
+            "model.png",
             "binaries/linux64/DcMotorDrive.so",
             "documentation/index.html",
             "documentation/DcMotorDrive_ref.csv",
@@ -54,11 +55,14 @@ def exported(fmu, directory, identifier):
     return {line.split()[-1] for line in out.splitlines() if line.strip()}
 
 
-def test_only_fmi2_functions_are_exported(motor_fmu, fmu_path, tmp_path):
-    """Exactly the 44 FMI 2.0 functions, the same set as the vehicle's FMU (whose test lists
-    them by name): nothing of the vehicle leaks in, nothing is missing."""
+def test_the_fmi2_and_fmi3_functions_are_exported(motor_fmu, fmu_path, tmp_path):
+    """Exactly the 44 FMI 2.0 and 75 FMI 3.0 functions, the same set as the vehicle's FMU
+    (whose test lists the FMI 2.0 ones by name): nothing of the vehicle leaks in, nothing is
+    missing."""
     symbols = exported(motor_fmu, tmp_path / "drive", "DcMotorDrive")
-    assert len(symbols) == 44 and all(s.startswith("fmi2") for s in symbols), sorted(symbols)
+    assert len([s for s in symbols if s.startswith("fmi2")]) == 44, sorted(symbols)
+    assert len([s for s in symbols if s.startswith("fmi3")]) == 75, sorted(symbols)
+    assert len(symbols) == 119, sorted(symbols)
     assert symbols == exported(fmu_path, tmp_path / "wing", "FlappingWing")
 
 
