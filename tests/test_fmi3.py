@@ -220,6 +220,44 @@ def test_terminals_and_icons(model, members):
     assert got == members
 
 
+SSP3 = ROOT / "target" / "ssp" / "fmi3" / "FlappingVehicle.ssp"
+
+
+def test_the_fmi3_package_declares_what_its_fmi3_fmus_have():
+    """target/ssp/fmi3/FlappingVehicle.ssp is the package with the FMI 3.0 FMUs as resources;
+    its connectors were read from the FMI 2.0 descriptions, so every connector must be a
+    variable of the FMI 3.0 FMU with the same causality and unit."""
+    from cosim import ssp
+
+    system = ssp.read(packaged(SSP3))
+    for name, c in system.components.items():
+        with zipfile.ZipFile(c.fmu) as z:
+            root = ET.fromstring(z.read("modelDescription.xml"))
+        assert root.get("fmiVersion") == "3.0", name
+        variables = {e.get("name"): e for e in root.find("ModelVariables")}
+        for conn in c.connectors.values():
+            v = variables[conn.name]
+            assert v.get("causality") == conn.kind, (name, conn.name)
+            assert v.get("unit") == conn.unit, (name, conn.name)
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")
+def test_ecos_runs_the_fmi3_package_as_the_fmi2_package():
+    """ecos (ecospy 0.7.2) loads the FMI 3.0 package and runs it, 0.5 s from rest, to every
+    value its run of the FMI 2.0 package records (every Real output and connected input of
+    the 2.0 descriptions), bit for bit."""
+    from cosim import ecos_run, ssp
+    from cosim.fmpy_master import default_record
+
+    two_path = packaged(ROOT / "target" / "ssp" / "FlappingVehicle.ssp")
+    record = default_record(ssp.read(two_path))
+    three, _ = ecos_run.run(packaged(SSP3), 0.5, record=record)
+    two, _ = ecos_run.run(two_path, 0.5, record=record)
+    assert three.keys() == two.keys() and len(two) > 40
+    for k in two:
+        assert np.array_equal(np.asarray(three[k]), np.asarray(two[k])), k
+
+
 @pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")
 def test_ecos_runs_the_coupled_fmi3_fmus_as_the_fmi2_package():
     """ecos (ecospy 0.7.2, whose FMI 3.0 support covers co-simulation) couples the two FMI 3.0

@@ -13,7 +13,8 @@
 //!    documentation/<ID>_ref.csv.
 //!
 //! Then it writes the SSP package `target/ssp/FlappingVehicle.ssp` from both FMUs and the
-//! connection list of [`packaging::ssp`].
+//! connection list of [`packaging::ssp`], and the same package with the FMI 3.0 FMUs,
+//! `target/ssp/fmi3/FlappingVehicle.ssp`.
 //!
 //! `--model FlappingWing|DcMotorDrive` alone builds that FMU only (no SSP package);
 //! `--out-dir DIR` writes `DIR/fmu/` and `DIR/ssp/` instead of the target directory's. Other
@@ -150,6 +151,11 @@ fn run(action: Action) -> Result<(), String> {
             if models.len() == 2 {
                 let ssp = packaging::ssp::write_package(&fmu_dir, &out_dir.join("ssp"))?;
                 println!("wrote {}", ssp.display());
+                let ssp3 = packaging::ssp::write_fmi3_package(
+                    &fmu_dir,
+                    &out_dir.join("ssp").join("fmi3"),
+                )?;
+                println!("wrote {}", ssp3.display());
             }
             Ok(())
         }

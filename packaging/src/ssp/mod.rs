@@ -35,10 +35,29 @@ pub use xml_writing::{decimal, real};
 
 /// Writes `<dir>/FlappingVehicle.ssp` from the FMUs in `fmu_dir` (`<ID>.fmu`); returns its path.
 pub fn write_package(fmu_dir: &Path, dir: &Path) -> Result<std::path::PathBuf, String> {
-    let paths = COMPONENTS.map(|c| fmu_dir.join(format!("{}.fmu", c.model_identifier)));
+    write_package_of(fmu_dir, fmu_dir, dir)
+}
+
+/// Writes `<dir>/FlappingVehicle.ssp` with the FMI 3.0 FMUs of `fmu_dir/fmi3/` as its
+/// resources: the same system, connectors, connections, parameter sets and experiment, read
+/// from the FMI 2.0 FMUs of `fmu_dir` (the two standards' FMUs carry the same variables with
+/// the same names, units and causalities; a test checks it). ecos runs it.
+pub fn write_fmi3_package(fmu_dir: &Path, dir: &Path) -> Result<std::path::PathBuf, String> {
+    write_package_of(fmu_dir, &fmu_dir.join("fmi3"), dir)
+}
+
+/// The package with the interfaces read from the FMUs of `interfaces` and the FMU files of
+/// `resources` (both `<ID>.fmu`).
+fn write_package_of(
+    interfaces: &Path,
+    resources: &Path,
+    dir: &Path,
+) -> Result<std::path::PathBuf, String> {
+    let described = COMPONENTS.map(|c| interfaces.join(format!("{}.fmu", c.model_identifier)));
+    let paths = COMPONENTS.map(|c| resources.join(format!("{}.fmu", c.model_identifier)));
     let fmus = [
-        read_fmu_interface(&paths[0])?,
-        read_fmu_interface(&paths[1])?,
+        read_fmu_interface(&described[0])?,
+        read_fmu_interface(&described[1])?,
     ];
     let mut entries: Vec<(String, Vec<u8>)> = vec![(
         "SystemStructure.ssd".into(),
