@@ -135,6 +135,11 @@ pub enum Op {
     /// fmi3GetFloat64 with nValues one more than the references hold (FMI 3.0 only; must be
     /// refused).
     WrongValueCount,
+    /// fmi3SetUInt64 of the structural parameters to this value (FMI 3.0 only): 7 is valid,
+    /// 0 is no array size (fmi3ExitInitializationMode must then fail).
+    SetStructural(u64),
+    /// fmi3GetFloat64 of every array at its current size (FMI 3.0 only).
+    GetArrays,
 }
 
 const STEPS: [f64; 8] = [1e-3, 1e-3, 1e-2, 0.1, 1e9, 0.0, -1e-3, f64::NAN];
@@ -189,7 +194,10 @@ impl Op {
         match self {
             Op::SetupExperiment => Op::ExitConfiguration,
             Op::CancelStep => Op::EnterConfiguration,
-            Op::GetStatus(_) => Op::WrongValueCount,
+            Op::GetStatus(0) => Op::WrongValueCount,
+            Op::GetStatus(1) => Op::SetStructural(7),
+            Op::GetStatus(2) => Op::SetStructural(0),
+            Op::GetStatus(_) => Op::GetArrays,
             op => op,
         }
     }
@@ -245,6 +253,10 @@ pub fn allowed3(kind: Fmi2Type, s: S, op: Op) -> bool {
             ],
         ),
         Op::SetParameter | Op::BadParameter => only(ME | CS, &[Instantiated, Init]),
+        // A structural parameter in Configuration Mode only (there is none in an FMU without
+        // structural parameters, which never enters it).
+        Op::SetStructural(_) => only(ME | CS, &[Configuration]),
+        Op::GetArrays => only(ME | CS, &alive),
         Op::GetState
         | Op::SetState(_)
         | Op::FreeState(_)
@@ -313,7 +325,11 @@ pub fn allowed(kind: Fmi2Type, s: S, op: Op) -> bool {
         Op::NewDiscreteStates | Op::EnterContinuousTimeMode => only(ME, &[Event]),
         Op::CompletedIntegratorStep | Op::MoveStates(_) => only(ME, &[Continuous]),
         Op::SetTime(_) => only(ME, &[Event, Continuous]),
-        Op::EnterConfiguration | Op::ExitConfiguration | Op::WrongValueCount => false,
+        Op::EnterConfiguration
+        | Op::ExitConfiguration
+        | Op::WrongValueCount
+        | Op::SetStructural(_)
+        | Op::GetArrays => false,
         Op::GetDerivatives => only(ME, &[Event, Continuous, Terminated, Error]),
     }
 }

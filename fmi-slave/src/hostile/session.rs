@@ -19,6 +19,8 @@ struct Saved {
     state: S,
     time: f64,
     bad: bool,
+    /// The structural parameters (FMI 3.0): their value and whether it is no size.
+    structural: (u64, bool),
 }
 
 /// What went wrong in a sequence.
@@ -51,6 +53,8 @@ pub struct Session<M: Model> {
     state: S,
     time: f64,
     bad: bool,
+    /// FMI 3.0: the structural parameters' current value and whether it is invalid (0).
+    structural: (u64, bool),
     saved: Vec<Saved>,
     _m: std::marker::PhantomData<M>,
 }
@@ -72,6 +76,7 @@ impl<M: Model> Session<M> {
             state: S::Instantiated,
             time: 0.0,
             bad: false,
+            structural: (Self::structural_start(), false),
             saved: Vec::new(),
             _m: std::marker::PhantomData,
         }
@@ -93,6 +98,16 @@ impl<M: Model> Session<M> {
         // SAFETY: as in `phase`; no other reference exists during this call.
         unsafe { &mut *(self.c as *mut Instance<M>) }.set_fatal();
         self.state = S::Fatal;
+    }
+
+    /// The start value of the table's structural parameters (0 if there are none).
+    fn structural_start() -> u64 {
+        M::variables()
+            .iter()
+            .find(|v| v.structural)
+            .and_then(|v| v.start_text())
+            .and_then(|t| t.parse().ok())
+            .unwrap_or(0)
     }
 
     fn real_vrs() -> Vec<u32> {
@@ -192,6 +207,7 @@ impl<M: Model> Session<M> {
                             state: self.state,
                             time: self.time,
                             bad: self.bad,
+                            structural: self.structural,
                         });
                     }
                     s
@@ -221,7 +237,8 @@ impl<M: Model> Session<M> {
                 }
                 Op::SerializeRoundTrip(i) | Op::DamagedBlob(i) => {
                     let from = &self.saved[i % n_saved];
-                    let (ptr, state, time, bad) = (from.ptr, from.state, from.time, from.bad);
+                    let (ptr, state, time, bad, structural) =
+                        (from.ptr, from.state, from.time, from.bad, from.structural);
                     let mut size = 0usize;
                     let s = fmi2SerializedFMUstateSize::<M>(c, ptr, &mut size);
                     if s != Fmi2Status::Ok {
@@ -244,6 +261,7 @@ impl<M: Model> Session<M> {
                             state,
                             time,
                             bad,
+                            structural,
                         });
                     }
                     s
@@ -292,9 +310,11 @@ impl<M: Model> Session<M> {
                         fmi2SetContinuousStates::<M>(c, x.as_ptr(), nx)
                     }
                 }
-                Op::EnterConfiguration | Op::ExitConfiguration | Op::WrongValueCount => {
-                    return Err(format!("{op:?} is an FMI 3.0 op"))
-                }
+                Op::EnterConfiguration
+                | Op::ExitConfiguration
+                | Op::WrongValueCount
+                | Op::SetStructural(_)
+                | Op::GetArrays => return Err(format!("{op:?} is an FMI 3.0 op")),
                 Op::GetDerivatives => {
                     let mut dx = vec![0.0; nx];
                     let s = fmi2GetDerivatives::<M>(c, dx.as_mut_ptr(), nx);
@@ -357,10 +377,14 @@ impl<M: Model> Session<M> {
                     // fmi3EnterConfigurationMode refuses an FMU without structural parameters.
                     Op::EnterConfiguration => !M::variables().iter().any(|v| v.structural),
                     Op::SetInputs(_) if self.state == S::Configuration => true,
-                    Op::GetReals if before_init && self.standard == Standard::Fmi3 => true,
+                    Op::GetReals | Op::GetArrays
+                        if before_init && self.standard == Standard::Fmi3 =>
+                    {
+                        true
+                    }
                     Op::DoStep(h) => !(h > 0.0 && h.is_finite()),
                     Op::SetInputs(x) | Op::SetTime(x) | Op::MoveStates(x) => !x.is_finite(),
-                    Op::ExitInit => self.bad,
+                    Op::ExitInit => self.bad || self.structural.1,
                     Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) => true,
                     Op::SetState(_) | Op::FreeState(_) | Op::SerializeRoundTrip(_) => {
                         self.saved.is_empty()
@@ -368,11 +392,12 @@ impl<M: Model> Session<M> {
                     Op::GetStatus(k) => k == 7,
                     // Outputs may not be computable in Error (e.g. after refused settings)
                     // or after a model-exchange host moved the states far.
-                    Op::GetReals | Op::GetDerivatives => {
+                    Op::GetReals | Op::GetDerivatives | Op::GetArrays => {
                         matches!(
                             self.state,
                             S::Error | S::Init | S::Terminated | S::StepFailed
                         ) || self.bad
+                            || self.structural.1
                             || self.kind == Fmi2Type::ModelExchange
                     }
                     _ => false,
@@ -408,8 +433,8 @@ impl<M: Model> Session<M> {
             Op::GetStatus(k) => must(k == 0 || k == 2 || k == 3, "only kinds 0, 2, 3 answer")?,
             Op::ExitInit => {
                 must(
-                    !self.bad,
-                    "fmi2ExitInitializationMode accepted a NaN parameter",
+                    !self.bad && !self.structural.1,
+                    "fmiExitInitializationMode accepted a NaN parameter or a zero array size",
                 )?;
                 self.state = match self.kind {
                     Fmi2Type::CoSimulation => S::StepComplete,
@@ -430,15 +455,18 @@ impl<M: Model> Session<M> {
                 self.state = S::Instantiated;
                 self.time = 0.0;
                 self.bad = false;
+                self.structural = (Self::structural_start(), false);
             }
             Op::SetupExperiment => self.time = 0.0,
             Op::BadParameter => self.bad = true,
+            Op::SetStructural(n) => self.structural = (n, n == 0),
             Op::SetParameter => self.bad = false,
             Op::EnterEventMode => self.state = S::Event,
             Op::EnterContinuousTimeMode => self.state = S::Continuous,
             Op::SetState(i) => {
                 let s = &self.saved[i % self.saved.len()];
-                (self.state, self.time, self.bad) = (s.state, s.time, s.bad);
+                (self.state, self.time, self.bad, self.structural) =
+                    (s.state, s.time, s.bad, s.structural);
             }
             _ => {}
         }

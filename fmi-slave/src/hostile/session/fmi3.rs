@@ -123,6 +123,7 @@ impl<M: Model> Session<M> {
                             state: self.state,
                             time: self.time,
                             bad: self.bad,
+                            structural: self.structural,
                         });
                     }
                     s
@@ -150,7 +151,8 @@ impl<M: Model> Session<M> {
                 }
                 Op::SerializeRoundTrip(i) | Op::DamagedBlob(i) => {
                     let from = &self.saved[i % n_saved];
-                    let (ptr, state, time, bad) = (from.ptr, from.state, from.time, from.bad);
+                    let (ptr, state, time, bad, structural) =
+                        (from.ptr, from.state, from.time, from.bad, from.structural);
                     let mut size = 0usize;
                     let s = fmi3SerializedFMUStateSize::<M>(c, ptr, &mut size);
                     if s != Fmi3Status::Ok {
@@ -173,6 +175,7 @@ impl<M: Model> Session<M> {
                             state,
                             time,
                             bad,
+                            structural,
                         });
                     }
                     s
@@ -212,6 +215,28 @@ impl<M: Model> Session<M> {
                             fmi3GetNominalsOfContinuousStates::<M>(c, dx.as_mut_ptr(), nx)
                         }
                     }
+                }
+                Op::SetStructural(n) => {
+                    let vrs: Vec<u32> = t.0.iter().filter(|v| v.structural).map(|v| v.vr).collect();
+                    let values = vec![n; vrs.len()];
+                    if vrs.is_empty() {
+                        // No structural parameter: a UInt64 reference that is none.
+                        fmi3SetUInt64::<M>(c, &u32::MAX, 1, &n, 1)
+                    } else {
+                        fmi3SetUInt64::<M>(
+                            c,
+                            vrs.as_ptr(),
+                            vrs.len(),
+                            values.as_ptr(),
+                            values.len(),
+                        )
+                    }
+                }
+                Op::GetArrays => {
+                    let vrs: Vec<u32> = M::arrays().iter().map(|a| a.vr).collect();
+                    let n = usize::try_from(self.structural.0).unwrap_or(0) * vrs.len();
+                    let mut v = vec![0.0; n];
+                    fmi3GetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n)
                 }
                 Op::SetupExperiment | Op::GetStatus(_) | Op::CancelStep => {
                     return Err(format!("{op:?} is an FMI 2.0 op"))
