@@ -9,9 +9,11 @@ the fmpy master uses, every variable resolved to its value reference.
 
 Each chunk runs in its own process: an FMU that crashes (a segfault, an abort) costs the run
 it was running, kept as failed with the signal, and the rest of the chunk goes on in a new
-process.
+process. An FMU that hangs is stopped alike: a run that gives no result within
+COSIM_RUN_TIMEOUT seconds (default 120; the project's FMUs bound every call by their work
+budget, well under a second) has its process killed and is kept as failed, saying so.
 
-    build: cargo build --release -p cosim-master   (scripts/setup.sh and scripts/test.sh do)
+    build: cargo build --release -p cosim-master   (scripts/run.sh and scripts/test.sh do)
     override: COSIM_MASTER=/path/to/cosim-master
 """
 
@@ -166,13 +168,24 @@ def _died(code: int, stderr: str) -> str:
     return f"the co-simulation master process died with {how} during this run" + (f" (stderr: {' | '.join(tail)})" if tail else "")
 
 
+#: Seconds a run may take before its master process is killed (COSIM_RUN_TIMEOUT).
+RUN_TIMEOUT = 120.0
+
+
+def run_timeout() -> float:
+    """COSIM_RUN_TIMEOUT [s], or RUN_TIMEOUT."""
+    return float(os.environ.get("COSIM_RUN_TIMEOUT", RUN_TIMEOUT))
+
+
 def run_chunk(job_: dict, requests: list[dict], on_result: Callable[[dict], None] | None = None,
               timeout: float | None = None) -> list[dict]:
     """Runs `requests` (run lines) through master processes; returns one decoded result per
     request, in order. A run the master was running when its process died is a failed result
-    naming the signal; the runs after it go to a new process. `on_result` sees each result as
-    it arrives."""
+    naming the signal, and a run that gave no result within `run_timeout()` seconds has its
+    process killed and is a failed result saying so; the runs after it go to a new process.
+    `on_result` sees each result as it arrives."""
     exe = binary()
+    limit = run_timeout()
     header = json.dumps({k: v for k, v in job_.items() if k != "trace_names"})
     pending = list(requests)
     results: dict[int, dict] = {}
@@ -195,18 +208,33 @@ def run_chunk(job_: dict, requests: list[dict], on_result: Callable[[dict], None
             writer = threading.Thread(target=feed, daemon=True)
             writer.start()
             answered = 0
+            last = [time.perf_counter()]
+            hung = threading.Event()
+
+            def watch(proc=proc):
+                # A run with no result for `limit` seconds: the FMU hangs; kill its process.
+                while proc.poll() is None:
+                    if time.perf_counter() - last[0] > limit:
+                        hung.set()
+                        proc.kill()
+                        return
+                    time.sleep(0.05)
+
+            watchdog = threading.Thread(target=watch, daemon=True)
+            watchdog.start()
             try:
                 for line in proc.stdout:
                     r = decode(line)
                     results[r["run_id"]] = r
                     answered += 1
-                    clock = time.perf_counter()
+                    clock = last[0] = time.perf_counter()
                     if on_result is not None:
                         on_result(r)
             finally:
                 proc.stdout.close()
                 code = proc.wait(timeout=timeout)
                 writer.join()
+                watchdog.join()
             err.seek(0)
             stderr = err.read()
         if code == 2 and answered == 0:
@@ -214,7 +242,9 @@ def run_chunk(job_: dict, requests: list[dict], on_result: Callable[[dict], None
         pending = pending[answered:]
         if pending:
             culprit = pending.pop(0)
-            r = {"run_id": culprit["run_id"], "status": "failed", "error": _died(code, stderr), "metrics": {},
+            why = (f"the run gave no result within {limit:g} s (COSIM_RUN_TIMEOUT): its master process was killed"
+                   if hung.is_set() else _died(code, stderr))
+            r = {"run_id": culprit["run_id"], "status": "failed", "error": why, "metrics": {},
                  "wall_s": time.perf_counter() - clock, "loop_s": None, "do_step_s": [], "steps": 0}
             clock = time.perf_counter()
             results[r["run_id"]] = r

@@ -236,8 +236,8 @@ BROKEN_C = r"""
 #include <stdlib.h>
 #include <string.h>
 /* A deliberately broken co-simulation FMU: the crank turns at 3 Hz; with crash = 1 its doStep
-   dereferences NULL after 0.1 s, with crash = 2 it aborts. Value references: 0 crankAngle,
-   1..7 the other outputs (0), 100 crash. */
+   dereferences NULL after 0.1 s, with crash = 2 it aborts, with crash = 3 it never returns
+   after 0.1 s. Value references: 0 crankAngle, 1..7 the other outputs (0), 100 crash. */
 typedef struct { double t, crash; } inst;
 void *fmi2Instantiate(const char *n, int k, const char *g, const char *r, const void *cb, int v, int l) { return calloc(1, sizeof(inst)); }
 void fmi2FreeInstance(void *c) { free(c); }
@@ -259,6 +259,7 @@ int fmi2DoStep(void *c, double t, double h, int x) {
     inst *s = c;
     if (s->crash == 1.0 && t > 0.1) *(volatile int *)0 = 1;
     if (s->crash == 2.0) abort();
+    if (s->crash == 3.0 && t > 0.1) for (volatile int spin = 1; spin;) {}
     s->t = t + h;
     return 0;
 }
@@ -301,3 +302,20 @@ def test_a_crashing_fmu_costs_only_its_run(tmp_path):
     assert "died with signal 6 (SIGABRT) during this run" in rows[3]["error"]
     for r in rows[0::2]:
         assert r["error"] is None and abs(r["frequency_Hz"] - 3.0) < 1e-9 and r["revolutions"] == 1.0
+
+
+def test_a_hanging_fmu_costs_only_its_run(tmp_path, monkeypatch):
+    """A run whose FMU never returns from fmi2DoStep gives no result within COSIM_RUN_TIMEOUT:
+    its master process is killed, the run is kept as failed saying so, and the runs after it
+    go on in a new process."""
+    monkeypatch.setenv("COSIM_RUN_TIMEOUT", "2")
+    fmu = broken_fmu(tmp_path)
+    spec = tmp_path / "hang.toml"
+    spec.write_text(f'[system]\nfmu = "{fmu}"\n[experiment]\nstop_time = 0.9\nwindow = 0.9\n'
+                    '[parameters]\n"vehicle.crash" = { values = [0.0, 3.0, 0.0] }\n')
+    t0 = time.perf_counter()
+    s = campaign.run_campaign(spec, tmp_path / "out", serial=True, progress=False)
+    rows = rows_of(tmp_path / "out" / "results.parquet")
+    assert s["complete"] and [r["status"] for r in rows] == ["ok", "failed", "ok"], rows
+    assert "no result within 2 s" in rows[1]["error"], rows[1]["error"]
+    assert time.perf_counter() - t0 < 30
