@@ -24,6 +24,7 @@ pub fn check_model3<M: Model>(f: &Fixture) {
         ("FMI 3.0 instantiate", check_instantiate3::<M>),
         ("FMI 3.0 same numbers as FMI 2.0", check_same_numbers::<M>),
         ("FMI 3.0 state machine", check_state_machine3::<M>),
+        ("FMI 3.0 refusals as FMI 2.0's", check_same_refusals::<M>),
         ("FMI 3.0 FMU states", check_fmu_states3::<M>),
         ("FMI 3.0 random sequences", check_random_sequences3::<M>),
     ];
@@ -493,6 +494,129 @@ pub fn check_state_machine3<M: Model>(f: &Fixture) {
             "{}",
             v.name
         );
+    }
+}
+
+/// The last message of an FMI 2.0 slave in FMI 3.0's words: the function, type and state
+/// names and the test instance's name.
+fn in_fmi3_words(m: &str) -> String {
+    [
+        ("fmi2GetReal", "fmi3GetFloat64"),
+        ("fmi2SetReal", "fmi3SetFloat64"),
+        ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+        ("fmi2", "fmi3"),
+        (" Real variable", " Float64 variable"),
+        ("StepComplete", "StepMode"),
+        ("StepFailed", "StepDiscarded"),
+        ("`test`", "`test3`"),
+    ]
+    .iter()
+    .fold(m.to_owned(), |m, (a, b)| m.replace(a, b))
+}
+
+/// What the FMI 2.0 FMU refuses, the FMI 3.0 FMU refuses with the same message (in FMI
+/// 3.0's function and type names): an unknown value reference, a non-finite input, a fixed
+/// parameter after initialisation, a bad step size, a communication point that is not the
+/// instance's time, a corrupted FMU state.
+pub fn check_same_refusals<M: Model>(f: &Fixture) {
+    use crate::exports::*;
+    use crate::exports3::*;
+    type Two<M> = fn(&Slave<M>) -> Fmi2Status;
+    type Three<M> = fn(&Slave3<M>) -> Fmi3Status;
+    let cases: [(&str, Two<M>, Three<M>); 6] = [
+        (
+            "unknown value reference",
+            |s| {
+                let mut v = 0.0;
+                // SAFETY: live instance; one reference and one value.
+                unsafe { fmi2GetReal::<M>(s.c, &(u32::MAX - 1), 1, &mut v) }
+            },
+            |s| {
+                let mut v = 0.0;
+                // SAFETY: live instance; one reference and one value.
+                unsafe { fmi3GetFloat64::<M>(s.c, &(u32::MAX - 1), 1, &mut v, 1) }
+            },
+        ),
+        (
+            "NaN input",
+            |s| s.set_inputs(&vec![f64::NAN; table::<M>().inputs().len()]),
+            |s| s.set_inputs(&vec![f64::NAN; table::<M>().inputs().len()]),
+        ),
+        (
+            "step size -1",
+            |s| s.step(0.0, -1.0),
+            |s| s.step(0.0, -1.0).0,
+        ),
+        (
+            "communication point 1 s ahead",
+            |s| s.step(1.0, 1e-3),
+            |s| s.step(1.0, 1e-3).0,
+        ),
+        (
+            "fixed parameter after initialisation",
+            |s| {
+                let vr = table::<M>()
+                    .0
+                    .iter()
+                    .find(|v| matches!(v.access, Access::RealParameter { .. }))
+                    .unwrap()
+                    .vr;
+                // SAFETY: live instance; one reference and one value.
+                unsafe { fmi2SetReal::<M>(s.c, &vr, 1, &1.0) }
+            },
+            |s| {
+                let vr = table::<M>()
+                    .0
+                    .iter()
+                    .find(|v| matches!(v.access, Access::RealParameter { .. }))
+                    .unwrap()
+                    .vr;
+                // SAFETY: live instance; one reference and one value.
+                unsafe { fmi3SetFloat64::<M>(s.c, &vr, 1, &1.0, 1) }
+            },
+        ),
+        (
+            "corrupted FMU state",
+            |s| {
+                let saved = s.save();
+                let mut size = 0;
+                let mut p: crate::types::Fmi2FmuState = std::ptr::null_mut();
+                // SAFETY: live instance and state; the buffer has `size` bytes.
+                unsafe {
+                    fmi2SerializedFMUstateSize::<M>(s.c, saved.ptr(), &mut size);
+                    let mut b = vec![0 as crate::types::Fmi2Byte; size];
+                    fmi2SerializeFMUstate::<M>(s.c, saved.ptr(), b.as_mut_ptr(), size);
+                    b[size / 2] ^= 1;
+                    let st = fmi2DeSerializeFMUstate::<M>(s.c, b.as_ptr(), size, &mut p);
+                    s.free_state(saved);
+                    st
+                }
+            },
+            |s| {
+                let saved = s.save();
+                let mut b = s.serialize(&saved);
+                let n = b.len();
+                b[n / 2] ^= 1;
+                let st = s.deserialize(&b).0;
+                s.free_state(saved);
+                st
+            },
+        ),
+    ];
+    for (what, two, three) in cases {
+        let s2 = Slave::<M>::co_simulation();
+        s2.init(f.parameters);
+        let s3 = Slave3::<M>::co_simulation();
+        s3.init(f.parameters);
+        assert_eq!(two(&s2), Fmi2Status::Error, "{what}: FMI 2.0");
+        assert_eq!(three(&s3), Fmi3Status::Error, "{what}: FMI 3.0");
+        let m2 = s2
+            .log()
+            .entries()
+            .last()
+            .map(|e| e.message.clone())
+            .unwrap_or_default();
+        assert_eq!(in_fmi3_words(&m2), s3.last_message(), "{what}");
     }
 }
 
