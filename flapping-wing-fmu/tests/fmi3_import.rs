@@ -1,9 +1,10 @@
 //! The FMI 3.0 FMU through the `fmi` crate's FMI 3.0 importer (rust-fmi 0.8, feature fmi3).
 //!
-//! rust-fmi 0.8 cannot read this FMU's modelDescription.xml (nor the Reference FMUs'): its
-//! FMI 3.0 schema has no `unit` and `displayUnit` on Float64 and no `A` on BaseUnit, and it
-//! refuses unknown attributes. The test asserts that refusal, so that it fails (and this file
-//! is revisited) when rust-fmi reads the standard's attributes; then it imports a copy of the
+//! rust-fmi 0.8 cannot read this FMU's modelDescription.xml: its FMI 3.0 schema has no `unit`
+//! and `displayUnit` on Float64 (the standard has them; the Reference FMUs put their units in
+//! TypeDefinitions instead) and no `A` on BaseUnit, and it refuses unknown attributes. The
+//! test asserts that refusal, so that it fails (and this file is revisited) when rust-fmi
+//! reads the standard's attributes; then it imports a copy of the
 //! FMU without the units and drives the binary through rust-fmi's FMI 3.0 instance API:
 //! Configuration Mode with `strips`, prescribed speed, 100 doSteps, the arrays. Skipped without
 //! target/fmu/fmi3/FlappingWing.fmu unless FMU_REQUIRED=1 (as scripts/test.sh sets).

@@ -55,9 +55,9 @@ pub fn check_model_description3<M: Model>(f: &Fixture) {
         M::TIME_VR
     );
     // rust-fmi 0.8's FMI 3.0 schema cannot read it: it lacks `unit` and `displayUnit` on
-    // Float64 and `A` on BaseUnit, and refuses unknown attributes (the Reference FMUs fail
-    // alike). The standard's XSD is checked by `fmpy validate` (tests/test_fmi3.py); here
-    // quick-xml reads the structure.
+    // Float64 (the Reference FMUs declare units through TypeDefinitions instead) and `A` on
+    // BaseUnit, and refuses unknown attributes. The standard's XSD is checked by `fmpy
+    // validate` (tests/test_fmi3.py); here quick-xml reads the structure.
     let (mut elements, mut outputs_read, mut derivatives_read) = (Vec::new(), 0, 0);
     let mut reader = quick_xml::Reader::from_str(&x);
     loop {
