@@ -5,7 +5,7 @@
 use std::ffi::c_int;
 
 use super::ffi::*;
-use crate::instance::{Call, CallResult, Failure, Instance, Logger};
+use crate::instance::{Call, Failure, Instance, Logger};
 use crate::model::{guid, Model};
 use crate::types::*;
 
@@ -114,11 +114,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     categories: *const Fmi2String,
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SetDebugLogging", Call::SetDebugLogging, |inst| {
-        let ptrs = slice(categories, n, "categories[]")?;
-        let names: Vec<String> = ptrs
-            .iter()
-            .map(|&p| c_str_arg(p).ok_or_else(|| Failure::error("a category is NULL")))
-            .collect::<CallResult<_>>()?;
+        let names = category_names(categories, n)?;
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
         inst.set_debug_logging(logging_on != FMI2_FALSE, &refs)
     })

@@ -2,7 +2,7 @@
 //! silent, the instance behind a component pointer, C arrays and out-pointers as slices.
 
 use std::cell::Cell;
-use std::ffi::{c_int, CStr, CString};
+use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Once, OnceLock};
 
@@ -192,4 +192,15 @@ pub(crate) fn c_str_arg(p: Fmi2String) -> Option<String> {
     }
     // SAFETY: non-NULL fmi2String arguments are NUL-terminated (standard).
     Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+/// The `categories` of fmi2SetDebugLogging / fmi3SetDebugLogging: `n` C strings, none NULL.
+pub(crate) fn category_names(
+    categories: *const *const c_char,
+    n: usize,
+) -> CallResult<Vec<String>> {
+    slice(categories, n, "categories[]")?
+        .iter()
+        .map(|&p| c_str_arg(p).ok_or_else(|| Failure::error("a category is NULL")))
+        .collect()
 }

@@ -6,7 +6,7 @@
 use std::ffi::c_char;
 
 use super::with_instance3;
-use crate::exports::ffi::{c_str_arg, c_string, guarded, slice, slice_mut};
+use crate::exports::ffi::{c_str_arg, c_string, category_names, guarded, slice, slice_mut};
 use crate::instance::{Call, CallResult, Failure, Instance, Logger, Standard};
 use crate::model::{token, Model};
 use crate::types::{Fmi2Status, Fmi2Type};
@@ -225,11 +225,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
     categories: *const Fmi3String,
 ) -> Fmi3Status {
     with_instance3::<M>(c, "fmi3SetDebugLogging", Call::SetDebugLogging, |inst| {
-        let ptrs = slice(categories, n, "categories[]")?;
-        let names: Vec<String> = ptrs
-            .iter()
-            .map(|&p| c_str_arg(p).ok_or_else(|| Failure::error("a category is NULL")))
-            .collect::<CallResult<_>>()?;
+        let names = category_names(categories, n)?;
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
         inst.set_debug_logging(logging_on != FMI3_FALSE, &refs)
     })

@@ -214,6 +214,16 @@ pub fn check_instantiate3<M: Model>(_: &Fixture) {
     drop(s);
 }
 
+/// The first Real parameter of the table.
+fn first_real_parameter<M: Model>() -> &'static crate::variables::Variable<M::Settings, M::Outputs>
+{
+    table::<M>()
+        .0
+        .iter()
+        .find(|v| matches!(v.access, Access::RealParameter { .. }))
+        .expect("a Real parameter")
+}
+
 /// The Real outputs of the table (every one, in table order).
 fn real_outputs<M: Model>() -> Vec<&'static str> {
     table::<M>()
@@ -325,11 +335,7 @@ pub fn check_state_machine3<M: Model>(f: &Fixture) {
         "{m}"
     );
     // In Terminated: the getters of parameters work, a step does not, reset leaves.
-    let param = table::<M>()
-        .0
-        .iter()
-        .find(|v| matches!(v.access, Access::RealParameter { .. }))
-        .expect("a Real parameter");
+    let param = first_real_parameter::<M>();
     assert_eq!(s.get_vrs(&[param.vr]).0, Fmi3Status::Ok, "{}", s.messages());
     assert_eq!(s.enter_initialization_mode(), Fmi3Status::Error);
     assert!(
@@ -554,26 +560,8 @@ pub fn check_same_refusals<M: Model>(f: &Fixture) {
         ),
         (
             "fixed parameter after initialisation",
-            |s| {
-                let vr = table::<M>()
-                    .0
-                    .iter()
-                    .find(|v| matches!(v.access, Access::RealParameter { .. }))
-                    .unwrap()
-                    .vr;
-                // SAFETY: live instance; one reference and one value.
-                unsafe { fmi2SetReal::<M>(s.c, &vr, 1, &1.0) }
-            },
-            |s| {
-                let vr = table::<M>()
-                    .0
-                    .iter()
-                    .find(|v| matches!(v.access, Access::RealParameter { .. }))
-                    .unwrap()
-                    .vr;
-                // SAFETY: live instance; one reference and one value.
-                unsafe { fmi3SetFloat64::<M>(s.c, &vr, 1, &1.0, 1) }
-            },
+            |s| s.set_real(first_real_parameter::<M>().name, 1.0),
+            |s| s.set_real(first_real_parameter::<M>().name, 1.0),
         ),
         (
             "corrupted FMU state",

@@ -14,6 +14,7 @@ use crate::types::*;
 use crate::variables::{Access, BaseType};
 
 /// A saved FMU state with what the oracle knew when it was taken.
+#[derive(Clone, Copy)]
 struct Saved {
     ptr: Fmi2FmuState,
     state: S,
@@ -98,6 +99,17 @@ impl<M: Model> Session<M> {
         // SAFETY: as in `phase`; no other reference exists during this call.
         unsafe { &mut *(self.c as *mut Instance<M>) }.set_fatal();
         self.state = S::Fatal;
+    }
+
+    /// A state saved now, at `ptr`, with what the oracle knows now.
+    fn saved_now(&self, ptr: Fmi2FmuState) -> Saved {
+        Saved {
+            ptr,
+            state: self.state,
+            time: self.time,
+            bad: self.bad,
+            structural: self.structural,
+        }
     }
 
     /// The start value of the table's structural parameters (0 if there are none).
@@ -202,13 +214,7 @@ impl<M: Model> Session<M> {
                     let mut p: Fmi2FmuState = null_mut();
                     let s = fmi2GetFMUstate::<M>(c, &mut p);
                     if s == Fmi2Status::Ok {
-                        self.saved.push(Saved {
-                            ptr: p,
-                            state: self.state,
-                            time: self.time,
-                            bad: self.bad,
-                            structural: self.structural,
-                        });
+                        self.saved.push(self.saved_now(p));
                     }
                     s
                 }
@@ -236,9 +242,8 @@ impl<M: Model> Session<M> {
                     s
                 }
                 Op::SerializeRoundTrip(i) | Op::DamagedBlob(i) => {
-                    let from = &self.saved[i % n_saved];
-                    let (ptr, state, time, bad, structural) =
-                        (from.ptr, from.state, from.time, from.bad, from.structural);
+                    let from = self.saved[i % n_saved];
+                    let ptr = from.ptr;
                     let mut size = 0usize;
                     let s = fmi2SerializedFMUstateSize::<M>(c, ptr, &mut size);
                     if s != Fmi2Status::Ok {
@@ -256,13 +261,7 @@ impl<M: Model> Session<M> {
                     let mut p: Fmi2FmuState = null_mut();
                     let s = fmi2DeSerializeFMUstate::<M>(c, bytes.as_ptr(), size, &mut p);
                     if s == Fmi2Status::Ok {
-                        self.saved.push(Saved {
-                            ptr: p,
-                            state,
-                            time,
-                            bad,
-                            structural,
-                        });
+                        self.saved.push(Saved { ptr: p, ..from });
                     }
                     s
                 }

@@ -106,17 +106,11 @@ impl<M: Model> Default for Core<M> {
 }
 
 impl<M: Model> Core<M> {
-    /// Checks a restored or deserialised core by content, as set values are checked: finite
-    /// inputs, input derivatives, states and times, a valid tolerance, a step status that
-    /// fits the state, and settings that build the model in every state after
-    /// initialisation. The first violation is returned.
-    pub fn validate_content(&self) -> Result<(), String> {
-        self.validate_content_for(Standard::Fmi2)
-    }
-
-    /// [`Core::validate_content`] for an instance of `standard`: FMI 3.0 also takes
-    /// settings that do not build in Terminated (where an fmi3Error leads, like FMI 2.0's
-    /// Error state).
+    /// Checks a restored or deserialised core of an instance of `standard` by content, as set
+    /// values are checked: finite inputs, input derivatives, states and times, a valid
+    /// tolerance, a step status that fits the state, and settings that build the model in
+    /// every state after initialisation but where an error leads (FMI 2.0's Error, FMI 3.0's
+    /// Terminated). The first violation is returned.
     pub fn validate_content_for(&self, standard: Standard) -> Result<(), String> {
         let t = table::<M>();
         for (v, x) in t.inputs().iter().zip(&self.inputs) {

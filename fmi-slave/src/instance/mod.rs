@@ -385,7 +385,7 @@ impl<M: Model> Instance<M> {
     pub fn enter_configuration_mode(&mut self) -> CallResult {
         if !self.has_structural_parameters() {
             return Err(Failure::error(
-                "this FMU has no structural parameters: there is nothing to configure (FMI 3.0 section 2.3.3)",
+                "this FMU has no structural parameters: there is nothing to configure (FMI 3.0 section 2.3.6)",
             ));
         }
         self.core.phase = Phase::ConfigurationMode;

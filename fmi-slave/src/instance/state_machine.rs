@@ -94,22 +94,18 @@ pub(super) fn phases_of(kind: Fmi2Type, standard: Standard) -> &'static [Phase] 
 }
 
 impl Phase {
-    /// The name of the state in FMI 2.0.
-    pub fn name(self) -> &'static str {
-        self.name_in(Standard::Fmi2)
-    }
-
     /// The standard's name of the state (FMI 3.0 calls StepComplete StepMode and
     /// StepFailed StepDiscarded).
     pub fn name_in(self, standard: Standard) -> &'static str {
         match (self, standard) {
             (Phase::StepComplete, Standard::Fmi3) => "StepMode",
             (Phase::StepFailed, Standard::Fmi3) => "StepDiscarded",
-            _ => self.name_fmi2(),
+            _ => self.name(),
         }
     }
 
-    fn name_fmi2(self) -> &'static str {
+    /// The name of the state in FMI 2.0.
+    pub fn name(self) -> &'static str {
         match self {
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "InitializationMode",
@@ -271,11 +267,6 @@ pub enum Call {
 }
 
 impl Call {
-    /// The states in which the call is allowed in FMI 2.0.
-    pub fn mask(self) -> u32 {
-        self.mask_in(Standard::Fmi2)
-    }
-
     /// The states in which the call is allowed in a standard.
     #[inline]
     pub fn mask_in(self, standard: Standard) -> u32 {
@@ -396,12 +387,6 @@ impl Call {
             | Call::GetNominalsOfContinuousStates => Interface::ModelExchange,
             _ => Interface::Common,
         }
-    }
-
-    /// Names of the FMI 2.0 states of an instance of `kind` in which the call is allowed,
-    /// for messages.
-    pub fn allowed_states(self, kind: Fmi2Type) -> String {
-        self.allowed_states_in(kind, Standard::Fmi2)
     }
 
     /// Names of the states of an instance of `kind` and `standard` in which the call is

@@ -4,7 +4,33 @@ use super::*;
 use crate::model::Model;
 use crate::variables::{Access, ArrayOutput, BaseType, Variable};
 
+/// FMI 3.0: the refusal of a get or set whose `nValues` is not what its references hold.
+fn value_count(n_values: usize, n_refs: usize, expected: usize) -> CallResult {
+    if n_values == expected {
+        return Ok(());
+    }
+    Err(Failure::error(format!(
+        "nValues is {n_values}; the {n_refs} value references hold {expected} values"
+    )))
+}
+
 impl<M: Model> Instance<M> {
+    /// FMI 3.0: calculated values do not exist before initialisation (in Instantiated and
+    /// Configuration Mode only start values can be read); `what` names the variable.
+    fn refuse_calculated_before_init(&self, what: &str) -> CallResult {
+        if !matches!(
+            self.core.phase,
+            Phase::Instantiated | Phase::ConfigurationMode
+        ) {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "{what} has no value in state {}; outputs are computed from {}",
+            self.core.phase.name_in(self.standard),
+            self.api("EnterInitializationMode")
+        )))
+    }
+
     /// The value reference of the independent variable `time` (FMI 3.0 only).
     fn time_vr(&self) -> Option<u32> {
         (self.standard == Standard::Fmi3).then_some(M::TIME_VR)
@@ -91,17 +117,8 @@ impl<M: Model> Instance<M> {
                 Access::RealOutput { .. } | Access::RealDerivative { .. }
             );
         }
-        if needs_outputs
-            && matches!(
-                self.core.phase,
-                Phase::Instantiated | Phase::ConfigurationMode
-            )
-        {
-            return Err(Failure::error(format!(
-                "a calculated variable has no value in state {}; outputs are computed from {}",
-                self.core.phase.name_in(self.standard),
-                self.api("EnterInitializationMode")
-            )));
+        if needs_outputs {
+            self.refuse_calculated_before_init("a calculated variable")?;
         }
         let outputs = if needs_outputs {
             Some(self.outputs()?)
@@ -218,13 +235,7 @@ impl<M: Model> Instance<M> {
             }
             expected += 1;
         }
-        if n_values != expected {
-            return Err(Failure::error(format!(
-                "nValues is {n_values}; the {} value references hold {expected} values",
-                vrs.len()
-            )));
-        }
-        Ok(())
+        value_count(n_values, vrs.len(), expected)
     }
 
     /// fmi3GetFloat64: the scalars as fmi2GetReal, each array's current elements in turn
@@ -240,21 +251,11 @@ impl<M: Model> Instance<M> {
                 at += 1;
                 continue;
             };
-            if matches!(
-                self.core.phase,
-                Phase::Instantiated | Phase::ConfigurationMode
-            ) {
-                return Err(Failure::error(format!(
-                    "`{}` is calculated and has no value in state {}; outputs are computed from {}",
-                    a.name,
-                    self.core.phase.name_in(self.standard),
-                    self.api("EnterInitializationMode")
-                )));
-            }
+            self.refuse_calculated_before_init(&format!("the array `{}`", a.name))?;
             let n = self.array_len(a);
-            let (t, u) = (self.time(), self.core.inputs.clone());
+            let (t, u) = (self.time(), &self.core.inputs);
             let out = &mut values[at..at + n];
-            self.with_model(a.name, |m, x| m.array_output(t, x, &u, a.index, out))?;
+            self.with_model(a.name, |m, x| m.array_output(t, x, u, a.index, out))?;
             at += n;
         }
         Ok(())
@@ -298,14 +299,7 @@ impl<M: Model> Instance<M> {
         for &vr in vrs {
             self.structural(vr)?;
         }
-        if values.len() != vrs.len() {
-            return Err(Failure::error(format!(
-                "nValues is {}; the {} value references hold {} values",
-                values.len(),
-                vrs.len(),
-                vrs.len()
-            )));
-        }
+        value_count(values.len(), vrs.len(), vrs.len())?;
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
             if let Access::IntegerParameter { get, .. } = self.structural(vr)?.access {
                 *out = u64::try_from(get(&self.core.settings)).unwrap_or(0);
@@ -315,16 +309,9 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi3SetUInt64: a structural parameter, in Configuration Mode only (FMI 3.0 section
-    /// 2.3.3); its range is checked with the other parameters at fmi3ExitInitializationMode.
+    /// 2.3.6); its range is checked with the other parameters at fmi3ExitInitializationMode.
     pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> CallResult {
-        if values.len() != vrs.len() {
-            return Err(Failure::error(format!(
-                "nValues is {}; the {} value references hold {} values",
-                values.len(),
-                vrs.len(),
-                vrs.len()
-            )));
-        }
+        value_count(values.len(), vrs.len(), vrs.len())?;
         let mut next = self.core.settings.clone();
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.structural(vr)?;

@@ -118,13 +118,7 @@ impl<M: Model> Session<M> {
                     let mut p: Fmi3FmuState = null_mut();
                     let s = fmi3GetFMUState::<M>(c, &mut p);
                     if s == Fmi3Status::Ok {
-                        self.saved.push(Saved {
-                            ptr: p,
-                            state: self.state,
-                            time: self.time,
-                            bad: self.bad,
-                            structural: self.structural,
-                        });
+                        self.saved.push(self.saved_now(p));
                     }
                     s
                 }
@@ -150,9 +144,8 @@ impl<M: Model> Session<M> {
                     s
                 }
                 Op::SerializeRoundTrip(i) | Op::DamagedBlob(i) => {
-                    let from = &self.saved[i % n_saved];
-                    let (ptr, state, time, bad, structural) =
-                        (from.ptr, from.state, from.time, from.bad, from.structural);
+                    let from = self.saved[i % n_saved];
+                    let ptr = from.ptr;
                     let mut size = 0usize;
                     let s = fmi3SerializedFMUStateSize::<M>(c, ptr, &mut size);
                     if s != Fmi3Status::Ok {
@@ -170,13 +163,7 @@ impl<M: Model> Session<M> {
                     let mut p: Fmi3FmuState = null_mut();
                     let s = fmi3DeserializeFMUState::<M>(c, bytes.as_ptr(), size, &mut p);
                     if s == Fmi3Status::Ok {
-                        self.saved.push(Saved {
-                            ptr: p,
-                            state,
-                            time,
-                            bad,
-                            structural,
-                        });
+                        self.saved.push(Saved { ptr: p, ..from });
                     }
                     s
                 }
