@@ -26,15 +26,15 @@ fn still_wing_gives_the_steady_finite_wing_lift() {
     );
     let ar = 2.0 * l4 / c;
     let af = ta * ar / (2.0 + ar);
-    let v = u * (ta.cos().powi(2) + af * af).sqrt();
+    let v = u * (libm::pow(libm::cos(ta), 2.0) + af * af).sqrt();
     let q = rho * u * v / 2.0 * c;
     let dn = q * 2.0 * PI * af;
     let re = u * c / p.flight.kinematic_viscosity;
-    let cdf = 0.89 / re.log10().powf(2.58);
+    let cdf = 0.89 / libm::pow(libm::log10(re), 2.58);
     let dfx = p.aero.suction_efficiency * 2.0 * PI * af * af * q
-        - cdf * rho * (u * ta.cos()).powi(2) / 2.0 * c;
-    let lift = l4 * (dn * ta.cos() + dfx * ta.sin());
-    let thrust = l4 * (dfx * ta.cos() - dn * ta.sin());
+        - cdf * rho * libm::pow(u * libm::cos(ta), 2.0) / 2.0 * c;
+    let lift = l4 * (dn * libm::cos(ta) + dfx * libm::sin(ta));
+    let thrust = l4 * (dfx * libm::cos(ta) - dn * libm::sin(ta));
     assert!(
         (loads.lift - lift).abs() < 1e-9 * lift,
         "{} vs {lift}",
@@ -115,7 +115,7 @@ fn stalled_strips_carry_no_chordwise_force() {
         assert!(s.separated);
         assert_eq!(s.chordwise, 0.0);
         // Separated normal force: Cdcf rho Vhat Vn / 2 c dy + dNa / 2.
-        assert!((s.thrust + s.normal * s.pitch.sin()).abs() < 1e-15);
+        assert!((s.thrust + s.normal * libm::sin(s.pitch)).abs() < 1e-15);
     }
 }
 

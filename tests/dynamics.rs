@@ -60,8 +60,8 @@ fn centres(v: &Vehicle, t1: f64) -> Vec<(f64, f64, [f64; 2], f64)> {
     let p = v.params();
     let (g, m) = (&p.geometry, &p.masses);
     let pose = v.linkage().pose(t1);
-    let e = |a: f64| [a.cos(), a.sin()];
-    let at = |o: [f64; 2], l: f64, a: f64| [o[0] + l * a.cos(), o[1] + l * a.sin()];
+    let e = |a: f64| [libm::cos(a), libm::sin(a)];
+    let at = |o: [f64; 2], l: f64, a: f64| [o[0] + l * libm::cos(a), o[1] + l * libm::sin(a)];
     let a = at([0.0, 0.0], g.crank_length, t1);
     let mut out = vec![(
         m.crank,
@@ -103,7 +103,7 @@ fn centres(v: &Vehicle, t1: f64) -> Vec<(f64, f64, [f64; 2], f64)> {
 #[test]
 fn reflected_inertia_and_gravity_are_the_sums_over_the_links() {
     let v = Vehicle::new(Params::default()).unwrap();
-    let g_eff = v.params().flight.gravity * v.params().flight.axis_angle.cos();
+    let g_eff = v.params().flight.gravity * libm::cos(v.params().flight.axis_angle);
     let h = 1e-6;
     for k in 0..36 {
         let t1 = 2.0 * PI * k as f64 / 36.0 + 0.01;

@@ -42,7 +42,7 @@ fn coefficient_sums_equal_the_strip_model() {
             let t1 = 2.0 * PI * k as f64 / 72.0 + 0.01;
             for t1d in [3.0, 22.0, -15.0] {
                 let mut blocks = StripBlocks::default();
-                blocks.build(m, &motions(&v, t1, t1d), t1.sin_cos());
+                blocks.build(m, &motions(&v, t1, t1d), libm::sincos(t1));
                 for a in [0.0, 350.0, -2000.0, 1e4] {
                     let s = blocks.sums(a);
                     let cos_phi = [0.9, 0.8];
@@ -83,7 +83,7 @@ fn coefficient_breakpoints_equal_the_strip_model() {
             let t1 = 2.0 * PI * k as f64 / 36.0;
             let ms = motions(&v, t1, 22.0);
             let mut blocks = StripBlocks::default();
-            blocks.build(m, &ms, t1.sin_cos());
+            blocks.build(m, &ms, libm::sincos(t1));
             let mut fast = Vec::new();
             blocks.breakpoints(&mut fast);
             let mut full = Vec::new();
@@ -264,7 +264,7 @@ fn any_strip_count_equals_the_strip_model() {
             let t1 = 2.0 * PI * k as f64 / 24.0 + 0.05;
             let t1d = 20.0;
             let mut blocks = StripBlocks::default();
-            blocks.build(m, &motions(&v, t1, t1d), t1.sin_cos());
+            blocks.build(m, &motions(&v, t1, t1d), libm::sincos(t1));
             for a in [0.0, -800.0, 600.0] {
                 let s = blocks.sums(a);
                 let pose = v.linkage().pose(t1);
@@ -283,7 +283,10 @@ fn any_strip_count_equals_the_strip_model() {
                     "{strips} strips: {} vs {power}",
                     s.power
                 );
-                let cos_phi = [pose.flap_right.value.cos(), pose.flap_left.value.cos()];
+                let cos_phi = [
+                    libm::cos(pose.flap_right.value),
+                    libm::cos(pose.flap_left.value),
+                ];
                 let f = blocks.forces(a, cos_phi);
                 for (wing, (lift, thrust)) in f.into_iter().enumerate() {
                     let (l, t) = (w[wing].lift, w[wing].thrust);

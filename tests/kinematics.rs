@@ -88,10 +88,13 @@ fn joint_b_stays_above_c_on_the_default_branch() {
         let t1 = 2.0 * PI * k as f64 / 360.0;
         let p = link.pose(t1);
         assert!(
-            p.right.rocker.value.sin() < 0.0,
+            libm::sin(p.right.rocker.value) < 0.0,
             "right sin t3 >= 0 at {t1}"
         );
-        assert!(p.left.rocker.value.sin() < 0.0, "left sin t5 >= 0 at {t1}");
+        assert!(
+            libm::sin(p.left.rocker.value) < 0.0,
+            "left sin t5 >= 0 at {t1}"
+        );
     }
 }
 

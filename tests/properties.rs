@@ -26,10 +26,7 @@ fn linkage() -> impl Strategy<Value = Params> {
             // where finite differences are meaningful.
             let ok = (0..72).all(|k| {
                 let pose = v.linkage().pose(2.0 * PI * k as f64 / 72.0);
-                (pose.right.coupler().value - pose.right.rocker.value)
-                    .sin()
-                    .abs()
-                    > 0.2
+                libm::sin(pose.right.coupler().value - pose.right.rocker.value).abs() > 0.2
             });
             ok.then_some(p)
         })

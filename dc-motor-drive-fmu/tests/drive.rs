@@ -49,7 +49,7 @@ fn power_identity_through_the_outputs() {
     let mut worst_fd: f64 = 0.0;
     for k in 0..5000 {
         let t = f64::from(k) * h;
-        let w = 22.0 + 5.0 * (std::f64::consts::TAU * 3.5 * t).sin();
+        let w = 22.0 + 5.0 * libm::sin(std::f64::consts::TAU * 3.5 * t);
         inst.set_real(&[vr("crankSpeed")], &[w]).unwrap();
         let e0 = get(&mut inst, &["batteryEnergy"])[0];
         let r0 = get(&mut inst, &RATES);

@@ -26,7 +26,7 @@ const FIXTURE: Fixture = Fixture {
     ],
     ranges: ["100", "0..=10, 20..=21, 30..=42, 50..=56, 80..=86", "none"],
     parameters: &[("batteryResistance", 0.1)],
-    inputs: |t| vec![22.0 + 2.0 * (7.0 * t).sin(), 0.843],
+    inputs: |t| vec![22.0 + 2.0 * libm::sin(7.0 * t), 0.843],
     vary: ("gearRatio", [40.0, 45.0, 50.0]),
     sequences: 96,
 };

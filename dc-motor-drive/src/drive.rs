@@ -149,7 +149,7 @@ pub fn operating_point(p: &DriveParams, soc: f64, throttle: f64, crank_speed: f6
     let v_m = d * v_b;
 
     let t_em = k * i_m;
-    let t_fr = k * m.no_load_current * (w_m / m.friction_smoothing_speed).tanh();
+    let t_fr = k * m.no_load_current * libm::tanh(w_m / m.friction_smoothing_speed);
     let tau = t_em - t_fr;
     let p_tau = tau * w_m; // motor shaft power into the gearbox
     let (crank_torque, gear_loss) = if p_tau >= 0.0 {

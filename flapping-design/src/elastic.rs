@@ -365,7 +365,7 @@ pub fn best_torsion(
 pub fn tension_moment(params: &Params, x: [f64; 3], phi: f64) -> f64 {
     let g = &params.geometry;
     let (cx, cy) = (g.pivot_x, g.pivot_y);
-    let (s, c) = phi.sin_cos();
+    let (s, c) = libm::sincos(phi);
     let (ce, cp) = (cx * c + cy * s, -cx * s + cy * c);
     let l = (cx * cx + cy * cy + 2.0 * x[2] * ce + x[2] * x[2]).sqrt();
     x[0] * (l - x[1]).max(0.0) * x[2] * cp / l

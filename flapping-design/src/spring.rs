@@ -142,7 +142,7 @@ impl SpringProblem {
             base.push(v.snapshot(t1, w, 0.0).load.total);
             let (pose, _, _) = v.pose(t1);
             let side = |c: flapping_wing::model::kinematics::Angle, px: f64, py: f64| {
-                let (s, co) = c.value.sin_cos();
+                let (s, co) = libm::sincos(c.value);
                 Side {
                     ce: px * co + py * s,
                     cp: -px * s + py * co,

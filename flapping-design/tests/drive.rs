@@ -26,7 +26,7 @@ fn mean_load(p: &Params, freq: f64) -> f64 {
 
 #[test]
 fn brent_finds_the_dottie_number() {
-    let (x, n) = brent(|x: f64| Ok(x.cos() - x), 0.0, 1.0, 1e-15, 100).unwrap();
+    let (x, n) = brent(|x: f64| Ok(libm::cos(x) - x), 0.0, 1.0, 1e-15, 100).unwrap();
     assert!((x - 0.739_085_133_215_160_6).abs() < 1e-14, "{x}");
     assert!(n < 15, "{n} evaluations");
     assert!(brent(|x: f64| Ok(x * x + 1.0), -1.0, 1.0, 1e-12, 100).is_err());

@@ -223,7 +223,7 @@ fn work_balance_error_of(prescribed: bool, tolerance: Option<f64>) -> (f64, f64)
     let h = 1e-3;
     for k in 0..2000 {
         let t = k as f64 * h;
-        let u = 0.065 + 0.02 * (7.0 * t).sin();
+        let u = 0.065 + 0.02 * libm::sin(7.0 * t);
         inst.set_real(&[VR_CRANK_TORQUE], &[u]).unwrap();
         inst.do_step(t, h).unwrap();
     }

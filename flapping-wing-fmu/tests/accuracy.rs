@@ -431,7 +431,7 @@ fn print_counts_with_a_changing_input() {
         i.exit_initialization_mode().unwrap();
         for k in 0..2000 {
             if vary {
-                let u = crank_torque_start() + 1e-4 * (k as f64 * 0.01).sin();
+                let u = crank_torque_start() + 1e-4 * libm::sin(k as f64 * 0.01);
                 i.set_real(&[flapping_wing_fmu::variables::VR_CRANK_TORQUE], &[u])
                     .unwrap();
             }

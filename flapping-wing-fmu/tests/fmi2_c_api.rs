@@ -48,7 +48,7 @@ fn vr_of(name: &str) -> u32 {
 }
 
 fn torque(t: f64) -> f64 {
-    0.06 + 0.02 * (7.0 * t).sin()
+    0.06 + 0.02 * libm::sin(7.0 * t)
 }
 
 #[test]
@@ -270,7 +270,7 @@ fn torsion_spring_energy_is_in_potential_energy_and_the_work_balance() {
         "flapAngleRight",
         "flapAngleLeft",
     ];
-    let torsion = |v: &[f64]| 0.5 * kt * ((v[4] - p0r).powi(2) + (v[5] - p0l).powi(2));
+    let torsion = |v: &[f64]| 0.5 * kt * (libm::pow(v[4] - p0r, 2.0) + libm::pow(v[5] - p0l, 2.0));
     let v0 = f.get(&names);
     f.drive(0.0, 1000, 1e-3, torque);
     let v1 = f.get(&names);

@@ -16,7 +16,7 @@ const FIXTURE: Fixture = Fixture {
     states: &["crankAngle", "crankSpeed", "crankWork", "aeroWork"],
     ranges: ["100", "0..=34, 40, 50..=75, 80..=83", "200"],
     parameters: &[("springStiffness", 100.0)],
-    inputs: |t| vec![0.06 + 0.02 * (7.0 * t).sin()],
+    inputs: |t| vec![0.06 + 0.02 * libm::sin(7.0 * t)],
     vary: ("wingChord", [0.12, 0.16, 0.2]),
     sequences: 48,
 };

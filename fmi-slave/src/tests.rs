@@ -36,7 +36,7 @@ fn co_simulation_steps_follow_the_closed_form_and_land_on_n_h() {
         i.check(Call::DoStep).unwrap();
         i.do_step(n as f64 * 0.01, 0.01).unwrap();
     }
-    let exact = 0.25 + 0.75 * (-2.0f64).exp();
+    let exact = 0.25 + 0.75 * libm::exp(-2.0f64);
     // rtol 1e-10 per step over 100 steps: the global error is far below 1e-8.
     assert!((x(&mut i) - exact).abs() < 1e-8, "{} vs {exact}", x(&mut i));
     // Time is start + n h, not a sum of 100 rounded increments.

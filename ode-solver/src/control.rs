@@ -143,14 +143,14 @@ impl Control {
         if err > 1.0 {
             self.rejected += 1;
             self.after_rejection = true;
-            self.h = h_step * (SAFETY / err.powf(ALPHA)).max(MIN_FACTOR);
+            self.h = h_step * (SAFETY / libm::pow(err, ALPHA)).max(MIN_FACTOR);
             if self.h.is_nan() || self.h < self.h_min {
                 return Err(Stop::StepSizeTooSmall(self.h));
             }
             return Ok(false);
         }
         // Unlimited PI growth factor; err = 0 gives +inf, limited below.
-        let growth = SAFETY * self.err_old.powf(BETA) / err.powf(ALPHA);
+        let growth = SAFETY * libm::pow(self.err_old, BETA) / libm::pow(err, ALPHA);
         let mut factor = growth.clamp(MIN_FACTOR, MAX_FACTOR);
         if self.after_rejection {
             factor = factor.min(1.0);

@@ -313,7 +313,7 @@ pub(crate) fn initial_step<const N: usize, E: std::fmt::Display>(
     let h1 = if der12 <= 1e-15 {
         (h * 1e-3).max(1e-6)
     } else {
-        (0.01 / der12).powf(1.0 / ORDER)
+        libm::pow(0.01 / der12, 1.0 / ORDER)
     };
     let h_new = (100.0 * h).min(h1).min(h_cap);
     if h_new.is_finite() && h_new > 0.0 {

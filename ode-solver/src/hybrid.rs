@@ -438,7 +438,7 @@ mod tests {
         assert_eq!(plain.rejected, hybrid.rejected);
         // The plain integrator evaluates the start and the initial-step probe too.
         assert_eq!(plain.evaluations, hybrid.evaluations);
-        assert!((hybrid.y[0] - 5.0_f64.cos()).abs() < 1e-7);
+        assert!((hybrid.y[0] - libm::cos(5.0_f64)).abs() < 1e-7);
     }
 
     #[test]
@@ -457,10 +457,10 @@ mod tests {
                 &mut ev,
             )
             .unwrap();
-            (tr.dense.at(0.5)[0] - (0.5 * h).exp()).abs()
+            (tr.dense.at(0.5)[0] - libm::exp(0.5 * h)).abs()
         };
         let (e1, e2) = (err(0.2), err(0.1));
-        let order = (e1 / e2).log2();
+        let order = libm::log2(e1 / e2);
         assert!(order > 4.7 && order < 5.5, "order {order} ({e1:e}, {e2:e})");
         assert!(e2 < 1e-8);
     }

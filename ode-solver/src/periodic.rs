@@ -378,7 +378,7 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
                     if err == 0.0 {
                         5.0
                     } else if err.is_finite() {
-                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                        (0.9 * libm::pow(err, -0.2)).clamp(0.2, 5.0)
                     } else {
                         0.2
                     }
@@ -522,13 +522,13 @@ mod tests {
         type Mode = bool;
         const MARGIN_SCALE: f64 = 1.0;
         fn mode_at(&mut self, x: f64) -> Result<(bool, Held<1>), String> {
-            let up = x.sin() >= LEVEL;
+            let up = libm::sin(x) >= LEVEL;
             Ok((up, self.held(x, &up)?))
         }
         fn held(&mut self, x: f64, up: &bool) -> Result<Held<1>, String> {
-            let d = x.sin() - LEVEL;
+            let d = libm::sin(x) - LEVEL;
             Ok(Held {
-                f: [if *up { 2.0 + x.cos() } else { 1.0 }],
+                f: [if *up { 2.0 + libm::cos(x) } else { 1.0 }],
                 margin: if *up { d } else { -d },
                 exact: true,
             })
@@ -540,8 +540,8 @@ mod tests {
 
     /// ∫_0^x of `Step`'s integrand.
     fn step_integral(x: f64) -> f64 {
-        let (a, b) = (LEVEL.asin(), std::f64::consts::PI - LEVEL.asin());
-        let up = |lo: f64, hi: f64| 2.0 * (hi - lo) + hi.sin() - lo.sin();
+        let (a, b) = (libm::asin(LEVEL), std::f64::consts::PI - libm::asin(LEVEL));
+        let up = |lo: f64, hi: f64| 2.0 * (hi - lo) + libm::sin(hi) - libm::sin(lo);
         let one = |r: f64| {
             if r <= a {
                 r
@@ -568,8 +568,13 @@ mod tests {
         // Over each piece the Gauss-Lobatto rule is exact to degree 7, so the period's
         // integral is exact to rounding whatever the pieces; inside a piece G is the
         // quartic interpolant's integral, exact for the cubic.
-        let p = |x: f64| [1.0 + x * x * x, x.powi(7) - 3.0 * x.powi(4)];
-        let g = |x: f64| [x + x.powi(4) / 4.0, x.powi(8) / 8.0 - 0.6 * x.powi(5)];
+        let p = |x: f64| [1.0 + x * x * x, libm::pow(x, 7.0) - 3.0 * libm::pow(x, 4.0)];
+        let g = |x: f64| {
+            [
+                x + libm::pow(x, 4.0) / 4.0,
+                libm::pow(x, 8.0) / 8.0 - 0.6 * libm::pow(x, 5.0),
+            ]
+        };
         let mut sys = Smooth { f: p, calls: 0 };
         let mut t = PeriodicTable::new(1.0, &opts(1e-8)).unwrap();
         let mut work = TableWork::default();
@@ -601,11 +606,16 @@ mod tests {
 
     #[test]
     fn a_smooth_periodic_integral_is_within_its_tolerance_over_many_periods() {
-        let f = |x: f64| [(1.0 + 0.5 * (3.0 * x).sin()).powi(2), (5.0 * x).cos()];
+        let f = |x: f64| {
+            [
+                libm::pow(1.0 + 0.5 * libm::sin(3.0 * x), 2.0),
+                libm::cos(5.0 * x),
+            ]
+        };
         let g = |x: f64| {
             // (1 + s)^2 = 1 + 2 s + s^2 with s = 0.5 sin 3x
-            let a = x - (3.0 * x).cos() / 3.0 + 0.25 * (x / 2.0 - (6.0 * x).sin() / 12.0);
-            [a + 1.0 / 3.0, (5.0 * x).sin() / 5.0]
+            let a = x - libm::cos(3.0 * x) / 3.0 + 0.25 * (x / 2.0 - libm::sin(6.0 * x) / 12.0);
+            [a + 1.0 / 3.0, libm::sin(5.0 * x) / 5.0]
         };
         for rtol in [1e-6, 1e-8, 1e-10] {
             let mut sys = Smooth { f, calls: 0 };
@@ -659,7 +669,7 @@ mod tests {
             assert_eq!(work.switches, 2, "rtol {rtol:e}");
             assert_eq!(sys.locating, 2, "rtol {rtol:e}");
             let ends: Vec<f64> = t.pieces.iter().map(|p| p.hi).collect();
-            for s in [LEVEL.asin(), std::f64::consts::PI - LEVEL.asin()] {
+            for s in [libm::asin(LEVEL), std::f64::consts::PI - libm::asin(LEVEL)] {
                 assert!(
                     ends.iter().any(|&e| (e - s).abs() < 2.0 * rtol),
                     "rtol {rtol:e}: no piece ends at the switch {s}: {ends:?}"
@@ -718,7 +728,12 @@ mod tests {
     #[test]
     fn the_table_does_not_depend_on_how_it_was_extended() {
         let smooth = || Smooth {
-            f: |x: f64| [(1.0 + 0.5 * (3.0 * x).sin()).powi(2), (5.0 * x).cos()],
+            f: |x: f64| {
+                [
+                    libm::pow(1.0 + 0.5 * libm::sin(3.0 * x), 2.0),
+                    libm::cos(5.0 * x),
+                ]
+            },
             calls: 0,
         };
         assert!(extended_in_parts(smooth, 1.3) > 3);
@@ -757,7 +772,7 @@ mod tests {
     #[test]
     fn a_component_that_stays_zero_passes_without_an_absolute_tolerance() {
         let mut sys = Smooth {
-            f: |x: f64| [x.sin().powi(2), 0.0],
+            f: |x: f64| [libm::pow(libm::sin(x), 2.0), 0.0],
             calls: 0,
         };
         let opts = Options {
@@ -775,7 +790,7 @@ mod tests {
     #[test]
     fn a_table_finer_than_max_pieces_is_an_error() {
         let mut sys = Smooth {
-            f: |x: f64| [(20_000.0 * x).sin(), 1.0],
+            f: |x: f64| [libm::sin(20_000.0 * x), 1.0],
             calls: 0,
         };
         let mut t = PeriodicTable::new(TAU, &opts(1e-10)).unwrap();
@@ -807,6 +822,6 @@ mod tests {
         assert!(e.contains("smallest") || e.contains("non-finite"), "{e}");
         assert!(t.covered() < 1.0, "{}", t.covered());
         let v = t.integral(&mut bad, 0.5, 0, &mut work).unwrap()[0];
-        assert!((v - (0.5f64).ln()).abs() < 1e-7, "{v}");
+        assert!((v - libm::log(0.5f64)).abs() < 1e-7, "{v}");
     }
 }

@@ -25,7 +25,7 @@ fn linear(lambda: f64, t_end: f64, rtol: f64) -> (f64, Outcome<1>) {
         &opts(rtol, 1e-20),
     )
     .expect("linear problem integrates");
-    let exact = (lambda * t_end).exp();
+    let exact = libm::exp(lambda * t_end);
     ((out.y[0] - exact).abs() / exact, out)
 }
 
@@ -87,7 +87,7 @@ fn harmonic_oscillator_energy_and_phase_after_ten_periods() {
         let [x, v] = out.y;
         let energy_err = (0.5 * (x * x + v * v) - 0.5).abs();
         // Phase of (x, v) = (cos t, -sin t) after ten whole periods is 0.
-        let phase_err = (-v).atan2(x).abs();
+        let phase_err = libm::atan2(-v, x).abs();
         println!(
             "oscillator rtol={rtol:e}: energy err {energy_err:e}, phase err {phase_err:e}, {out:?}"
         );
@@ -116,9 +116,9 @@ fn kepler_exact(e: f64, t: f64) -> [f64; 4] {
     let mut ecc_anom = t;
     // Newton converges from E = t for e = 0.5 in a handful of iterations; 50 is plenty.
     for _ in 0..50 {
-        ecc_anom -= (ecc_anom - e * ecc_anom.sin() - t) / (1.0 - e * ecc_anom.cos());
+        ecc_anom -= (ecc_anom - e * libm::sin(ecc_anom) - t) / (1.0 - e * libm::cos(ecc_anom));
     }
-    let (s, c) = ecc_anom.sin_cos();
+    let (s, c) = libm::sincos(ecc_anom);
     let b = (1.0 - e * e).sqrt();
     let rate = 1.0 / (1.0 - e * c);
     [c - e, b * s, -s * rate, b * c * rate]
@@ -268,9 +268,9 @@ fn lands_exactly_on_t_end_and_never_evaluates_outside_the_interval() {
     }
     let one = integrate(rhs, 0.0, [1.0, 0.0], 1.0, 0.0, &o).expect("one call");
     let diff = (y[0] - one.y[0]).abs().max((y[1] - one.y[1]).abs());
-    let exact = (1.0_f64.cos() - y[0])
+    let exact = (libm::cos(1.0_f64) - y[0])
         .abs()
-        .max((-(1.0_f64.sin()) - y[1]).abs());
+        .max((-(libm::sin(1.0_f64)) - y[1]).abs());
     println!("1000 calls: {total_steps} steps, diff to one call {diff:e}, error {exact:e}; one call {one:?}");
     // 1 ms is far below the tolerance-driven step (~0.03 s for the single call), so each
     // call is a single step of exactly its interval ...
@@ -400,7 +400,7 @@ fn rhs_error_reports_last_accepted_state() {
             assert!(message.starts_with("crank jammed at "), "{message}");
             // The reported state is the solution at t (rtol 1e-8: relative error < 1e-7).
             assert_eq!(y.len(), 1);
-            assert!((y[0] - (-t).exp()).abs() < 1e-7, "y = {y:?} at t = {t}");
+            assert!((y[0] - libm::exp(-t)).abs() < 1e-7, "y = {y:?} at t = {t}");
         }
         other => panic!("expected Rhs error, got {other:?}"),
     }
@@ -480,7 +480,7 @@ fn non_finite_derivative_is_rejected_then_reported() {
         Err(SolverError::NonFinite { t, y }) => {
             // Cutting by 4 down to h_min = 1e-6 gets within ~4e-6 of 0.5.
             assert!(t <= 0.5 && t > 0.5 - 1e-4, "t = {t}");
-            assert!((y[0] - (-t).exp()).abs() < 1e-6);
+            assert!((y[0] - libm::exp(-t)).abs() < 1e-6);
         }
         other => panic!("expected NonFinite, got {other:?}"),
     }
@@ -690,14 +690,14 @@ fn rhs_error_in_trial_is_retried_with_halved_steps() {
     .expect("recovers by halving");
     println!("{out:?}");
     assert!(out.rejected >= 1);
-    assert!((out.y[0] - (-1.0_f64).exp()).abs() < 1e-2);
+    assert!((out.y[0] - libm::exp(-1.0_f64)).abs() < 1e-2);
 }
 
 /// Passing the previous call's last stage as the first stage of the next call reproduces the
 /// two calls without it bit for bit, with one evaluation fewer.
 #[test]
 fn integrate_from_with_the_last_stage_skips_one_evaluation_and_changes_nothing() {
-    let f = |t: f64, y: &[f64; 2]| -> Result<[f64; 2], String> { Ok([y[1], -y[0] + t.sin()]) };
+    let f = |t: f64, y: &[f64; 2]| -> Result<[f64; 2], String> { Ok([y[1], -y[0] + libm::sin(t)]) };
     let opts = Options::default();
     let a = integrate(f, 0.0, [1.0, 0.0], 0.5, 0.0, &opts).unwrap();
     let b = integrate(f, 0.5, a.y, 1.0, a.h_next, &opts).unwrap();

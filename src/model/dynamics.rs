@@ -43,12 +43,12 @@ impl LinkInertia {
         Self {
             m1: m.crank,
             m2: m.coupler,
-            i_rocker_wing: m.rocker * g.rocker_length.powi(2) / 3.0
-                + m.wing * g.wing_length.powi(2) / 3.0,
+            i_rocker_wing: m.rocker * (g.rocker_length * g.rocker_length) / 3.0
+                + m.wing * (g.wing_length * g.wing_length) / 3.0,
             m3: m.rocker,
             m4: m.wing,
             l4: g.wing_length,
-            g_eff: p.flight.gravity * p.flight.axis_angle.cos(),
+            g_eff: p.flight.gravity * libm::cos(p.flight.axis_angle),
         }
     }
 
@@ -82,10 +82,10 @@ impl LinkInertia {
             // Coupler: centre A + (l2/2) e(t2).
             let pos = l1 * e1 + 0.5 * l2 * e2;
             let j = l1 * perp(e1) + 0.5 * l2 * coupler.d1 * perp(e2);
-            let jp = -l1 * e1 + 0.5 * l2 * (coupler.d2 * perp(e2) - coupler.d1.powi(2) * e2);
+            let jp = -l1 * e1 + 0.5 * l2 * (coupler.d2 * perp(e2) - coupler.d1 * coupler.d1 * e2);
             acc.body(self.m2, self.m2 * l2 * l2 / 12.0, coupler, pos.y, j, jp);
             // Rocker and wing: one body turning about the fixed pivot C.
-            acc.d += self.i_rocker_wing * rocker.d1.powi(2);
+            acc.d += self.i_rocker_wing * (rocker.d1 * rocker.d1);
             acc.dp += 2.0 * self.i_rocker_wing * rocker.d1 * rocker.d2;
             // Heights: rocker centre C - (l3/2) e(t3), wing centre C + (l4/2) e(psi).
             let h = self.m3 * (bar.pivot.y - 0.5 * l3 * e3.y)

@@ -14,7 +14,7 @@ use super::params::{Geometry, WingMount};
 /// Unit vector e(a) = (cos a, sin a).
 pub fn e(a: f64) -> Vector2<f64> {
     // One libm call; glibc's sincos gives the bits of sin and cos.
-    let (s, c) = a.sin_cos();
+    let (s, c) = libm::sincos(a);
     Vector2::new(c, s)
 }
 
@@ -67,7 +67,7 @@ impl LoopPose {
     pub fn coupler(&self) -> Angle {
         let e2 = self.coupler_dir;
         Angle {
-            value: e2.y.atan2(e2.x),
+            value: libm::atan2(e2.y, e2.x),
             d1: self.coupler_slopes.d1,
             d2: self.coupler_slopes.d2,
         }
@@ -136,7 +136,7 @@ impl FourBar {
         let ab = b - a;
         let e2 = ab / ab.norm();
         let e3 = -e_phi;
-        let t3 = e3.y.atan2(e3.x);
+        let t3 = libm::atan2(e3.y, e3.x);
 
         // Differentiated loop: l2 e'(t2) t2' + l3 e'(t3) t3' = -l1 e'(t1).
         let m = Matrix2::from_columns(&[self.l2 * perp(e2), self.l3 * perp(e3)]);
@@ -175,19 +175,19 @@ impl FourBar {
     pub fn rocker_extremes(&self) -> [(f64, f64); 2] {
         let c = self.pivot;
         let d = c.norm();
-        let delta = c.y.atan2(c.x);
+        let delta = libm::atan2(c.y, c.x);
         [self.l2 + self.l1, self.l2 - self.l1].map(|ob| {
             // Triangle O-C-B with |OB| = ob, |CB| = l3: B = C + l3 e(phi), where phi is chosen on
             // the assembly's branch by evaluating the pose at the crank angle it implies.
             let cos_g =
                 ((self.l3 * self.l3 + d * d - ob * ob) / (2.0 * self.l3 * d)).clamp(-1.0, 1.0);
-            let g = cos_g.acos();
+            let g = libm::acos(cos_g);
             // Direction C -> O is delta + pi.
             let candidates = [delta + PI + g, delta + PI - g];
             let mut best = (0.0, 0.0, f64::INFINITY);
             for phi in candidates {
                 let b = c + self.l3 * e(phi);
-                let dir_ob = b.y.atan2(b.x);
+                let dir_ob = libm::atan2(b.y, b.x);
                 let t1 = if ob == self.l2 + self.l1 {
                     dir_ob
                 } else {
@@ -282,7 +282,7 @@ impl Linkage {
             right,
             left,
             mount,
-            mount_sin_cos: mount.sin_cos(),
+            mount_sin_cos: libm::sincos(mount),
         }
     }
 

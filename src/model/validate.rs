@@ -136,7 +136,7 @@ impl Params {
     fn validate_linkage(&self) -> Result<(), ParamError> {
         let g = &self.geometry;
         let (l1, l2, l3) = (g.crank_length, g.coupler_length, g.rocker_length);
-        let l0 = g.pivot_x.hypot(g.pivot_y);
+        let l0 = libm::hypot(g.pivot_x, g.pivot_y);
         if l0 + l1 >= l2 + l3 {
             return Err(ParamError::invalid(
                 "geometry",

@@ -200,7 +200,12 @@ impl StripBlocks {
     /// twist is affine in y). `crank_sin_cos` is `motions[0].crank_angle.sin_cos()` (the
     /// kinematics have it already).
     pub fn build(&mut self, m: &StripModel, motions: &[WingMotion; 2], crank_sin_cos: (f64, f64)) {
-        dispatch!(|isa: L| self.build_in::<L>(isa, m, motions, crank_sin_cos))
+        // The pitch step between strips, d_theta = -beta0 dy cos(t1), and its sine and cosine:
+        // computed here, outside the lanes' dispatch, so that the libm call stays out of the
+        // AVX closure (which must inline whole).
+        let dy = m.span / f64::from(m.strips);
+        let d_sin_cos = libm::sincos(-m.twist_rate * dy * crank_sin_cos.1);
+        dispatch!(|isa: L| self.build_in::<L>(isa, m, motions, crank_sin_cos, d_sin_cos))
     }
 
     #[inline(always)]
@@ -210,6 +215,7 @@ impl StripBlocks {
         m: &StripModel,
         motions: &[WingMotion; 2],
         (s1, c1): (f64, f64),
+        (sin_d, cos_d): (f64, f64),
     ) {
         let (c, u, rho) = (m.chord, m.speed, m.rho);
         let m0 = &motions[0];
@@ -232,8 +238,6 @@ impl StripBlocks {
         // theta_j = theta_bar - beta0 y_j cos(t1), y_j = (j + 1/2) dy: the first strip's pitch
         // by angle addition from theta_bar and d_theta / 2 (half-angle formulas), the others
         // by adding d_theta. Padding lanes get pitch 0 (they carry no load).
-        let d_theta = -m.twist_rate * dy * c1;
-        let (sin_d, cos_d) = d_theta.sin_cos();
         let cos_h = (0.5 * (1.0 + cos_d)).sqrt();
         let sin_h = 0.5 * sin_d / cos_h;
         let (sin_b, cos_b) = m.sin_cos_theta_bar;

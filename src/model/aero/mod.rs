@@ -162,15 +162,15 @@ impl StripModel {
         let theta_bar = f.axis_angle + a.mean_pitch;
         let friction = a.friction_coefficient.unwrap_or_else(|| {
             let re = f.speed * a.chord / f.kinematic_viscosity;
-            0.89 / re.log10().powf(2.58)
+            0.89 / libm::pow(libm::log10(re), 2.58)
         });
         Self {
             chord: a.chord,
             speed: f.speed,
             rho: f.air_density,
             theta_a: f.axis_angle,
-            sin_cos_theta_a: f.axis_angle.sin_cos(),
-            sin_cos_theta_bar: theta_bar.sin_cos(),
+            sin_cos_theta_a: libm::sincos(f.axis_angle),
+            sin_cos_theta_bar: libm::sincos(theta_bar),
             theta_bar,
             alpha0: a.zero_lift_angle,
             twist_rate: a.twist_rate,
@@ -199,7 +199,7 @@ impl StripModel {
     /// The acceleration-independent state of the strip of width `dy` at span station `y` [m].
     fn strip_frame(&self, y: f64, dy: f64, m: &WingMotion) -> StripFrame {
         let (c, u) = (self.chord, self.speed);
-        let (s1, c1) = m.crank_angle.sin_cos();
+        let (s1, c1) = libm::sincos(m.crank_angle);
         let w = m.crank_speed;
         // Feathering twist theta_d = -beta0 y cos(t1) and its time derivatives.
         let theta_d = -self.twist_rate * y * c1;
@@ -207,8 +207,8 @@ impl StripModel {
         let theta_ddot = self.twist_rate * y * (c1 * w * w + s1 * m.crank_acceleration);
         let theta_ddot_slope = self.twist_rate * y * s1;
         let theta = self.theta_bar + theta_d;
-        let (sin_rel, cos_rel) = (theta - self.theta_a).sin_cos();
-        let (sin_t, cos_t) = theta.sin_cos();
+        let (sin_rel, cos_rel) = libm::sincos(theta - self.theta_a);
+        let (sin_t, cos_t) = libm::sincos(theta);
         let hdot = -y * m.flap_rate;
         let hddot = -y * m.flap_acceleration;
         let hddot_slope = -y * m.flap_gain;
@@ -260,16 +260,17 @@ impl StripModel {
 
         let (normal, chordwise) = if separated {
             let vn = f.hdot * f.cos_rel + 0.5 * c * theta_dot + u * f.sin_t;
-            let v_hat = vx.hypot(vn);
+            let v_hat = libm::hypot(vx, vn);
             let dn = self.cdcf * self.rho * v_hat * vn / 2.0 * c * dy
                 + self.separated_apparent_mass * dn_apparent;
             (dn, 0.0)
         } else {
-            let v = vx.hypot(u * flow - 0.5 * c * theta_dot);
+            let v = libm::hypot(vx, u * flow - 0.5 * c * theta_dot);
             let q = self.rho * u * v / 2.0 * c * dy;
             let cn = 2.0 * PI * (alpha_prime + self.alpha0 + self.theta_bar);
             let camber = -2.0 * PI * self.alpha0 * flow * q;
-            let suction = self.eta_s * 2.0 * PI * (flow - c * theta_dot / (4.0 * u)).powi(2) * q;
+            let lead = flow - c * theta_dot / (4.0 * u);
+            let suction = self.eta_s * 2.0 * PI * (lead * lead) * q;
             let friction = self.friction * self.rho * vx * vx / 2.0 * c * dy;
             (cn * q + dn_apparent, suction - camber - friction)
         };
@@ -304,7 +305,7 @@ impl StripModel {
             strips: (0..self.strips)
                 .map(|j| self.strip_frame((f64::from(j) + 0.5) * dy, dy, m))
                 .collect(),
-            cos_phi: m.flap.cos(),
+            cos_phi: libm::cos(m.flap),
             f_prime,
             g_over_k,
         }
@@ -312,7 +313,7 @@ impl StripModel {
 
     /// Integrated loads on one wing at `da` [rad/s^2] from the frame's crank acceleration.
     pub fn wing_loads(&self, frame: &WingFrame, da: f64) -> WingLoads {
-        let (sin_ta, cos_ta) = self.theta_a.sin_cos();
+        let (sin_ta, cos_ta) = libm::sincos(self.theta_a);
         let mut out = WingLoads::default();
         for f in &frame.strips {
             let s = self.strip_loads(f, frame.f_prime, frame.g_over_k, da);

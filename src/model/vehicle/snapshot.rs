@@ -219,8 +219,8 @@ impl Vehicle {
     /// cos(phi) of both wings, by which the section lift enters the vertical lift.
     fn flap_cosines(fz: &Frozen) -> [f64; 2] {
         [
-            fz.pose.flap_right.value.cos(),
-            fz.pose.flap_left.value.cos(),
+            libm::cos(fz.pose.flap_right.value),
+            libm::cos(fz.pose.flap_left.value),
         ]
     }
 
