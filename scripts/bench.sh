@@ -99,3 +99,15 @@ for n in ${STRIPS:-}; do
     us=$(echo "$wall" | sed -n 's/.*us_per_step \([0-9.]*\).*/\1/p')
     echo "strips $n (torque-driven): $(per_step "$i_hi" "$i_lo") Ir/doStep, $us us/doStep"
 done
+
+# No SIMD operation as an out-of-line call in a doStep: the strip lanes must inline whole into
+# their feature-enabled closure (V3::vectorize), or a doStep gets several times slower. Lists
+# every function callgrind saw that is a lane operation (wide's or pulp's f64x4, core::arch),
+# but the CPU feature detection that runs once per process.
+valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.out" "$host" "$so" "$guid" 300 1e-3 0 >/dev/null 2>&1
+simd=$(callgrind_annotate --threshold=100 "$out/callgrind.out" 2>/dev/null \
+    | grep -E 'core_arch|core::arch|wide::|f64x4|pulp::' | grep -vE 'V3::vectorize::imp_fastcall|__detect_is_available|_xgetbv' || true)
+if [ -n "$simd" ]; then
+    echo "out-of-line SIMD calls in a doStep:"; echo "$simd"; exit 1
+fi
+echo "no out-of-line SIMD call in a doStep (callgrind's function list, torque-driven)"

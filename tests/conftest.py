@@ -25,6 +25,22 @@ def packaged(path):
     return str(path)
 
 
+def binaries_in(names, identifier, fmi2=True):
+    """The binaries of an archive's `names`, checked: the host's (linux64 or x86_64-linux)
+    always, the Windows and aarch64 ones both or neither (`--platforms all`; both when
+    PLATFORMS_REQUIRED=1, as in scripts/test.sh), nothing else under binaries/."""
+    host = f"binaries/{'linux64' if fmi2 else 'x86_64-linux'}/{identifier}.so"
+    others = {f"binaries/{'win64' if fmi2 else 'x86_64-windows'}/{identifier}.dll",
+              f"binaries/aarch64-linux/{identifier}.so"}
+    found = {n for n in names if n.startswith("binaries/")}
+    assert host in found, f"{host} is missing"
+    rest = found - {host}
+    assert rest in (set(), others), f"unexpected binaries {sorted(rest)}"
+    if os.environ.get("PLATFORMS_REQUIRED") == "1":
+        assert rest == others, "built without --platforms all"
+    return found
+
+
 @pytest.fixture(scope="session")
 def fmu_path():
     """target/fmu/FlappingWing.fmu."""

@@ -5,6 +5,7 @@ import pathlib
 import subprocess
 import zipfile
 
+from conftest import binaries_in
 from fmpy.validation import validate_fmu
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -17,10 +18,10 @@ def test_fmpy_validation_reports_no_problems(fmu_path):
 def test_archive_contents(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = set(z.namelist())
-        assert names == {
+        binaries = binaries_in(names, "FlappingWing")
+        assert names - binaries == {
             "modelDescription.xml",
             "model.png",
-            "binaries/linux64/FlappingWing.so",
             "documentation/index.html",
             "documentation/FlappingWing_ref.csv",
         }

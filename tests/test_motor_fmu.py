@@ -9,6 +9,7 @@ import zipfile
 
 import numpy as np
 import pytest
+from conftest import binaries_in
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
@@ -30,10 +31,10 @@ def test_fmpy_validation_reports_no_problems(motor_fmu):
 
 def test_archive_and_capabilities(motor_fmu):
     with zipfile.ZipFile(motor_fmu) as z:
-        assert set(z.namelist()) == {
+        names = set(z.namelist())
+        assert names - binaries_in(names, "DcMotorDrive") == {
             "modelDescription.xml",
             "model.png",
-            "binaries/linux64/DcMotorDrive.so",
             "documentation/index.html",
             "documentation/DcMotorDrive_ref.csv",
         }

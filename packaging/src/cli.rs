@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, ValueEnum};
+use packaging::platforms::{self, Platform};
 
 /// Builds the FMUs FlappingWing.fmu and DcMotorDrive.fmu and the SSP package
 /// FlappingVehicle.ssp.
@@ -24,6 +25,7 @@ use clap::{Args, Parser, ValueEnum};
     long_about,
     after_help = "Examples:\n  \
         cargo run --release -p packaging\n  \
+        cargo run --release -p packaging -- --platforms all\n  \
         cargo run --release -p packaging -- --model DcMotorDrive --out-dir /tmp/fmus\n  \
         cargo run --release -p packaging -- --write-model-description modelDescription/modelDescription.xml\n  \
         cargo run --release -p packaging -- --write-fmi3-model-description modelDescription/fmi3/FlappingWing.xml\n  \
@@ -37,14 +39,42 @@ pub struct Cli {
     /// Writes <DIR>/fmu/<ID>.fmu and <DIR>/ssp/FlappingVehicle.ssp [default: <target>].
     #[arg(long, value_name = "DIR")]
     pub out_dir: Option<PathBuf>,
+    /// The platforms whose binaries the FMUs carry: `host` (this machine's, the default),
+    /// `all` (x86_64-linux, x86_64-windows and aarch64-linux; the others cross-built with
+    /// Debian's toolchain, see scripts/setup-cross.sh), or FMI 3.0 platform tuples separated
+    /// by commas.
+    #[arg(long, value_name = "host|all|TUPLE,...", default_value = "host", value_parser = parse_platforms)]
+    pub platforms: Platforms,
     /// At most one mode; without one the FMUs are built.
     #[command(flatten)]
     pub mode: Mode,
 }
 
+/// The platforms of `--platforms`, in the order given (each once).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Platforms(pub Vec<Platform>);
+
+fn parse_platforms(s: &str) -> Result<Platforms, String> {
+    let list = match s {
+        "host" => vec![Platform::host()?],
+        "all" => platforms::ALL.to_vec(),
+        _ => s
+            .split(',')
+            .map(|t| t.trim().parse::<Platform>())
+            .collect::<Result<_, _>>()?,
+    };
+    let mut unique: Vec<Platform> = Vec::new();
+    for p in list {
+        if !unique.contains(&p) {
+            unique.push(p);
+        }
+    }
+    Ok(Platforms(unique))
+}
+
 /// The modes besides building (mutually exclusive, and not with --out-dir).
 #[derive(Args, Debug)]
-#[group(multiple = false, conflicts_with = "out_dir")]
+#[group(multiple = false, conflicts_with_all = ["out_dir", "platforms"])]
 pub struct Mode {
     /// Writes the model's generated modelDescription.xml to PATH.
     #[arg(long, value_name = "PATH")]
@@ -84,6 +114,8 @@ pub enum Action {
         models: Vec<ModelId>,
         /// The output directory (`None`: the cargo target directory).
         out_dir: Option<PathBuf>,
+        /// The platforms whose binaries each FMU carries.
+        platforms: Vec<Platform>,
     },
     /// Write the generated modelDescription.xml.
     WriteModelDescription(ModelId, PathBuf),
@@ -121,6 +153,7 @@ impl Cli {
                     None => vec![ModelId::FlappingWing, ModelId::DcMotorDrive],
                 },
                 out_dir: self.out_dir,
+                platforms: self.platforms.0,
             }
         })
     }
@@ -148,16 +181,42 @@ mod tests {
             action(&[]),
             Ok(Action::Package {
                 models: vec![ModelId::FlappingWing, ModelId::DcMotorDrive],
-                out_dir: None
+                out_dir: None,
+                platforms: vec![Platform::host().unwrap()],
             })
         );
         assert_eq!(
             action(&["--model", "DcMotorDrive", "--out-dir", "/tmp/x"]),
             Ok(Action::Package {
                 models: vec![ModelId::DcMotorDrive],
-                out_dir: Some("/tmp/x".into())
+                out_dir: Some("/tmp/x".into()),
+                platforms: vec![Platform::host().unwrap()],
             })
         );
+    }
+
+    #[test]
+    fn platforms_parse_as_the_readme_writes_them() {
+        let platforms = |args: &[&str]| match action(args) {
+            Ok(Action::Package { platforms, .. }) => {
+                Ok(platforms.iter().map(|p| p.to_string()).collect::<Vec<_>>())
+            }
+            other => Err(format!("{other:?}")),
+        };
+        assert_eq!(
+            platforms(&["--platforms", "all"]),
+            Ok(vec![
+                "x86_64-linux".into(),
+                "x86_64-windows".into(),
+                "aarch64-linux".into()
+            ])
+        );
+        assert_eq!(
+            platforms(&["--platforms", "x86_64-windows,x86_64-linux,x86_64-windows"]),
+            Ok(vec!["x86_64-windows".into(), "x86_64-linux".into()])
+        );
+        assert!(action(&["--platforms", "x86_64-beos"]).is_err());
+        assert!(action(&["--platforms", "all", "--print-variables"]).is_err());
     }
 
     #[test]

@@ -9,13 +9,16 @@
 //! 2. modelDescription.xml from the variable table;
 //! 3. the default experiment simulated in-process through the same `Instance` code, as the
 //!    reference result `documentation/<ID>_ref.csv`;
-//! 4. the zip: modelDescription.xml, binaries/linux64/<ID>.so, documentation/index.html,
+//! 4. the zip: modelDescription.xml, binaries/<platform>/<ID>.<so|dll>, documentation/index.html,
 //!    documentation/<ID>_ref.csv.
 //!
 //! Then it writes the SSP package `target/ssp/FlappingVehicle.ssp` from both FMUs and the
 //! connection list of [`packaging::ssp`], and the same package with the FMI 3.0 FMUs,
 //! `target/ssp/fmi3/FlappingVehicle.ssp`.
 //!
+//! `--platforms all` puts the binaries for x86_64-linux, x86_64-windows and aarch64-linux into
+//! every FMU (the ones that are not the host's cross-built in one cargo run by Debian's
+//! toolchain: [`packaging::platforms`]); the default is the host's only.
 //! `--model FlappingWing|DcMotorDrive` alone builds that FMU only (no SSP package);
 //! `--out-dir DIR` writes `DIR/fmu/` and `DIR/ssp/` instead of the target directory's. Other
 //! modes, for the vehicle by default or for `--model`:
@@ -41,17 +44,17 @@ use dc_motor_drive_fmu::DriveFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
 use fmi_slave::{reference, xml, xml3, Model};
-use packaging::{html_escape, icons, package, target_dir, Look};
+use packaging::{build_binaries, html_escape, icons, package, target_dir, Look};
 
 /// documentation/index.html of FlappingWing.fmu.
-fn documentation() -> String {
+fn documentation(platforms: &str) -> String {
     let (t0, t1, h) = VehicleFmu::DEFAULT_EXPERIMENT;
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>FlappingWing</title></head><body>\n\
          <h1>FlappingWing FMU</h1>\n\
          <p>Flapping-wing micro air vehicle of Madangopal, Khan and Agrawal (J. Mech. Design 127, 2005): a crank \
          drives two four-bar linkages that flap the wings; rigid-link dynamics, DeLaurier's strip aerodynamics and \
-         tension springs. FMI 2.0 model exchange and co-simulation, linux64, version {}.</p>\n\
+         tension springs. FMI 2.0 and FMI 3.0, model exchange and co-simulation, for {platforms}, version {}.</p>\n\
          <p>Default: torque-driven by the input <code>crankTorque</code>, integrated with an adaptive Dormand-Prince \
          5(4) method across each communication step. With <code>prescribedSpeed</code> = true the crank turns at \
          2&pi;&middot;<code>flappingFrequency</code> and <code>loadTorque</code> is the torque the motor must supply.</p>\n\
@@ -63,7 +66,7 @@ fn documentation() -> String {
 }
 
 /// documentation/index.html of DcMotorDrive.fmu.
-fn drive_documentation() -> String {
+fn drive_documentation(platforms: &str) -> String {
     let (t0, t1, h) = DriveFmu::DEFAULT_EXPERIMENT;
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>DcMotorDrive</title></head><body>\n\
@@ -71,8 +74,8 @@ fn drive_documentation() -> String {
          <p>Battery-fed coreless DC motor with gearbox, the drive of the flapping-wing vehicle: FAULHABER 1524 T 003 SR, \
          45:1 gearbox at 70 % efficiency, 1S 240 mAh LiPo (sources in the workspace's dc-motor-drive/README.md). Average-value PWM \
          (duty = throttle clamped to [0, 1]), inductance neglected, smooth Coulomb friction, lossy gearbox. The open-circuit \
-         voltage table of the cell stays at its sourced default (it is not a parameter). FMI 2.0 model exchange and \
-         co-simulation, linux64, version {}.</p>\n\
+         voltage table of the cell stays at its sourced default (it is not a parameter). FMI 2.0 and FMI 3.0, model \
+         exchange and co-simulation, for {platforms}, version {}.</p>\n\
          <p>Inputs <code>crankSpeed</code> and <code>throttle</code>, held over a communication step (or extrapolated \
          linearly after fmi2SetRealInputDerivatives). Continuous states: <code>stateOfCharge</code> and the energies \
          <code>batteryEnergy</code> = <code>batteryLoss</code> + <code>copperLoss</code> + <code>frictionLoss</code> + \
@@ -110,15 +113,31 @@ fn run(action: Action) -> Result<(), String> {
         std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
     };
     match action {
-        Action::Package { models, out_dir } => {
+        Action::Package {
+            models,
+            out_dir,
+            platforms,
+        } => {
             let out_dir = out_dir.unwrap_or_else(target_dir);
             let fmu_dir = out_dir.join("fmu");
-            for model in &models {
+            let crates: Vec<(&str, &str)> = models
+                .iter()
+                .map(|m| match m {
+                    ModelId::FlappingWing => ("flapping-wing-cdylib", "flapping_wing_cdylib"),
+                    ModelId::DcMotorDrive => ("dc-motor-drive-cdylib", "dc_motor_drive_cdylib"),
+                })
+                .collect();
+            let binaries = build_binaries(&crates, &platforms)?;
+            let names = platforms
+                .iter()
+                .map(|p| p.to_string())
+                .collect::<Vec<_>>()
+                .join(", ");
+            for (model, binaries) in models.iter().zip(&binaries) {
                 let outs = match model {
                     ModelId::FlappingWing => package::<VehicleFmu>(
-                        "flapping-wing-cdylib",
-                        "flapping_wing_cdylib",
-                        &documentation(),
+                        binaries,
+                        &documentation(&names),
                         &Look {
                             icon: icons::vehicle_png()?,
                             terminals: icons::terminals_and_icons(
@@ -130,9 +149,8 @@ fn run(action: Action) -> Result<(), String> {
                         &fmu_dir,
                     )?,
                     ModelId::DcMotorDrive => package::<DriveFmu>(
-                        "dc-motor-drive-cdylib",
-                        "dc_motor_drive_cdylib",
-                        &drive_documentation(),
+                        binaries,
+                        &drive_documentation(&names),
                         &Look {
                             icon: icons::drive_png()?,
                             terminals: icons::terminals_and_icons(
@@ -145,7 +163,7 @@ fn run(action: Action) -> Result<(), String> {
                     )?,
                 };
                 for out in outs {
-                    println!("wrote {}", out.display());
+                    println!("wrote {} ({names})", out.display());
                 }
             }
             if models.len() == 2 {

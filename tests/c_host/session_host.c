@@ -6,11 +6,12 @@
  *
  * usage: session_host LIB.so GUID INPUT_VR INPUT_VALUE OUTPUT_VR...
  * The FMI 2.0 types are declared here (they are plain C types), so no header is needed. */
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "load.h"
 
 typedef void *fmi2Component;
 typedef void *fmi2FMUstate;
@@ -40,7 +41,7 @@ static void logger(void *env, const char *name, fmi2Status s, const char *cat, c
 
 static void *lib;
 static void *sym(const char *n) {
-    void *p = dlsym(lib, n);
+    void *p = lib_sym(lib, n);
     if (!p) { fprintf(stderr, "missing symbol %s\n", n); exit(2); }
     return p;
 }
@@ -50,8 +51,8 @@ static int failures = 0;
 
 int main(int argc, char **argv) {
     if (argc < 6) { fprintf(stderr, "usage: %s LIB GUID INPUT_VR INPUT_VALUE OUTPUT_VR...\n", argv[0]); return 2; }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
+    lib = lib_open(argv[1]);
+    if (!lib) { fprintf(stderr, "%s\n", lib_error()); return 2; }
     const char *guid = argv[2];
     fmi2ValueReference in_vr = (fmi2ValueReference)strtoul(argv[3], 0, 10);
     fmi2Real in_value = strtod(argv[4], 0);
@@ -148,7 +149,7 @@ int main(int argc, char **argv) {
     FreeInstance(NULL);
     free(out);
     free(val);
-    dlclose(lib);
+    lib_close(lib);
     printf("session_host: %d failures, %d log messages, nx = %zu\n", failures, messages, nx);
     return failures != 0;
 }

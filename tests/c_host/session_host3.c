@@ -10,11 +10,12 @@
  *
  * Exit status: 0 when every call returned what the standard says it must.
  */
-#include <dlfcn.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+
+#include "load.h"
 
 typedef void *fmi3Instance;
 typedef void *fmi3FMUState;
@@ -29,7 +30,7 @@ static void log_message(void *env, fmi3Status s, const char *cat, const char *ms
 }
 
 #define LOAD(type, name)                                                                   \
-    type name = (type)dlsym(lib, #name);                                                   \
+    type name = (type)lib_sym(lib, #name);                                                   \
     if (!name) {                                                                           \
         fprintf(stderr, "missing %s\n", #name);                                            \
         return 2;                                                                          \
@@ -49,9 +50,9 @@ int main(int argc, char **argv) {
         fprintf(stderr, "usage: %s lib token input_vr input_start structural_vr n_arrays arrays... outputs...\n", argv[0]);
         return 1;
     }
-    void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    void *lib = lib_open(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
+        fprintf(stderr, "dlopen: %s\n", lib_error());
         return 2;
     }
     const char *token = argv[2];
@@ -194,7 +195,7 @@ int main(int argc, char **argv) {
     free(arr);
     free(outs);
     free(vals);
-    dlclose(lib);
+    lib_close(lib);
     printf("FMI 3.0 session: ok\n");
     return 0;
 }
