@@ -198,8 +198,15 @@ impl CrossToolchain {
                 .map(PathBuf::from)
                 .unwrap_or_else(|| default.into())
         };
-        let cargo = env_or("FMU_CROSS_CARGO", "/usr/bin/cargo");
-        let rustc = env_or("FMU_CROSS_RUSTC", "/usr/bin/rustc");
+        Self::find_at(
+            env_or("FMU_CROSS_CARGO", "/usr/bin/cargo"),
+            env_or("FMU_CROSS_RUSTC", "/usr/bin/rustc"),
+            targets,
+        )
+    }
+
+    /// [`CrossToolchain::find`] with the cargo and rustc given.
+    pub fn find_at(cargo: PathBuf, rustc: PathBuf, targets: &[Platform]) -> Result<Self, String> {
         let hint = format!(
             "cross builds need Debian's packages {CROSS_PACKAGES} (bash scripts/setup-cross.sh \
              installs them)"
@@ -339,6 +346,22 @@ mod tests {
             "aarch64-unknown-linux-gnu"
         );
         assert_eq!(p("aarch64-darwin").rust_target(), "aarch64-apple-darwin");
+    }
+
+    #[test]
+    fn a_missing_cross_toolchain_says_what_to_install() {
+        let e = CrossToolchain::find_at(
+            "/nonexistent/cargo".into(),
+            "/nonexistent/rustc".into(),
+            &ALL[1..],
+        )
+        .err()
+        .expect("no toolchain there");
+        assert!(e.contains("/nonexistent/cargo is missing"), "{e}");
+        assert!(
+            e.contains("scripts/setup-cross.sh") && e.contains("rust-web-src"),
+            "{e}"
+        );
     }
 
     #[test]
