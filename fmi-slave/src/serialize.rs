@@ -3,7 +3,8 @@
 //! Layout (little endian): magic `FMI2SLST`, format version (u32), GUID length (u16) and
 //! bytes, payload length (u32), payload, FNV-1a 64 checksum of everything before it. The
 //! payload holds the state-machine state, every parameter and input in variable-table
-//! order, the input derivatives, the continuous states, then the step bookkeeping. Reals are
+//! order, the input derivatives, the continuous states, then the step bookkeeping (format 3
+//! adds the stop time and the model-exchange times that bound fmi3SetTime). Reals are
 //! stored as raw bits, so a round trip is bit-identical. The GUID ties a blob to one model
 //! and one build of its table.
 
@@ -15,7 +16,7 @@ use crate::variables::Access;
 /// First bytes of every blob.
 pub const MAGIC: &[u8; 8] = b"FMI2SLST";
 /// Version of the layout; bump it whenever the payload changes.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 fn fnv1a_64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf29ce484222325, |h, &b| {
@@ -77,6 +78,15 @@ pub fn encode_for<M: Model>(core: &Core<M>, standard: Standard) -> Vec<u8> {
     p.push(u8::from(core.tolerance.is_some()));
     p.extend(core.tolerance.unwrap_or(0.0).to_bits().to_le_bytes());
     p.push(core.last_step_status as u8);
+    for t in [
+        core.stop_time,
+        core.last_integrator_step,
+        core.previous_integrator_step,
+        core.last_event,
+    ] {
+        p.push(u8::from(t.is_some()));
+        p.extend(t.unwrap_or(0.0).to_bits().to_le_bytes());
+    }
 
     let (guid, _) = stamp::<M>(standard);
     let mut out = Vec::with_capacity(p.len() + 64);
@@ -212,6 +222,21 @@ pub fn decode_for<M: Model>(bytes: &[u8], standard: Standard) -> Result<Core<M>,
             ))
         }
     };
+    let mut optional = |what: &str| -> Result<Option<f64>, String> {
+        let defined = p.u8(&format!("{what} flag"))?;
+        let t = p.f64(what)?;
+        match defined {
+            0 => Ok(None),
+            1 => Ok(Some(t)),
+            b => Err(format!(
+                "serialized FMU state has an invalid {what} flag {b}"
+            )),
+        }
+    };
+    let stop_time = optional("stop time")?;
+    let last_integrator_step = optional("time of the last completed integrator step")?;
+    let previous_integrator_step = optional("time of the completed integrator step before")?;
+    let last_event = optional("time of the last event")?;
     if p.at != len {
         return Err(format!(
             "serialized FMU state payload has {len} bytes; {} were expected",
@@ -235,6 +260,10 @@ pub fn decode_for<M: Model>(bytes: &[u8], standard: Standard) -> Result<Core<M>,
         last_successful_time,
         tolerance: has_tol.then_some(tol),
         last_step_status: status,
+        stop_time,
+        last_integrator_step,
+        previous_integrator_step,
+        last_event,
     };
     core.validate_content_for(standard)
         .map_err(|e| format!("serialized FMU state is invalid: {e}"))?;

@@ -4,13 +4,14 @@
 
 use super::with_instance3;
 use crate::exports::ffi::out_ptr;
-use crate::instance::{Call, Failure, Phase};
+use crate::instance::{Call, Failure};
 use crate::model::Model;
 use crate::types3::*;
 
 /// fmi3DoStep: the same step as fmi2DoStep; never asks for event handling or termination
-/// and never returns early. `lastSuccessfulTime` is the end of the step, or where a
-/// discarded step stopped.
+/// and never returns early. `lastSuccessfulTime` is the end of the step; after a discarded
+/// or refused step it is the instance's time (a discarded step leaves the FMU in Step Mode
+/// at the time before the call, FMI 3.0 section 2.2.3).
 ///
 /// # Safety
 /// `c` must be NULL or a live instance; the out-pointers writable.
@@ -34,7 +35,7 @@ pub unsafe fn fmi3DoStep<M: Model>(
         *event = FMI3_FALSE;
         *stop = FMI3_FALSE;
         *early = FMI3_FALSE;
-        *last = if r.is_ok() || inst.phase() == Phase::StepFailed {
+        *last = if r.is_ok() {
             inst.core().last_successful_time
         } else {
             inst.time()

@@ -64,6 +64,13 @@ impl<M: Model> Instance<M> {
         }
         let clock = self.core.clock.advanced(h);
         let t_end = clock.time();
+        if let Some(stop) = self.core.stop_time {
+            // The last step may end past stopTime by the rounding of a host's summed time:
+            // the tolerance of the communication point above.
+            if t_end - stop > 1e-9 * stop.abs().max(h).max(1.0) {
+                return Err(self.past_stop_time(now, h, t_end, stop));
+            }
+        }
         let model = self
             .model
             .as_ref()
@@ -131,6 +138,15 @@ impl<M: Model> Instance<M> {
             Err(e) => {
                 self.fsal.at = None;
                 let (t, y) = last_accepted(&e).unwrap_or((now, self.core.x.as_slice().to_vec()));
+                if self.standard == Standard::Fmi3 {
+                    // FMI 3.0 section 2.2.3: after fmi3Discard "the FMU is in the same state
+                    // as before the call" and the importer may call the function again with
+                    // other arguments: Step Mode at `now`, nothing of the attempt kept.
+                    return Err(Failure {
+                        status: Fmi2Status::Discard,
+                        message: format!("integration from t = {now} s to {t_end} s failed: {e} (reached {t} s); the FMU stays in StepMode at t = {now} s, as before the call (FMI 3.0 section 2.2.3): retry with a shorter step"),
+                    });
+                }
                 if y.len() == M::States::LEN {
                     self.core.x.as_mut_slice().copy_from_slice(&y);
                 }
@@ -149,6 +165,19 @@ impl<M: Model> Instance<M> {
         self.core.last_step_status = Fmi2Status::Ok;
         self.outputs = None;
         Ok(())
+    }
+
+    /// The refusal of a step from `now` by `h` to `t_end`, past the defined `stop`.
+    #[cold]
+    #[inline(never)]
+    fn past_stop_time(&self, now: f64, h: f64, t_end: f64, stop: f64) -> Failure {
+        let rule = match self.standard {
+            Standard::Fmi2 => "fmi2SetupExperiment (FMI 2.0.4 section 2.1.6: if the environment tries to compute past stopTime the FMU has to return fmi2Error)",
+            Standard::Fmi3 => "fmi3EnterInitializationMode (FMI 3.0 section 2.3.2: if the environment tries to compute past stopTime, the FMU has to return fmi3Error)",
+        };
+        Failure::error(format!(
+            "a step of {h} s from t = {now} s ends at {t_end} s, past the stopTime {stop} s defined by {rule}"
+        ))
     }
 
     /// fmi2GetStatus(fmi2DoStepStatus).

@@ -29,6 +29,17 @@ pub struct Core<M: Model> {
     pub tolerance: Option<f64>,
     /// Status of the last fmi2DoStep.
     pub last_step_status: Fmi2Status,
+    /// stopTime of fmi2SetupExperiment or fmi3EnterInitializationMode, if defined [s]: a step
+    /// past it is refused (FMI 2.0.4 section 2.1.6, FMI 3.0 section 2.3.2).
+    pub stop_time: Option<f64>,
+    /// Model exchange: the time at the last fmiCompletedIntegratorStep [s].
+    pub last_integrator_step: Option<f64>,
+    /// Model exchange: the time at the fmiCompletedIntegratorStep before the last [s] (FMI 3.0
+    /// section 3.2.1: fmi3SetTime may not go back before it).
+    pub previous_integrator_step: Option<f64>,
+    /// Model exchange: the time at the last fmiEnterEventMode [s] (FMI 3.0 section 3.2.1:
+    /// fmi3SetTime may not go back before it).
+    pub last_event: Option<f64>,
 }
 
 impl<M: Model> Clone for Core<M> {
@@ -45,6 +56,10 @@ impl<M: Model> Clone for Core<M> {
             last_successful_time: self.last_successful_time,
             tolerance: self.tolerance,
             last_step_status: self.last_step_status,
+            stop_time: self.stop_time,
+            last_integrator_step: self.last_integrator_step,
+            previous_integrator_step: self.previous_integrator_step,
+            last_event: self.last_event,
         }
     }
 }
@@ -62,6 +77,10 @@ impl<M: Model> PartialEq for Core<M> {
             && self.last_successful_time == o.last_successful_time
             && self.tolerance == o.tolerance
             && self.last_step_status == o.last_step_status
+            && self.stop_time == o.stop_time
+            && self.last_integrator_step == o.last_integrator_step
+            && self.previous_integrator_step == o.previous_integrator_step
+            && self.last_event == o.last_event
     }
 }
 
@@ -74,6 +93,7 @@ impl<M: Model> std::fmt::Debug for Core<M> {
             .field("x", &self.x)
             .field("clock", &self.clock)
             .field("time", &self.time)
+            .field("stop_time", &self.stop_time)
             .finish_non_exhaustive()
     }
 }
@@ -101,6 +121,10 @@ impl<M: Model> Default for Core<M> {
             last_successful_time: 0.0,
             tolerance: None,
             last_step_status: Fmi2Status::Ok,
+            stop_time: None,
+            last_integrator_step: None,
+            previous_integrator_step: None,
+            last_event: None,
         }
     }
 }
@@ -144,6 +168,27 @@ impl<M: Model> Core<M> {
             if !x.is_finite() {
                 return Err(format!("{what} must be finite, got {x}"));
             }
+        }
+        if let Some(stop) = self.stop_time.filter(|s| s.is_nan()) {
+            return Err(format!("stop time must be a number, got {stop}"));
+        }
+        for (what, x) in [
+            ("time of the last completed integrator step", self.last_integrator_step),
+            (
+                "time of the completed integrator step before",
+                self.previous_integrator_step,
+            ),
+            ("time of the last event", self.last_event),
+        ] {
+            if let Some(x) = x.filter(|x| !x.is_finite()) {
+                return Err(format!("{what} must be finite, got {x}"));
+            }
+        }
+        if let Some(stop) = self.stop_time.filter(|&s| s < c.start) {
+            return Err(format!(
+                "stop time {stop} must be >= the start time {}",
+                c.start
+            ));
         }
         if c.step < 0.0 || self.h_next < 0.0 {
             return Err(format!(

@@ -55,6 +55,8 @@ struct VrIndex {
     sparse: bool,
     /// Value references of the Real inputs in the order the model receives them.
     inputs: Vec<u32>,
+    /// Value references of the continuous states, in state order.
+    states: Vec<u32>,
 }
 
 impl VrIndex {
@@ -77,16 +79,27 @@ impl VrIndex {
             }
         }
         let inputs = t.inputs().iter().map(|v| v.vr).collect();
+        let states = t
+            .state_names()
+            .iter()
+            .filter_map(|n| t.by_name(n).map(|v| v.vr))
+            .collect();
         Self {
             slots,
             sparse,
             inputs,
+            states,
         }
     }
 
     /// Position of the Real input `vr` among the inputs.
     fn input_position(&self, vr: u32) -> Option<usize> {
         self.inputs.iter().position(|&v| v == vr)
+    }
+
+    /// Position of the continuous state `vr` among the states.
+    fn state_position(&self, vr: u32) -> Option<usize> {
+        self.states.iter().position(|&v| v == vr)
     }
 
     /// Largest value reference kept in the dense index.
@@ -295,7 +308,7 @@ impl<M: Model> Instance<M> {
                 "a model-exchange function; this instance was instantiated for co-simulation ({})",
                 match self.standard {
                     Standard::Fmi2 => "fmi2CoSimulation",
-                    Standard::Fmi3 => "fmi3InstantiateCoSimulation",
+                    Standard::Fmi3 => "fmi3InstantiateCoSimulation; FMI 3.0 sections 2.3 and 3.2: not allowed in Co-Simulation",
                 }
             ))
             }
@@ -304,7 +317,7 @@ impl<M: Model> Instance<M> {
                 "a co-simulation function; this instance was instantiated for model exchange ({})",
                 match self.standard {
                     Standard::Fmi2 => "fmi2ModelExchange",
-                    Standard::Fmi3 => "fmi3InstantiateModelExchange",
+                    Standard::Fmi3 => "fmi3InstantiateModelExchange; FMI 3.0 section 4.2: not allowed in Model Exchange",
                 }
             ))
             }
@@ -315,8 +328,16 @@ impl<M: Model> Instance<M> {
                 "no step is ever in progress: fmi2DoStep is synchronous and never returns fmi2Pending",
             );
         }
+        let rule = match self.standard {
+            Standard::Fmi2 => String::new(),
+            Standard::Fmi3 => format!(
+                " (FMI 3.0 section {} lists the calls allowed in {})",
+                self.core.phase.section3(),
+                self.core.phase.name_in(self.standard)
+            ),
+        };
         Failure::error(format!(
-            "not allowed in state {}; allowed in: {}",
+            "not allowed in state {}; allowed in: {}{rule}",
             self.core.phase.name_in(self.standard),
             call.allowed_states_in(self.kind, self.standard)
         ))
@@ -377,6 +398,10 @@ impl<M: Model> Instance<M> {
         self.core.clock = Clock::new(start);
         self.core.time = start;
         self.core.last_successful_time = start;
+        self.core.stop_time = stop;
+        self.core.last_integrator_step = None;
+        self.core.previous_integrator_step = None;
+        self.core.last_event = None;
         Ok(())
     }
 

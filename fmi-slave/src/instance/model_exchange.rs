@@ -15,9 +15,10 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi2EnterEventMode.
+    /// fmi2EnterEventMode (its time bounds a later fmi3SetTime, FMI 3.0 section 3.2.1).
     pub fn enter_event_mode(&mut self) -> CallResult {
         self.core.phase = Phase::EventMode;
+        self.core.last_event = Some(self.core.time);
         Ok(())
     }
 
@@ -42,14 +43,40 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation), never an event.
+    /// Its time is kept: FMI 3.0's fmi3SetTime may not go back before the one before it
+    /// (section 3.2.1).
     pub fn completed_integrator_step(&mut self) -> CallResult<(bool, bool)> {
+        self.core.previous_integrator_step = self.core.last_integrator_step;
+        self.core.last_integrator_step = Some(self.core.time);
         Ok((false, false))
     }
 
-    /// fmi2SetTime.
+    /// fmi2SetTime. FMI 3.0 (section 3.2.1): the time must be at least startTime, the time
+    /// at the second-last fmi3CompletedIntegratorStep and the time at the last
+    /// fmi3EnterEventMode.
     pub fn set_time(&mut self, t: f64) -> CallResult {
         if !t.is_finite() {
             return Err(Failure::error(format!("time must be finite, got {t}")));
+        }
+        if self.standard == Standard::Fmi3 {
+            let c = &self.core;
+            let bounds = [
+                (Some(c.clock.start), "startTime"),
+                (
+                    c.previous_integrator_step,
+                    "the time at the second-last fmi3CompletedIntegratorStep",
+                ),
+                (c.last_event, "the time at the last fmi3EnterEventMode"),
+            ];
+            if let Some((b, what)) = bounds
+                .iter()
+                .filter_map(|&(b, what)| b.map(|b| (b, what)))
+                .find(|&(b, _)| t < b)
+            {
+                return Err(Failure::error(format!(
+                    "time {t} s is before {what}, {b} s (FMI 3.0 section 3.2.1: time must be larger or equal to startTime, the time at the second last call to fmi3CompletedIntegratorStep and the time at the last call to fmi3EnterEventMode)"
+                )));
+            }
         }
         self.core.time = t;
         self.outputs = None;

@@ -34,7 +34,8 @@ pub enum Phase {
     InitializationMode = 2,
     /// Ready for fmi2DoStep.
     StepComplete = 4,
-    /// fmi2DoStep returned fmi2Discard.
+    /// fmi2DoStep returned fmi2Discard (FMI 2.0 only: FMI 3.0 has no such state, an fmi3Discard
+    /// of fmi3DoStep leaves the FMU in Step Mode at the time before the call, section 2.2.3).
     StepFailed = 8,
     /// After fmi2Terminate.
     Terminated = 16,
@@ -63,7 +64,6 @@ pub(super) fn phases_of(kind: Fmi2Type, standard: Standard) -> &'static [Phase] 
             Phase::ConfigurationMode,
             Phase::InitializationMode,
             Phase::StepComplete,
-            Phase::StepFailed,
             Phase::Terminated,
         ],
         (Fmi2Type::ModelExchange, Standard::Fmi3) => &[
@@ -94,13 +94,27 @@ pub(super) fn phases_of(kind: Fmi2Type, standard: Standard) -> &'static [Phase] 
 }
 
 impl Phase {
-    /// The standard's name of the state (FMI 3.0 calls StepComplete StepMode and
-    /// StepFailed StepDiscarded).
+    /// The standard's name of the state (FMI 3.0 calls StepComplete StepMode).
     pub fn name_in(self, standard: Standard) -> &'static str {
         match (self, standard) {
             (Phase::StepComplete, Standard::Fmi3) => "StepMode",
-            (Phase::StepFailed, Standard::Fmi3) => "StepDiscarded",
             _ => self.name(),
+        }
+    }
+
+    /// FMI 3.0: the section of the standard that lists the calls allowed in this state (the
+    /// rule a refusal in it names).
+    pub fn section3(self) -> &'static str {
+        match self {
+            Phase::Instantiated => "2.3.2",
+            Phase::InitializationMode => "2.3.3",
+            Phase::EventMode => "2.3.5",
+            Phase::ConfigurationMode => "2.3.6",
+            Phase::Terminated => "2.3.8",
+            Phase::ContinuousTimeMode => "3.2.1",
+            Phase::StepComplete => "4.2.1",
+            // Not FMI 3.0 states: FMU State Settable (every state) is 2.3.1.
+            Phase::StepFailed | Phase::Error | Phase::Fatal => "2.3.1",
         }
     }
 
@@ -276,15 +290,23 @@ impl Call {
         }
     }
 
-    /// FMI 3.0 (sections 2.3, 3.2 and 4.2 of the standard, as the `MASK_fmi3*` of the
-    /// Reference FMUs write them, narrowed to what this FMU has: no event mode in
-    /// co-simulation, no clocks, no reconfiguration). An fmi3Error leads to Terminated, where
-    /// the get functions, the FMU-state functions, fmi3Reset and fmi3FreeInstance remain.
+    /// FMI 3.0.2, table by table: a call is allowed in a state when the state's section lists
+    /// it among its allowed calls or its functions influencing equations, or when a super
+    /// state does (FMU State Settable, 2.3.1: every state; Initialized, 2.3.4: Event Mode,
+    /// Continuous-Time Mode and Step Mode). The states: Instantiated 2.3.2, Initialization
+    /// Mode 2.3.3, Event Mode 2.3.5, Configuration Mode 2.3.6, Terminated 2.3.8,
+    /// Continuous-Time Mode 3.2.1, Step Mode 4.2.1. Narrowed to what this FMU has: no event
+    /// mode in co-simulation, no clocks, no tunable structural parameters (so no
+    /// Reconfiguration Mode). There is no StepDiscarded state (an fmi3Discard leaves the FMU
+    /// where it was, 2.2.3) and no Error state: an fmi3Error leads to Terminated (2.3.1).
+    /// Which variables a set may set in a state is checked by value (`check_settable`).
     #[inline]
     fn mask_fmi3(self) -> u32 {
-        const ANY: u32 = INST | CONF | INIT | DONE | FAIL | TERM | EVNT | CONT;
+        const ANY: u32 = INST | CONF | INIT | DONE | TERM | EVNT | CONT;
         match self {
-            Call::SetDebugLogging | Call::Reset | Call::GetNumberOf | Call::NotProvided => ANY,
+            // 2.3.1: FMU State Settable, every state. The functions this FMU does not have
+            // (clocks, Binary, partitions, per-element dependencies) refuse with a reason.
+            Call::SetDebugLogging | Call::Reset | Call::NotProvided => ANY,
             Call::GetVariableDependencies => ANY,
             Call::GetFmuState
             | Call::SetFmuState
@@ -292,29 +314,51 @@ impl Call {
             | Call::SerializedFmuStateSize
             | Call::SerializeFmuState
             | Call::DeSerializeFmuState => ANY,
+            // 2.3.2 (Instantiated) and 2.3.5 (Event Mode), model exchange only: "This
+            // function can only be called in Model Exchange".
+            Call::GetNumberOf => INST | EVNT,
+            // 2.3.2; from Event Mode or Step Mode only with tunable structural parameters
+            // (2.3.5, 4.2.1), which this FMU has not.
             Call::EnterConfigurationMode => INST,
+            // 2.3.6.
             Call::ExitConfigurationMode => CONF,
             Call::SetupExperiment | Call::EnterInitializationMode => INST,
+            // 2.3.3.
             Call::ExitInitializationMode => INIT,
-            Call::Terminate => DONE | FAIL | EVNT | CONT,
+            // 2.3.4: the super state Initialized.
+            Call::Terminate => DONE | EVNT | CONT,
+            // Instantiated (start values, 2.3.2), 2.3.3, 2.3.5, 3.2.1, 4.2.1, 2.3.8; not
+            // Configuration Mode (2.3.6 lists only fmi3Set{VariableType} of structural
+            // parameters and fmi3ExitConfigurationMode).
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => {
-                INST | CONF | INIT | DONE | FAIL | TERM | EVNT | CONT
+                INST | INIT | DONE | TERM | EVNT | CONT
             }
+            // 2.3.2, 2.3.6 (structural parameters), 2.3.3, 2.3.5, 3.2.1 (continuous inputs and
+            // continuous-time states only: no Int32 or Boolean), 4.2.1; not Terminated.
             Call::SetReal => INST | CONF | INIT | DONE | EVNT | CONT,
             Call::SetInteger | Call::SetBoolean | Call::SetString => {
                 INST | CONF | INIT | DONE | EVNT
             }
-            Call::GetDirectionalDerivative => INIT | DONE | FAIL | TERM | EVNT | CONT,
+            // 2.3.3, 2.3.5, 3.2.1, 4.2.1, 2.3.8.
+            Call::GetDirectionalDerivative => INIT | DONE | TERM | EVNT | CONT,
             Call::SetRealInputDerivatives => 0,
-            Call::GetRealOutputDerivatives => DONE | FAIL | TERM,
+            // fmi3GetOutputDerivatives: 4.2.1 and 2.3.8.
+            Call::GetRealOutputDerivatives => DONE | TERM,
+            // 4.2.1.
             Call::DoStep => DONE,
             Call::CancelStep | Call::GetStatus | Call::EnterStepMode => 0,
+            // 3.2.1 (from Step Mode only with event mode in co-simulation).
             Call::EnterEventMode => CONT,
+            // fmi3UpdateDiscreteStates and fmi3EnterContinuousTimeMode: 2.3.5.
             Call::NewDiscreteStates => EVNT,
             Call::EnterContinuousTimeMode => EVNT,
+            // 3.2.1.
             Call::CompletedIntegratorStep => CONT,
-            Call::SetTime => EVNT | CONT,
+            // 3.2.1 only: Event Mode (2.3.5) does not list fmi3SetTime (FMI 2.0 did).
+            Call::SetTime => CONT,
             Call::SetContinuousStates => CONT,
+            // 2.3.3, 2.3.5, 3.2.1, 2.3.8 (fmi3GetNominalsOfContinuousStates also in the
+            // super state Initialized, 2.3.4).
             Call::GetEventIndicators
             | Call::GetContinuousStates
             | Call::GetDerivatives
@@ -384,7 +428,8 @@ impl Call {
             | Call::GetDerivatives
             | Call::GetEventIndicators
             | Call::GetContinuousStates
-            | Call::GetNominalsOfContinuousStates => Interface::ModelExchange,
+            | Call::GetNominalsOfContinuousStates
+            | Call::GetNumberOf => Interface::ModelExchange,
             _ => Interface::Common,
         }
     }

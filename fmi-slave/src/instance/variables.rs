@@ -1,7 +1,7 @@
 //! Get and set of variables through the model's variable table.
 
 use super::*;
-use crate::model::Model;
+use crate::model::{Model, States};
 use crate::variables::{Access, ArrayOutput, BaseType, Variable};
 
 /// FMI 3.0: the refusal of a get or set whose `nValues` is not what its references hold.
@@ -344,8 +344,43 @@ impl<M: Model> Instance<M> {
         M::variables().iter().any(|v| v.structural)
     }
 
+    /// FMI 3.0: the position of `var` among the continuous states if fmi3SetFloat64 may set
+    /// it now: in Event Mode and Continuous-Time Mode of model exchange (sections 2.3.5 and
+    /// 3.2.1: "continuous-time states"; the states have reinit = false). Elsewhere a state
+    /// is a calculated output (initial = calculated: neither Instantiated, 2.3.2, nor
+    /// Initialization Mode, 2.3.3, sets it; Step Mode, 4.2.1, sets inputs and tunable
+    /// parameters only).
+    fn settable_state(&self, var: &Variable<M::Settings, M::Outputs>) -> Option<usize> {
+        if self.standard != Standard::Fmi3
+            || self.kind != crate::types::Fmi2Type::ModelExchange
+            || !matches!(
+                self.core.phase,
+                Phase::EventMode | Phase::ContinuousTimeMode
+            )
+        {
+            return None;
+        }
+        self.index.state_position(var.vr)
+    }
+
     fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {
         match var.access {
+            Access::RealOutput { .. } if self.settable_state(var).is_some() => Ok(()),
+            Access::RealOutput { .. }
+                if self.standard == Standard::Fmi3
+                    && self.index.state_position(var.vr).is_some() =>
+            {
+                Err(Failure::error(format!(
+                    "`{}` (value reference {}) is a continuous-time state (initial = calculated); fmi3SetFloat64 sets it in EventMode and ContinuousTimeMode of model exchange only (FMI 3.0 sections 2.3.5 and 3.2.1), not in state {} of {}",
+                    var.name,
+                    var.vr,
+                    self.core.phase.name_in(self.standard),
+                    match self.kind {
+                        crate::types::Fmi2Type::CoSimulation => "co-simulation",
+                        crate::types::Fmi2Type::ModelExchange => "model exchange",
+                    }
+                )))
+            }
             Access::RealOutput { .. } | Access::RealDerivative { .. } => Err(Failure::error(format!(
                 "`{}` (value reference {}) is {}; only inputs and parameters can be set",
                 var.name, var.vr,
@@ -383,6 +418,13 @@ impl<M: Model> Instance<M> {
                     var.name
                 )));
             }
+            if let Some(i) = self.settable_state(var).filter(|_| !x.is_finite()) {
+                // As fmi3SetContinuousStates refuses it.
+                return Err(Failure::error(format!(
+                    "state {i} (`{}`) must be finite, got {x}",
+                    var.name
+                )));
+            }
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             let var = self.lookup(BaseType::Real, vr)?;
@@ -394,6 +436,11 @@ impl<M: Model> Instance<M> {
                         .input_position(vr)
                         .expect("an input of the table");
                     self.core.inputs[i] = x;
+                }
+                // A continuous-time state: the element of fmi3SetContinuousStates.
+                Access::RealOutput { .. } => {
+                    let i = self.settable_state(var).expect("checked settable");
+                    self.core.x.as_mut_slice()[i] = x;
                 }
                 _ => unreachable!("checked settable"),
             }
