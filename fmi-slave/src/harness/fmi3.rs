@@ -26,6 +26,10 @@ pub fn check_model3<M: Model>(f: &Fixture) {
         ("FMI 3.0 state machine", check_state_machine3::<M>),
         ("FMI 3.0 refusals as FMI 2.0's", check_same_refusals::<M>),
         ("FMI 3.0 FMU states", check_fmu_states3::<M>),
+        (
+            "FMI 3.0 as the standard reads (issue 25)",
+            super::conformance::check_as_the_standard_reads::<M>,
+        ),
         ("FMI 3.0 random sequences", check_random_sequences3::<M>),
     ];
     for (name, check) in checks {
@@ -215,8 +219,8 @@ pub fn check_instantiate3<M: Model>(_: &Fixture) {
 }
 
 /// The first Real parameter of the table.
-fn first_real_parameter<M: Model>() -> &'static crate::variables::Variable<M::Settings, M::Outputs>
-{
+pub(super) fn first_real_parameter<M: Model>(
+) -> &'static crate::variables::Variable<M::Settings, M::Outputs> {
     table::<M>()
         .0
         .iter()
@@ -225,7 +229,7 @@ fn first_real_parameter<M: Model>() -> &'static crate::variables::Variable<M::Se
 }
 
 /// The Real outputs of the table (every one, in table order).
-fn real_outputs<M: Model>() -> Vec<&'static str> {
+pub(super) fn real_outputs<M: Model>() -> Vec<&'static str> {
     table::<M>()
         .0
         .iter()
@@ -275,6 +279,14 @@ pub fn check_same_numbers<M: Model>(f: &Fixture) {
     let nx = M::States::LEN;
     // SAFETY: live instances; arrays of nx elements.
     unsafe {
+        // In Event Mode (after fmi3ExitInitializationMode): the number of states (FMI 3.0
+        // section 2.3.5).
+        let mut n = 0;
+        assert_eq!(
+            crate::exports3::fmi3GetNumberOfContinuousStates::<M>(me3.c, &mut n),
+            Fmi3Status::Ok
+        );
+        assert_eq!(n, nx);
         assert_eq!(
             crate::exports::fmi2EnterContinuousTimeMode::<M>(me2.c),
             Fmi2Status::Ok
@@ -312,12 +324,6 @@ pub fn check_same_numbers<M: Model>(f: &Fixture) {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&d2), bits(&d3), "derivatives at t = {t}");
         }
-        let mut n = 0;
-        assert_eq!(
-            crate::exports3::fmi3GetNumberOfContinuousStates::<M>(me3.c, &mut n),
-            Fmi3Status::Ok
-        );
-        assert_eq!(n, nx);
     }
 }
 

@@ -11,12 +11,15 @@
 //!   exported functions.
 //! - [`table`]: the variable table and the modelDescription.xml checks.
 //! - [`c_api`]: the common C-API checks.
+//! - [`conformance`]: issue 25's reproducers, the FMI 3.0 state machine as the standard
+//!   reads and the stop time of both standards.
 //! - [`import`]: the packaged FMU through the `fmi` crate's importer, and the symbol list.
 //! - [`in_process`]: the safe instance set up in-process, for tests of bad inputs.
 //!
 //! [`Logger`]: crate::instance::Logger
 
 pub mod c_api;
+pub mod conformance;
 pub mod fmi3;
 pub mod host;
 pub mod import;

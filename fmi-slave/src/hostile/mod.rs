@@ -74,6 +74,9 @@ impl S {
 pub enum Op {
     /// fmi2SetupExperiment(no tolerance, start 0, no stop).
     SetupExperiment,
+    /// fmi2SetupExperiment(no tolerance, start 0, stop at this time): a step past it must be
+    /// refused (FMI 2.0.4 section 2.1.6).
+    SetupStop(f64),
     /// fmi2EnterInitializationMode.
     EnterInit,
     /// fmi2ExitInitializationMode.
@@ -140,18 +143,46 @@ pub enum Op {
     SetStructural(u64),
     /// fmi3GetFloat64 of every array at its current size (FMI 3.0 only).
     GetArrays,
+    /// fmi3EnterInitializationMode(no tolerance, start 0, stop at this time) (FMI 3.0 only;
+    /// a step past the stop time must be refused, section 2.3.2).
+    EnterInitStop(f64),
+    /// The set function of the Real variables (fmi2SetReal, fmi3SetFloat64) of every
+    /// continuous-time state to this value: as fmiSetContinuousStates where the standard
+    /// allows it (FMI 3.0: Event Mode and Continuous-Time Mode, sections 2.3.5 and 3.2.1;
+    /// FMI 2.0.4: Continuous-Time Mode, section 3.2.3 condition 5).
+    SetStates(f64),
+    /// fmi3GetNumberOfContinuousStates and fmi3GetNumberOfEventIndicators (FMI 3.0 only;
+    /// model exchange in Instantiated and Event Mode, sections 2.3.2 and 2.3.5).
+    GetNumberOf,
+    /// FMI 3.0: fmi3DoStep of 1 ms right after a discarded fmi3DoStep (made by the session,
+    /// not drawn): the FMU is in Step Mode at the time before the discarded call (section
+    /// 2.2.3), so from a tame state the shorter step must succeed and the run continue.
+    Retry,
 }
 
 const STEPS: [f64; 8] = [1e-3, 1e-3, 1e-2, 0.1, 1e9, 0.0, -1e-3, f64::NAN];
 const VALUES: [f64; 6] = [0.0, 1e-3, -1.0, 1e12, f64::NAN, f64::INFINITY];
+/// Stop times: at the start (every step is past it), within a few steps, later.
+const STOPS: [f64; 4] = [0.0, 5e-3, 0.05, 1.0];
+
+/// The step of [`Op::Retry`] [s].
+pub const RETRY_STEP: f64 = 1e-3;
+
+/// Whether a step of `h` from `t` ends past `stop`: by more than the rounding of a host's
+/// summed time, a relative 1e-9 (of the stop time, the step or 1 s, the largest), as the
+/// FMUs accept a communication point.
+pub fn past_stop(t: f64, h: f64, stop: Option<f64>) -> bool {
+    stop.is_some_and(|s| t + h - s > 1e-9 * s.abs().max(h).max(1.0))
+}
 
 impl Op {
     /// The op of a code (any u32): the distribution of random sequences. Life-cycle calls
     /// are frequent so that sequences reach every state.
     pub fn from_code(code: u32) -> Op {
         let a = (code >> 8) as usize;
-        match code % 40 {
-            0 | 1 => Op::SetupExperiment,
+        match code % 42 {
+            0 => Op::SetupExperiment,
+            1 => Op::SetupStop(STOPS[a % STOPS.len()]),
             2..=4 => Op::EnterInit,
             5..=7 => Op::ExitInit,
             8..=12 => Op::DoStep(STEPS[a % STEPS.len()]),
@@ -178,10 +209,13 @@ impl Op {
             37 => Op::CompletedIntegratorStep,
             38 => [
                 Op::SetTime(1e-3 * (a % 7) as f64),
+                Op::SetTime(-1e300),
                 Op::MoveStates(1e-3),
                 Op::MoveStates(f64::NAN),
-            ][a % 3],
-            _ => Op::GetDerivatives,
+            ][a % 4],
+            39 => Op::GetDerivatives,
+            40 => Op::SetStates([1e-3, 0.5, f64::NAN][a % 3]),
+            _ => Op::GetStatus(4),
         }
     }
 }
@@ -189,14 +223,17 @@ impl Op {
 impl Op {
     /// The op of an FMI 3.0 sequence: FMI 2.0's calls that FMI 3.0 has not
     /// (fmi2SetupExperiment, part of fmi3EnterInitializationMode; fmi2CancelStep; the status
-    /// queries) become FMI 3.0's own (Configuration Mode, a wrong nValues).
+    /// queries) become FMI 3.0's own (Configuration Mode, a stop time, a wrong nValues, the
+    /// structural parameters, the arrays, the numbers of states and event indicators).
     pub fn in_fmi3(self) -> Op {
         match self {
             Op::SetupExperiment => Op::ExitConfiguration,
+            Op::SetupStop(stop) => Op::EnterInitStop(stop),
             Op::CancelStep => Op::EnterConfiguration,
             Op::GetStatus(0) => Op::WrongValueCount,
             Op::GetStatus(1) => Op::SetStructural(7),
             Op::GetStatus(2) => Op::SetStructural(0),
+            Op::GetStatus(4) => Op::GetNumberOf,
             Op::GetStatus(_) => Op::GetArrays,
             op => op,
         }
@@ -207,9 +244,18 @@ const ME: u8 = 1;
 const CS: u8 = 2;
 
 /// The FMI 3.0 table: may `op` be called in state `s` of an instance of `kind`? Written
-/// from FMI 3.0.2 sections 2.3 (common states), 3.2 (model exchange) and 4.2
-/// (co-simulation), for an FMU without event mode in co-simulation, clocks or
-/// reconfiguration. An error leads to Terminated; there is no Error state.
+/// from FMI 3.0.2, table by table: a call is allowed in a state when that state's section
+/// lists it (its allowed function calls, or its functions influencing equations) or a
+/// super state's does: FMU State Settable (2.3.1, every state), Instantiated (2.3.2),
+/// Initialization Mode (2.3.3), Initialized (2.3.4: Event, Continuous-Time and Step Mode),
+/// Event Mode (2.3.5), Configuration Mode (2.3.6), Terminated (2.3.8), Continuous-Time Mode
+/// (3.2.1), Step Mode (4.2.1). For an FMU without event mode in co-simulation, clocks or
+/// tunable structural parameters (so no Reconfiguration Mode, 2.3.7). A call is allowed
+/// here when its function is allowed in the state and the variables it sets are ones the
+/// state lets a host set. There is no StepDiscarded state (fmi3Discard: "the FMU is in the
+/// same state as before the call", 2.2.3) and no Error state: an fmi3Error leads to
+/// Terminated (2.3.1). What depends on data (a stop time, the time bounds of fmi3SetTime,
+/// a discarded step) is the session's, which follows the returned status.
 pub fn allowed3(kind: Fmi2Type, s: S, op: Op) -> bool {
     use S::*;
     let k = match kind {
@@ -217,56 +263,92 @@ pub fn allowed3(kind: Fmi2Type, s: S, op: Op) -> bool {
         Fmi2Type::CoSimulation => CS,
     };
     let only = |iface: u8, states: &[S]| iface & k != 0 && states.contains(&s);
+    // 2.3.1: FMU State Settable holds every state.
     let alive = [
         Instantiated,
         Configuration,
         Init,
         StepComplete,
-        StepFailed,
+        Event,
+        Continuous,
+        Terminated,
+    ];
+    // fmi3Get{VariableType}: Instantiated (the start values, 2.3.2), 2.3.3, 2.3.5, 3.2.1,
+    // 4.2.1 and 2.3.8; not Configuration Mode, whose only calls are fmi3Set{VariableType}
+    // of structural parameters and fmi3ExitConfigurationMode (2.3.6).
+    let getters = [
+        Instantiated,
+        Init,
+        StepComplete,
         Event,
         Continuous,
         Terminated,
     ];
     match op {
-        Op::EnterInit | Op::EnterConfiguration => only(ME | CS, &[Instantiated]),
+        // 2.3.2; fmi3EnterConfigurationMode from Event or Step Mode only with tunable
+        // structural parameters (2.3.5, 4.2.1), and never in an FMU without structural
+        // parameters (2.3.6: the session checks that).
+        Op::EnterInit | Op::EnterInitStop(_) | Op::EnterConfiguration => {
+            only(ME | CS, &[Instantiated])
+        }
+        // 2.3.6.
         Op::ExitConfiguration => only(ME | CS, &[Configuration]),
+        // 2.3.3.
         Op::ExitInit => only(ME | CS, &[Init]),
-        Op::DoStep(_) => only(CS, &[StepComplete]),
-        Op::Terminate => only(ME | CS, &[StepComplete, StepFailed, Event, Continuous]),
+        // 4.2.1 (a step past a defined stop time is an error, 2.3.2: the session's).
+        Op::DoStep(_) | Op::Retry => only(CS, &[StepComplete]),
+        // 2.3.4: the super state Initialized.
+        Op::Terminate => only(ME | CS, &[StepComplete, Event, Continuous]),
+        // 2.3.1.
         Op::Reset | Op::SetDebugLogging => only(ME | CS, &alive),
         Op::GetReals
         | Op::GetOthers
         | Op::NullArgument
         | Op::UnknownReference
-        | Op::WrongValueCount => only(ME | CS, &alive),
-        // fmi3SetFloat64 is allowed in these states; a fixed parameter only before
-        // initialisation ends, an input not in Configuration Mode (there: an error).
+        | Op::WrongValueCount
+        | Op::GetArrays => only(ME | CS, &getters),
+        // fmi3SetFloat64 of the inputs: Instantiated and Initialization Mode (2.3.2, 2.3.3:
+        // "Inputs u ... are included here"), Event Mode (2.3.5), Continuous-Time Mode (3.2.1:
+        // inputs with variability continuous; these are), Step Mode (4.2.1); not
+        // Configuration Mode (2.3.6: structural parameters only) nor Terminated (2.3.8).
         Op::SetInputs(_) => only(
             ME | CS,
-            &[
-                Instantiated,
-                Configuration,
-                Init,
-                StepComplete,
-                Event,
-                Continuous,
-            ],
+            &[Instantiated, Init, StepComplete, Event, Continuous],
         ),
+        // Fixed parameters: initial = exact, so Instantiated (2.3.2) and Initialization Mode
+        // (2.3.3); Event and Step Mode set tunable ones only (2.3.5, 4.2.1).
         Op::SetParameter | Op::BadParameter => only(ME | CS, &[Instantiated, Init]),
-        // A structural parameter in Configuration Mode only (there is none in an FMU without
-        // structural parameters, which never enters it).
+        // 2.3.6: structural parameters in Configuration Mode only (an FMU without them never
+        // enters it).
         Op::SetStructural(_) => only(ME | CS, &[Configuration]),
-        Op::GetArrays => only(ME | CS, &alive),
+        // fmi3SetFloat64 of the continuous-time states (initial = calculated, so not in
+        // Instantiated or Initialization Mode, 2.3.2, 2.3.3): Event Mode (2.3.5: "continuous-
+        // time states with reinit = false"; these are) and Continuous-Time Mode (3.2.1:
+        // "and continuous-time states"); not Step Mode (4.2.1: inputs and tunable
+        // parameters).
+        Op::SetStates(_) => only(ME, &[Event, Continuous]),
+        // 2.3.2 and 2.3.5: "This function can only be called in Model Exchange"; no other
+        // state lists it.
+        Op::GetNumberOf => only(ME, &[Instantiated, Event]),
+        // 2.3.1.
         Op::GetState
         | Op::SetState(_)
         | Op::FreeState(_)
         | Op::SerializeRoundTrip(_)
         | Op::DamagedBlob(_) => only(ME | CS, &alive),
-        Op::SetupExperiment | Op::GetStatus(_) | Op::CancelStep => false,
+        Op::SetupExperiment | Op::SetupStop(_) | Op::GetStatus(_) | Op::CancelStep => false,
+        // 3.2.1 (from Step Mode only with event mode in co-simulation, 4.2.1).
         Op::EnterEventMode => only(ME, &[Continuous]),
+        // fmi3UpdateDiscreteStates and fmi3EnterContinuousTimeMode: 2.3.5.
         Op::NewDiscreteStates | Op::EnterContinuousTimeMode => only(ME, &[Event]),
+        // 3.2.1; MoveStates ends with fmi3SetContinuousStates, Continuous-Time Mode only.
         Op::CompletedIntegratorStep | Op::MoveStates(_) => only(ME, &[Continuous]),
-        Op::SetTime(_) => only(ME, &[Event, Continuous]),
+        // 3.2.1 only (Event Mode, 2.3.5, does not list it); no earlier than startTime, the
+        // second-last fmi3CompletedIntegratorStep and the last fmi3EnterEventMode (the
+        // session's).
+        Op::SetTime(_) => only(ME, &[Continuous]),
+        // fmi3GetContinuousStateDerivatives, fmi3GetEventIndicators and
+        // fmi3GetNominalsOfContinuousStates: 2.3.3, 2.3.5, 3.2.1, 2.3.8.
         Op::GetDerivatives => only(ME, &[Init, Event, Continuous, Terminated]),
     }
 }
@@ -300,10 +382,11 @@ pub fn allowed(kind: Fmi2Type, s: S, op: Op) -> bool {
         Error,
     ];
     match op {
-        Op::SetupExperiment => only(ME | CS, &[Instantiated]),
+        // (A step past a defined stop time is an error, section 2.1.6: the session's.)
+        Op::SetupExperiment | Op::SetupStop(_) => only(ME | CS, &[Instantiated]),
         Op::EnterInit => only(ME | CS, &[Instantiated]),
         Op::ExitInit => only(ME | CS, &[Init]),
-        Op::DoStep(_) => only(CS, &[StepComplete]),
+        Op::DoStep(_) | Op::Retry => only(CS, &[StepComplete]),
         Op::Terminate => only(ME | CS, &[StepComplete, StepFailed, Event, Continuous]),
         Op::Reset | Op::SetDebugLogging => only(ME | CS, &alive),
         Op::GetReals | Op::GetOthers | Op::NullArgument | Op::UnknownReference => {
@@ -324,12 +407,21 @@ pub fn allowed(kind: Fmi2Type, s: S, op: Op) -> bool {
         Op::EnterEventMode => only(ME, &[Event, Continuous]),
         Op::NewDiscreteStates | Op::EnterContinuousTimeMode => only(ME, &[Event]),
         Op::CompletedIntegratorStep | Op::MoveStates(_) => only(ME, &[Continuous]),
+        // fmi2SetReal of a continuous-time state: condition 5 of the table (Continuous-Time
+        // Mode, "and for a continuous-time state variable", a clarification of FMI 2.0.1);
+        // Event Mode's condition 4 is inputs and tunable parameters only.
+        Op::SetStates(_) => only(ME, &[Continuous]),
+        // The table allows it in Event Mode under condition 8 only ("only for a Pure
+        // Discrete-Time FMU"), which these FMUs are not; the FMUs and this oracle keep the
+        // Reference FMUs' MASK_fmi2SetTime (Event Mode and Continuous-Time Mode).
         Op::SetTime(_) => only(ME, &[Event, Continuous]),
         Op::EnterConfiguration
         | Op::ExitConfiguration
         | Op::WrongValueCount
         | Op::SetStructural(_)
-        | Op::GetArrays => false,
+        | Op::GetArrays
+        | Op::EnterInitStop(_)
+        | Op::GetNumberOf => false,
         Op::GetDerivatives => only(ME, &[Event, Continuous, Terminated, Error]),
     }
 }

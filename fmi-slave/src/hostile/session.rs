@@ -22,6 +22,34 @@ struct Saved {
     bad: bool,
     /// The structural parameters (FMI 3.0): their value and whether it is no size.
     structural: (u64, bool),
+    stop: Option<f64>,
+    me: MeTimes,
+    tame: bool,
+}
+
+/// Model exchange: the time set and the times that bound a later fmi3SetTime (FMI 3.0
+/// section 3.2.1).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct MeTimes {
+    /// The time of the last fmiSetTime (or the start time).
+    time: f64,
+    /// The time at the last fmiCompletedIntegratorStep.
+    last_step: Option<f64>,
+    /// The time at the fmiCompletedIntegratorStep before it.
+    previous_step: Option<f64>,
+    /// The time at the last fmiEnterEventMode.
+    event: Option<f64>,
+}
+
+impl MeTimes {
+    /// The earliest time fmi3SetTime may set: startTime (0 in every sequence), the
+    /// second-last fmi3CompletedIntegratorStep, the last fmi3EnterEventMode.
+    fn floor(&self) -> f64 {
+        [self.previous_step, self.event]
+            .into_iter()
+            .flatten()
+            .fold(0.0, f64::max)
+    }
 }
 
 /// What went wrong in a sequence.
@@ -56,6 +84,13 @@ pub struct Session<M: Model> {
     bad: bool,
     /// FMI 3.0: the structural parameters' current value and whether it is invalid (0).
     structural: (u64, bool),
+    /// The stop time of the experiment, if defined.
+    stop: Option<f64>,
+    /// Model exchange: the times of fmiSetTime, fmiCompletedIntegratorStep, fmiEnterEventMode.
+    me: MeTimes,
+    /// No input beyond 1 in magnitude was accepted since the start or the last fmiReset (in
+    /// the run that led to the FMU's state): a 1 ms step must then succeed.
+    tame: bool,
     saved: Vec<Saved>,
     _m: std::marker::PhantomData<M>,
 }
@@ -78,6 +113,9 @@ impl<M: Model> Session<M> {
             time: 0.0,
             bad: false,
             structural: (Self::structural_start(), false),
+            stop: None,
+            me: MeTimes::default(),
+            tame: true,
             saved: Vec::new(),
             _m: std::marker::PhantomData,
         }
@@ -109,7 +147,24 @@ impl<M: Model> Session<M> {
             time: self.time,
             bad: self.bad,
             structural: self.structural,
+            stop: self.stop,
+            me: self.me,
+            tame: self.tame,
         }
+    }
+
+    /// The value references of the continuous states, in state order.
+    fn state_vrs() -> Vec<u32> {
+        let t = table::<M>();
+        t.state_names()
+            .iter()
+            .filter_map(|n| t.by_name(n).map(|v| v.vr))
+            .collect()
+    }
+
+    /// Whether the table has a structural parameter.
+    fn has_structural() -> bool {
+        M::variables().iter().any(|v| v.structural)
     }
 
     /// The start value of the table's structural parameters (0 if there are none).
@@ -156,9 +211,16 @@ impl<M: Model> Session<M> {
         let status = unsafe {
             match op {
                 Op::SetupExperiment => fmi2SetupExperiment::<M>(c, 0, 0.0, 0.0, 0, 0.0),
+                Op::SetupStop(stop) => fmi2SetupExperiment::<M>(c, 0, 0.0, 0.0, 1, stop),
                 Op::EnterInit => fmi2EnterInitializationMode::<M>(c),
                 Op::ExitInit => fmi2ExitInitializationMode::<M>(c),
                 Op::DoStep(h) => fmi2DoStep::<M>(c, self.time, h, FMI2_TRUE),
+                Op::Retry => fmi2DoStep::<M>(c, self.time, RETRY_STEP, FMI2_TRUE),
+                Op::SetStates(x) => {
+                    let vrs = Self::state_vrs();
+                    let v = vec![x; vrs.len()];
+                    fmi2SetReal::<M>(c, vrs.as_ptr(), vrs.len(), v.as_ptr())
+                }
                 Op::Terminate => fmi2Terminate::<M>(c),
                 Op::Reset => fmi2Reset::<M>(c),
                 Op::GetReals => {
@@ -313,7 +375,9 @@ impl<M: Model> Session<M> {
                 | Op::ExitConfiguration
                 | Op::WrongValueCount
                 | Op::SetStructural(_)
-                | Op::GetArrays => return Err(format!("{op:?} is an FMI 3.0 op")),
+                | Op::GetArrays
+                | Op::EnterInitStop(_)
+                | Op::GetNumberOf => return Err(format!("{op:?} is an FMI 3.0 op")),
                 Op::GetDerivatives => {
                     let mut dx = vec![0.0; nx];
                     let s = fmi2GetDerivatives::<M>(c, dx.as_mut_ptr(), nx);
@@ -343,6 +407,7 @@ impl<M: Model> Session<M> {
                 s => Err(format!("returned {s:?} in state Fatal")),
             };
         }
+        let fmi3 = self.standard == Standard::Fmi3;
         let error_state = match self.standard {
             Standard::Fmi2 => S::Error,
             Standard::Fmi3 => S::Terminated,
@@ -364,43 +429,48 @@ impl<M: Model> Session<M> {
                 Err(format!("returned {status:?} in {:?}: {what}", self.state))
             }
         };
+        // Allowed in the state, but with arguments the standard refuses: these must fail.
+        let illegal = match op {
+            Op::DoStep(h) => !(h > 0.0 && h.is_finite()) || past_stop(self.time, h, self.stop),
+            Op::Retry => past_stop(self.time, RETRY_STEP, self.stop),
+            Op::SetInputs(x) | Op::MoveStates(x) | Op::SetStates(x) => !x.is_finite(),
+            // FMI 3.0 section 3.2.1: not before startTime, the second-last
+            // fmi3CompletedIntegratorStep and the last fmi3EnterEventMode.
+            Op::SetTime(x) => !x.is_finite() || (fmi3 && x < self.me.floor()),
+            Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) | Op::WrongValueCount => {
+                true
+            }
+            // FMI 3.0 section 2.3.6: not in an FMU without structural parameters.
+            Op::EnterConfiguration => !Self::has_structural(),
+            Op::GetStatus(k) => !(0..=3).contains(&k),
+            _ => false,
+        };
         match status {
             F::Fatal => return Err("fmi2Fatal: a panic was caught".into()),
             F::Pending | F::Warning => return Err(format!("unexpected {status:?}")),
             F::Error => {
-                // FMI 3.0: Configuration Mode takes structural parameters only; calculated
-                // values have none before initialisation.
-                let before_init = matches!(self.state, S::Instantiated | S::Configuration);
-                let data_dependent = match op {
-                    Op::WrongValueCount => true,
-                    // fmi3EnterConfigurationMode refuses an FMU without structural parameters.
-                    Op::EnterConfiguration => !M::variables().iter().any(|v| v.structural),
-                    Op::SetInputs(_) if self.state == S::Configuration => true,
-                    Op::GetReals | Op::GetArrays
-                        if before_init && self.standard == Standard::Fmi3 =>
-                    {
-                        true
-                    }
-                    Op::DoStep(h) => !(h > 0.0 && h.is_finite()),
-                    Op::SetInputs(x) | Op::SetTime(x) | Op::MoveStates(x) => !x.is_finite(),
-                    Op::ExitInit => self.bad || self.structural.1,
-                    Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) => true,
-                    Op::SetState(_) | Op::FreeState(_) | Op::SerializeRoundTrip(_) => {
-                        self.saved.is_empty()
-                    }
-                    Op::GetStatus(k) => k == 7,
-                    // Outputs may not be computable in Error (e.g. after refused settings)
-                    // or after a model-exchange host moved the states far.
-                    Op::GetReals | Op::GetDerivatives | Op::GetArrays => {
-                        matches!(
-                            self.state,
-                            S::Error | S::Init | S::Terminated | S::StepFailed
-                        ) || self.bad
-                            || self.structural.1
-                            || self.kind == Fmi2Type::ModelExchange
-                    }
-                    _ => false,
-                };
+                // FMI 3.0: calculated values have none before initialisation.
+                let data_dependent = illegal
+                    || match op {
+                        Op::GetReals | Op::GetArrays if self.state == S::Instantiated && fmi3 => {
+                            true
+                        }
+                        Op::ExitInit => self.bad || self.structural.1,
+                        Op::SetState(_) | Op::FreeState(_) | Op::SerializeRoundTrip(_) => {
+                            self.saved.is_empty()
+                        }
+                        // Outputs may not be computable in Error (e.g. after refused
+                        // settings) or after a model-exchange host moved the states far.
+                        Op::GetReals | Op::GetDerivatives | Op::GetArrays => {
+                            matches!(
+                                self.state,
+                                S::Error | S::Init | S::Terminated | S::StepFailed
+                            ) || self.bad
+                                || self.structural.1
+                                || self.kind == Fmi2Type::ModelExchange
+                        }
+                        _ => false,
+                    };
                 must(
                     data_dependent,
                     "an allowed call with valid arguments failed",
@@ -410,7 +480,18 @@ impl<M: Model> Session<M> {
             }
             F::Discard => {
                 match op {
-                    Op::DoStep(_) => self.state = S::StepFailed,
+                    Op::DoStep(_) | Op::Retry => {
+                        must(!illegal, "a step the standard refuses was discarded")?;
+                        // FMI 3.0 (2.2.3): the FMU is in the same state as before the call.
+                        if fmi3 {
+                            must(
+                                op != Op::Retry || !self.tame,
+                                "a 1 ms retry from a tame state after a discarded step was discarded",
+                            )?;
+                        } else {
+                            self.state = S::StepFailed;
+                        }
+                    }
                     Op::GetStatus(k) => must(k != 0, "fmi2DoStepStatus is answered")?,
                     _ => must(false, "only fmi2DoStep and status queries discard")?,
                 }
@@ -418,17 +499,15 @@ impl<M: Model> Session<M> {
             }
             F::Ok => {}
         }
+        must(
+            !illegal,
+            "a call with arguments the standard refuses succeeded (a bad step size, a step past stopTime, a non-finite value, fmi3SetTime backwards, a NULL, unknown or damaged argument, Configuration Mode without structural parameters)",
+        )?;
         match op {
-            Op::DoStep(h) => {
-                must(h > 0.0 && h.is_finite(), "a bad step size was accepted")?;
-                self.time += h;
-            }
-            Op::SetInputs(x) | Op::SetTime(x) | Op::MoveStates(x) => {
-                must(x.is_finite(), "a non-finite value was accepted")?
-            }
-            Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) | Op::WrongValueCount => {
-                must(false, "a NULL, unknown or damaged argument was accepted")?
-            }
+            Op::DoStep(h) => self.time += h,
+            Op::Retry => self.time += RETRY_STEP,
+            Op::SetInputs(x) => self.tame &= x.abs() <= 1.0,
+            Op::SetTime(x) => self.me.time = x,
             Op::GetStatus(k) => must(k == 0 || k == 2 || k == 3, "only kinds 0, 2, 3 answer")?,
             Op::ExitInit => {
                 must(
@@ -440,11 +519,16 @@ impl<M: Model> Session<M> {
                     Fmi2Type::ModelExchange => S::Event,
                 };
             }
-            Op::EnterInit => {
+            Op::EnterInit | Op::EnterInitStop(_) => {
                 self.state = S::Init;
-                if self.standard == Standard::Fmi3 {
-                    // fmi3EnterInitializationMode sets the start time (0).
+                if fmi3 {
+                    // fmi3EnterInitializationMode sets the start time (0) and the stop time.
                     self.time = 0.0;
+                    self.me = MeTimes::default();
+                    self.stop = match op {
+                        Op::EnterInitStop(stop) => Some(stop),
+                        _ => None,
+                    };
                 }
             }
             Op::EnterConfiguration => self.state = S::Configuration,
@@ -455,17 +539,41 @@ impl<M: Model> Session<M> {
                 self.time = 0.0;
                 self.bad = false;
                 self.structural = (Self::structural_start(), false);
+                self.stop = None;
+                self.me = MeTimes::default();
+                self.tame = true;
             }
-            Op::SetupExperiment => self.time = 0.0,
+            Op::SetupExperiment | Op::SetupStop(_) => {
+                self.time = 0.0;
+                self.me = MeTimes::default();
+                self.stop = match op {
+                    Op::SetupStop(stop) => Some(stop),
+                    _ => None,
+                };
+            }
             Op::BadParameter => self.bad = true,
             Op::SetStructural(n) => self.structural = (n, n == 0),
             Op::SetParameter => self.bad = false,
-            Op::EnterEventMode => self.state = S::Event,
+            Op::EnterEventMode => {
+                self.state = S::Event;
+                self.me.event = Some(self.me.time);
+            }
+            Op::CompletedIntegratorStep => {
+                self.me.previous_step = self.me.last_step;
+                self.me.last_step = Some(self.me.time);
+            }
             Op::EnterContinuousTimeMode => self.state = S::Continuous,
             Op::SetState(i) => {
                 let s = &self.saved[i % self.saved.len()];
-                (self.state, self.time, self.bad, self.structural) =
-                    (s.state, s.time, s.bad, s.structural);
+                (
+                    self.state,
+                    self.time,
+                    self.bad,
+                    self.structural,
+                    self.stop,
+                    self.me,
+                    self.tame,
+                ) = (s.state, s.time, s.bad, s.structural, s.stop, s.me, s.tame);
             }
             _ => {}
         }
@@ -480,26 +588,37 @@ impl<M: Model> Session<M> {
                 Standard::Fmi2 => op,
                 Standard::Fmi3 => op.in_fmi3(),
             };
-            let t0 = Instant::now();
-            let r = self.call(op);
-            let dt = t0.elapsed();
-            report.calls += 1;
-            if dt > report.slowest {
-                report.slowest = dt;
-                report.slowest_op = format!("{op:?}");
-            }
-            let violation = |what: String| Violation {
-                index,
-                op: format!("{op:?}"),
-                what,
-            };
-            r.map_err(violation)?;
-            let actual = S::of(self.phase());
-            if actual != self.state {
-                return Err(violation(format!(
-                    "the instance is in {actual:?}, the table says {:?}",
-                    self.state
-                )));
+            let mut op = op;
+            loop {
+                let t0 = Instant::now();
+                let r = self.call(op);
+                let dt = t0.elapsed();
+                report.calls += 1;
+                if dt > report.slowest {
+                    report.slowest = dt;
+                    report.slowest_op = format!("{op:?}");
+                }
+                let violation = |what: String| Violation {
+                    index,
+                    op: format!("{op:?}"),
+                    what,
+                };
+                let status = r.map_err(violation)?;
+                let actual = S::of(self.phase());
+                if actual != self.state {
+                    return Err(violation(format!(
+                        "the instance is in {actual:?}, the table says {:?}",
+                        self.state
+                    )));
+                }
+                // FMI 3.0 (2.2.3): after a discarded step the importer may call fmi3DoStep
+                // again with other arguments; every discarded step is retried with 1 ms.
+                let discarded_step = matches!(op, Op::DoStep(_)) && status == Fmi2Status::Discard;
+                if self.standard == Standard::Fmi3 && discarded_step {
+                    op = Op::Retry;
+                    continue;
+                }
+                break;
             }
         }
         Ok(report)

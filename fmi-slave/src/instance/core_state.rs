@@ -173,7 +173,10 @@ impl<M: Model> Core<M> {
             return Err(format!("stop time must be a number, got {stop}"));
         }
         for (what, x) in [
-            ("time of the last completed integrator step", self.last_integrator_step),
+            (
+                "time of the last completed integrator step",
+                self.last_integrator_step,
+            ),
             (
                 "time of the completed integrator step before",
                 self.previous_integrator_step,

@@ -344,20 +344,24 @@ impl<M: Model> Instance<M> {
         M::variables().iter().any(|v| v.structural)
     }
 
-    /// FMI 3.0: the position of `var` among the continuous states if fmi3SetFloat64 may set
-    /// it now: in Event Mode and Continuous-Time Mode of model exchange (sections 2.3.5 and
-    /// 3.2.1: "continuous-time states"; the states have reinit = false). Elsewhere a state
-    /// is a calculated output (initial = calculated: neither Instantiated, 2.3.2, nor
+    /// The position of `var` among the continuous states if the set function may set it
+    /// now (as the element of fmiSetContinuousStates). FMI 3.0: in Event Mode and
+    /// Continuous-Time Mode of model exchange (sections 2.3.5, "continuous-time states with
+    /// reinit = false", which these are, and 3.2.1, "and continuous-time states"); elsewhere
+    /// a state is a calculated output (initial = calculated: neither Instantiated, 2.3.2, nor
     /// Initialization Mode, 2.3.3, sets it; Step Mode, 4.2.1, sets inputs and tunable
-    /// parameters only).
+    /// parameters only). FMI 2.0.4: in Continuous-Time Mode (section 3.2.3, condition 5 of
+    /// the table, "and for a continuous-time state variable"); Event Mode's condition 4 is
+    /// inputs and tunable parameters only.
     fn settable_state(&self, var: &Variable<M::Settings, M::Outputs>) -> Option<usize> {
-        if self.standard != Standard::Fmi3
-            || self.kind != crate::types::Fmi2Type::ModelExchange
-            || !matches!(
+        let now = match self.standard {
+            Standard::Fmi2 => matches!(self.core.phase, Phase::ContinuousTimeMode),
+            Standard::Fmi3 => matches!(
                 self.core.phase,
                 Phase::EventMode | Phase::ContinuousTimeMode
-            )
-        {
+            ),
+        };
+        if !now || self.kind != crate::types::Fmi2Type::ModelExchange {
             return None;
         }
         self.index.state_position(var.vr)
@@ -366,14 +370,15 @@ impl<M: Model> Instance<M> {
     fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {
         match var.access {
             Access::RealOutput { .. } if self.settable_state(var).is_some() => Ok(()),
-            Access::RealOutput { .. }
-                if self.standard == Standard::Fmi3
-                    && self.index.state_position(var.vr).is_some() =>
-            {
+            Access::RealOutput { .. } if self.index.state_position(var.vr).is_some() => {
                 Err(Failure::error(format!(
-                    "`{}` (value reference {}) is a continuous-time state (initial = calculated); fmi3SetFloat64 sets it in EventMode and ContinuousTimeMode of model exchange only (FMI 3.0 sections 2.3.5 and 3.2.1), not in state {} of {}",
+                    "`{}` (value reference {}) is a continuous-time state (initial = calculated); {}, not in state {} of {}",
                     var.name,
                     var.vr,
+                    match self.standard {
+                        Standard::Fmi2 => "fmi2SetReal sets it in ContinuousTimeMode of model exchange only (FMI 2.0.4 section 3.2.3, condition 5 of the table)",
+                        Standard::Fmi3 => "fmi3SetFloat64 sets it in EventMode and ContinuousTimeMode of model exchange only (FMI 3.0 sections 2.3.5 and 3.2.1)",
+                    },
                     self.core.phase.name_in(self.standard),
                     match self.kind {
                         crate::types::Fmi2Type::CoSimulation => "co-simulation",

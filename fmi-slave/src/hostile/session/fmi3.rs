@@ -5,7 +5,7 @@ use std::ptr::{null, null_mut};
 
 use super::{Saved, Session};
 use crate::exports3::*;
-use crate::hostile::Op;
+use crate::hostile::{Op, RETRY_STEP};
 use crate::instance::table;
 use crate::model::{Model, States};
 use crate::types::Fmi2Status;
@@ -41,6 +41,9 @@ impl<M: Model> Session<M> {
         let status = unsafe {
             match op {
                 Op::EnterInit => fmi3EnterInitializationMode::<M>(c, 0, 0.0, 0.0, 0, 0.0),
+                Op::EnterInitStop(stop) => {
+                    fmi3EnterInitializationMode::<M>(c, 0, 0.0, 0.0, FMI3_TRUE, stop)
+                }
                 Op::ExitInit => fmi3ExitInitializationMode::<M>(c),
                 Op::EnterConfiguration => fmi3EnterConfigurationMode::<M>(c),
                 Op::ExitConfiguration => fmi3ExitConfigurationMode::<M>(c),
@@ -49,6 +52,32 @@ impl<M: Model> Session<M> {
                     fmi3DoStep::<M>(
                         c, self.time, h, FMI3_TRUE, &mut a, &mut b, &mut e, &mut last,
                     )
+                }
+                Op::Retry => {
+                    let (mut a, mut b, mut e, mut last) = (0, 0, 0, 0.0);
+                    fmi3DoStep::<M>(
+                        c, self.time, RETRY_STEP, FMI3_TRUE, &mut a, &mut b, &mut e, &mut last,
+                    )
+                }
+                Op::SetStates(x) => {
+                    let vrs = Self::state_vrs();
+                    let v = vec![x; vrs.len()];
+                    fmi3SetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len())
+                }
+                Op::GetNumberOf => {
+                    let (mut n, mut m) = (usize::MAX, usize::MAX);
+                    let s = fmi3GetNumberOfContinuousStates::<M>(c, &mut n);
+                    if s != Fmi3Status::Ok {
+                        s
+                    } else if n != nx {
+                        return Err(format!("{n} continuous states; the FMU has {nx}"));
+                    } else {
+                        let s = fmi3GetNumberOfEventIndicators::<M>(c, &mut m);
+                        if s == Fmi3Status::Ok && m != 0 {
+                            return Err(format!("{m} event indicators; the FMU has none"));
+                        }
+                        s
+                    }
                 }
                 Op::Terminate => fmi3Terminate::<M>(c),
                 Op::Reset => fmi3Reset::<M>(c),
@@ -225,7 +254,7 @@ impl<M: Model> Session<M> {
                     let mut v = vec![0.0; n];
                     fmi3GetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n)
                 }
-                Op::SetupExperiment | Op::GetStatus(_) | Op::CancelStep => {
+                Op::SetupExperiment | Op::SetupStop(_) | Op::GetStatus(_) | Op::CancelStep => {
                     return Err(format!("{op:?} is an FMI 2.0 op"))
                 }
             }
