@@ -682,21 +682,51 @@ pub fn check_fmu_states3<M: Model>(f: &Fixture) {
     assert!(two.messages().contains("GUID"), "{}", two.messages());
 }
 
-/// Random FMI 3.0 call sequences, both interfaces, against the FMI 3.0 state tables.
+/// Random FMI 3.0 call sequences, both interfaces, against the FMI 3.0 state tables (of any
+/// calls, and guided: mostly of calls the table allows); the rules issue 25 added to the
+/// oracle must each have been exercised (gets in Configuration Mode only by an FMU with
+/// structural parameters).
 pub fn check_random_sequences3<M: Model>(f: &Fixture) {
-    use crate::hostile::{sequence, Session};
+    use crate::hostile::{sequence, Session, EVENTS};
     use crate::instance::Standard;
     use crate::types::Fmi2Type;
+    let mut events = [0u64; EVENTS.len()];
     for kind in [Fmi2Type::CoSimulation, Fmi2Type::ModelExchange] {
-        for seed in 0..u64::from(f.sequences) {
-            let ops = sequence(seed ^ 0x3000, 120);
-            let mut s = Session::<M>::with_standard(kind, Standard::Fmi3);
-            if let Err(v) = s.run(&ops) {
-                panic!(
-                    "{kind:?} seed {seed}: {v:?}\nsequence: {:?}",
+        // Sequences of any calls, and four times as many mostly of calls the table allows
+        // (those reach the states after initialisation and stay there).
+        for seed in 0..u64::from(f.sequences) * 5 {
+            let (what, ops, r) = if seed < u64::from(f.sequences) {
+                let ops = sequence(seed ^ 0x3000, 120);
+                let r = Session::<M>::with_standard(kind, Standard::Fmi3).run(&ops);
+                ("", ops, r)
+            } else {
+                let (ops, r) = Session::<M>::with_standard(kind, Standard::Fmi3)
+                    .run_guided(seed ^ 0x3300, 120);
+                (" guided", ops, r)
+            };
+            match r {
+                Ok(r) => events.iter_mut().zip(r.events).for_each(|(a, b)| *a += b),
+                Err(v) => panic!(
+                    "{kind:?}{what} seed {seed}: {v:?}\nsequence: {:?}",
                     &ops[..=v.index]
-                );
+                ),
             }
         }
+    }
+    let structural = table::<M>().0.iter().any(|v| v.structural);
+    let seen: Vec<String> = EVENTS
+        .iter()
+        .zip(events)
+        .map(|(e, n)| format!("{e}: {n}"))
+        .collect();
+    eprintln!("{}: {}", M::MODEL_IDENTIFIER, seen.join(", "));
+    for (i, (e, n)) in EVENTS.iter().zip(events).enumerate() {
+        let needed = structural || i != 9;
+        assert!(
+            n > 0 || !needed,
+            "{} random sequences per interface never exercised: {e} ({})",
+            f.sequences * 5,
+            seen.join(", ")
+        );
     }
 }

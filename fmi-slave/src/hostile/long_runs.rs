@@ -250,6 +250,7 @@ pub fn child<M: Model>(first: u64, count: u64, len: usize, standard: Standard) -
     let mut violations = 0;
     let (mut calls, mut slowest, mut slowest_op, mut over) =
         (0usize, Duration::ZERO, String::new(), 0u32);
+    let mut events = [0u64; EVENTS.len()];
     for seed in first..first + count {
         let kind = if seed % 2 == 0 {
             Fmi2Type::CoSimulation
@@ -260,6 +261,7 @@ pub fn child<M: Model>(first: u64, count: u64, len: usize, standard: Standard) -
         match Session::<M>::with_standard(kind, standard).run(&ops) {
             Ok(r) => {
                 calls += r.calls;
+                events.iter_mut().zip(r.events).for_each(|(a, b)| *a += b);
                 if r.slowest > Duration::from_secs(1) {
                     over += 1;
                 }
@@ -274,6 +276,8 @@ pub fn child<M: Model>(first: u64, count: u64, len: usize, standard: Standard) -
             }
         }
     }
+    let counts: Vec<String> = events.iter().map(u64::to_string).collect();
+    println!("EVENTS {}", counts.join(" "));
     println!(
         "BATCH calls {calls} over1s {over} violations {violations} slowest_us {} {slowest_op}",
         slowest.as_micros()
@@ -294,6 +298,7 @@ pub fn parent(
     use std::process::{Command, Stdio};
     let (mut calls, mut over, mut violations, mut crashes, mut slowest, mut slowest_op) =
         (0u64, 0u64, 0u64, 0u64, 0u64, String::new());
+    let mut events = [0u64; EVENTS.len()];
     let t0 = Instant::now();
     let mut first = 0;
     while first < sequences {
@@ -341,6 +346,11 @@ pub fn parent(
             if line.starts_with("VIOLATION") {
                 println!("{line}");
             }
+            if let Some(rest) = line.strip_prefix("EVENTS ") {
+                for (e, n) in events.iter_mut().zip(rest.split_whitespace()) {
+                    *e += n.parse::<u64>().unwrap_or(0);
+                }
+            }
             if let Some(rest) = line.strip_prefix("BATCH ") {
                 let f: Vec<&str> = rest.split_whitespace().collect();
                 calls += f[1].parse::<u64>().unwrap_or(0);
@@ -355,14 +365,20 @@ pub fn parent(
         }
         first += count;
     }
+    let seen: Vec<String> = EVENTS
+        .iter()
+        .zip(events)
+        .map(|(e, n)| format!("{e} {n}"))
+        .collect();
     format!(
-        "{} {sequences} sequences of {len} calls ({calls} calls) in {:.0} s: {crashes} crashes, {violations} table violations, {over} sequences with a call over 1 s; slowest call {:.1} ms ({slowest_op})",
+        "{} {sequences} sequences of {len} calls ({calls} calls) in {:.0} s: {crashes} crashes, {violations} table violations, {over} sequences with a call over 1 s; slowest call {:.1} ms ({slowest_op}); exercised: {}",
         match standard {
             Standard::Fmi2 => "FMI 2.0:",
             Standard::Fmi3 => "FMI 3.0:",
         },
         t0.elapsed().as_secs_f64(),
-        slowest as f64 / 1e3
+        slowest as f64 / 1e3,
+        seen.join(", ")
     )
 }
 

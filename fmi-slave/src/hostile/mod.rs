@@ -146,6 +146,9 @@ pub enum Op {
     /// fmi3EnterInitializationMode(no tolerance, start 0, stop at this time) (FMI 3.0 only;
     /// a step past the stop time must be refused, section 2.3.2).
     EnterInitStop(f64),
+    /// fmi3EnterInitializationMode(tolerance 1e-17, start 0, no stop) (FMI 3.0 only): steps
+    /// an FMU may discard (and a retry may discard again).
+    EnterInitTight,
     /// The set function of the Real variables (fmi2SetReal, fmi3SetFloat64) of every
     /// continuous-time state to this value: as fmiSetContinuousStates where the standard
     /// allows it (FMI 3.0: Event Mode and Continuous-Time Mode, sections 2.3.5 and 3.2.1;
@@ -215,7 +218,7 @@ impl Op {
             ][a % 4],
             39 => Op::GetDerivatives,
             40 => Op::SetStates([1e-3, 0.5, f64::NAN][a % 3]),
-            _ => Op::GetStatus(4),
+            _ => Op::GetStatus([4, 4, 5][a % 3]),
         }
     }
 }
@@ -234,11 +237,27 @@ impl Op {
             Op::GetStatus(1) => Op::SetStructural(7),
             Op::GetStatus(2) => Op::SetStructural(0),
             Op::GetStatus(4) => Op::GetNumberOf,
+            Op::GetStatus(5) => Op::EnterInitTight,
             Op::GetStatus(_) => Op::GetArrays,
             op => op,
         }
     }
 }
+
+/// What the sessions count of the rules issue 25 added to the oracle (in [`Report::events`]),
+/// so that a run shows it exercised them.
+pub const EVENTS: [&str; 10] = [
+    "steps past stopTime refused",
+    "steps made with a stopTime",
+    "fmi3DoStep discards (each retried)",
+    "retries made",
+    "state sets made",
+    "fmi3SetTime backwards refused",
+    "fmi3SetTime in Event Mode refused",
+    "fmi3GetNumberOf* answered",
+    "fmi3GetNumberOf* refused in co-simulation",
+    "gets refused in Configuration Mode",
+];
 
 const ME: u8 = 1;
 const CS: u8 = 2;
@@ -288,7 +307,7 @@ pub fn allowed3(kind: Fmi2Type, s: S, op: Op) -> bool {
         // 2.3.2; fmi3EnterConfigurationMode from Event or Step Mode only with tunable
         // structural parameters (2.3.5, 4.2.1), and never in an FMU without structural
         // parameters (2.3.6: the session checks that).
-        Op::EnterInit | Op::EnterInitStop(_) | Op::EnterConfiguration => {
+        Op::EnterInit | Op::EnterInitStop(_) | Op::EnterInitTight | Op::EnterConfiguration => {
             only(ME | CS, &[Instantiated])
         }
         // 2.3.6.
@@ -421,6 +440,7 @@ pub fn allowed(kind: Fmi2Type, s: S, op: Op) -> bool {
         | Op::SetStructural(_)
         | Op::GetArrays
         | Op::EnterInitStop(_)
+        | Op::EnterInitTight
         | Op::GetNumberOf => false,
         Op::GetDerivatives => only(ME, &[Event, Continuous, Terminated, Error]),
     }

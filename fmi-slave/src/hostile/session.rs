@@ -25,6 +25,7 @@ struct Saved {
     stop: Option<f64>,
     me: MeTimes,
     tame: bool,
+    tight: bool,
 }
 
 /// Model exchange: the time set and the times that bound a later fmi3SetTime (FMI 3.0
@@ -72,6 +73,8 @@ pub struct Report {
     pub slowest: Duration,
     /// The call that took longest.
     pub slowest_op: String,
+    /// How often each of [`EVENTS`] happened.
+    pub events: [u64; EVENTS.len()],
 }
 
 /// One instance driven by a sequence, with the oracle's view of it.
@@ -91,6 +94,11 @@ pub struct Session<M: Model> {
     /// No input beyond 1 in magnitude was accepted since the start or the last fmiReset (in
     /// the run that led to the FMU's state): a 1 ms step must then succeed.
     tame: bool,
+    /// FMI 3.0: initialised at the tolerance 1e-17 ([`Op::EnterInitTight`]): a 1 ms step
+    /// may be discarded.
+    tight: bool,
+    /// How often each of [`EVENTS`] happened.
+    events: [u64; EVENTS.len()],
     saved: Vec<Saved>,
     _m: std::marker::PhantomData<M>,
 }
@@ -116,6 +124,8 @@ impl<M: Model> Session<M> {
             stop: None,
             me: MeTimes::default(),
             tame: true,
+            tight: false,
+            events: [0; EVENTS.len()],
             saved: Vec::new(),
             _m: std::marker::PhantomData,
         }
@@ -150,6 +160,7 @@ impl<M: Model> Session<M> {
             stop: self.stop,
             me: self.me,
             tame: self.tame,
+            tight: self.tight,
         }
     }
 
@@ -377,6 +388,7 @@ impl<M: Model> Session<M> {
                 | Op::SetStructural(_)
                 | Op::GetArrays
                 | Op::EnterInitStop(_)
+                | Op::EnterInitTight
                 | Op::GetNumberOf => return Err(format!("{op:?} is an FMI 3.0 op")),
                 Op::GetDerivatives => {
                     let mut dx = vec![0.0; nx];
@@ -396,6 +408,27 @@ impl<M: Model> Session<M> {
         };
         self.follow(op, ok_now, status)?;
         Ok(status)
+    }
+
+    /// Whether `op`, allowed in the state, has arguments the standard refuses (it must fail).
+    fn refused_by_value(&self, op: Op) -> bool {
+        match op {
+            Op::DoStep(h) => !(h > 0.0 && h.is_finite()) || past_stop(self.time, h, self.stop),
+            Op::Retry => past_stop(self.time, RETRY_STEP, self.stop),
+            Op::SetInputs(x) | Op::MoveStates(x) | Op::SetStates(x) => !x.is_finite(),
+            // FMI 3.0 section 3.2.1: not before startTime, the second-last
+            // fmi3CompletedIntegratorStep and the last fmi3EnterEventMode.
+            Op::SetTime(x) => {
+                !x.is_finite() || (self.standard == Standard::Fmi3 && x < self.me.floor())
+            }
+            Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) | Op::WrongValueCount => {
+                true
+            }
+            // FMI 3.0 section 2.3.6: not in an FMU without structural parameters.
+            Op::EnterConfiguration => !Self::has_structural(),
+            Op::GetStatus(k) => !(0..=3).contains(&k),
+            _ => false,
+        }
     }
 
     /// Checks `status` against the table and moves the oracle.
@@ -419,6 +452,24 @@ impl<M: Model> Session<M> {
                     self.state
                 ));
             }
+            let getter = matches!(
+                op,
+                Op::GetReals
+                    | Op::GetOthers
+                    | Op::GetArrays
+                    | Op::NullArgument
+                    | Op::UnknownReference
+                    | Op::WrongValueCount
+            );
+            let event = match op {
+                Op::SetTime(_) if self.state == S::Event => Some(6),
+                Op::GetNumberOf if self.kind == Fmi2Type::CoSimulation => Some(8),
+                _ if getter && self.state == S::Configuration => Some(9),
+                _ => None,
+            };
+            if let Some(e) = event.filter(|_| fmi3) {
+                self.events[e] += 1;
+            }
             self.state = error_state;
             return Ok(());
         }
@@ -429,22 +480,7 @@ impl<M: Model> Session<M> {
                 Err(format!("returned {status:?} in {:?}: {what}", self.state))
             }
         };
-        // Allowed in the state, but with arguments the standard refuses: these must fail.
-        let illegal = match op {
-            Op::DoStep(h) => !(h > 0.0 && h.is_finite()) || past_stop(self.time, h, self.stop),
-            Op::Retry => past_stop(self.time, RETRY_STEP, self.stop),
-            Op::SetInputs(x) | Op::MoveStates(x) | Op::SetStates(x) => !x.is_finite(),
-            // FMI 3.0 section 3.2.1: not before startTime, the second-last
-            // fmi3CompletedIntegratorStep and the last fmi3EnterEventMode.
-            Op::SetTime(x) => !x.is_finite() || (fmi3 && x < self.me.floor()),
-            Op::NullArgument | Op::UnknownReference | Op::DamagedBlob(_) | Op::WrongValueCount => {
-                true
-            }
-            // FMI 3.0 section 2.3.6: not in an FMU without structural parameters.
-            Op::EnterConfiguration => !Self::has_structural(),
-            Op::GetStatus(k) => !(0..=3).contains(&k),
-            _ => false,
-        };
+        let illegal = self.refused_by_value(op);
         match status {
             F::Fatal => return Err("fmi2Fatal: a panic was caught".into()),
             F::Pending | F::Warning => return Err(format!("unexpected {status:?}")),
@@ -475,6 +511,12 @@ impl<M: Model> Session<M> {
                     data_dependent,
                     "an allowed call with valid arguments failed",
                 )?;
+                match op {
+                    Op::DoStep(h) if h > 0.0 && h.is_finite() && illegal => self.events[0] += 1,
+                    Op::Retry if illegal => self.events[0] += 1,
+                    Op::SetTime(x) if x.is_finite() && illegal => self.events[5] += 1,
+                    _ => {}
+                }
                 self.state = error_state;
                 return Ok(());
             }
@@ -485,9 +527,12 @@ impl<M: Model> Session<M> {
                         // FMI 3.0 (2.2.3): the FMU is in the same state as before the call.
                         if fmi3 {
                             must(
-                                op != Op::Retry || !self.tame,
+                                op != Op::Retry || !self.tame || self.tight,
                                 "a 1 ms retry from a tame state after a discarded step was discarded",
                             )?;
+                            if op != Op::Retry {
+                                self.events[2] += 1;
+                            }
                         } else {
                             self.state = S::StepFailed;
                         }
@@ -504,6 +549,16 @@ impl<M: Model> Session<M> {
             "a call with arguments the standard refuses succeeded (a bad step size, a step past stopTime, a non-finite value, fmi3SetTime backwards, a NULL, unknown or damaged argument, Configuration Mode without structural parameters)",
         )?;
         match op {
+            Op::DoStep(_) | Op::Retry if self.stop.is_some() => self.events[1] += 1,
+            _ => {}
+        }
+        match op {
+            Op::Retry => self.events[3] += 1,
+            Op::SetStates(_) => self.events[4] += 1,
+            Op::GetNumberOf => self.events[7] += 1,
+            _ => {}
+        }
+        match op {
             Op::DoStep(h) => self.time += h,
             Op::Retry => self.time += RETRY_STEP,
             Op::SetInputs(x) => self.tame &= x.abs() <= 1.0,
@@ -519,16 +574,18 @@ impl<M: Model> Session<M> {
                     Fmi2Type::ModelExchange => S::Event,
                 };
             }
-            Op::EnterInit | Op::EnterInitStop(_) => {
+            Op::EnterInit | Op::EnterInitStop(_) | Op::EnterInitTight => {
                 self.state = S::Init;
                 if fmi3 {
-                    // fmi3EnterInitializationMode sets the start time (0) and the stop time.
+                    // fmi3EnterInitializationMode sets the start time (0), the stop time and
+                    // the tolerance.
                     self.time = 0.0;
                     self.me = MeTimes::default();
                     self.stop = match op {
                         Op::EnterInitStop(stop) => Some(stop),
                         _ => None,
                     };
+                    self.tight = op == Op::EnterInitTight;
                 }
             }
             Op::EnterConfiguration => self.state = S::Configuration,
@@ -542,6 +599,7 @@ impl<M: Model> Session<M> {
                 self.stop = None;
                 self.me = MeTimes::default();
                 self.tame = true;
+                self.tight = false;
             }
             Op::SetupExperiment | Op::SetupStop(_) => {
                 self.time = 0.0;
@@ -573,7 +631,17 @@ impl<M: Model> Session<M> {
                     self.stop,
                     self.me,
                     self.tame,
-                ) = (s.state, s.time, s.bad, s.structural, s.stop, s.me, s.tame);
+                    self.tight,
+                ) = (
+                    s.state,
+                    s.time,
+                    s.bad,
+                    s.structural,
+                    s.stop,
+                    s.me,
+                    s.tame,
+                    s.tight,
+                );
             }
             _ => {}
         }
@@ -584,44 +652,98 @@ impl<M: Model> Session<M> {
     pub fn run(&mut self, ops: &[Op]) -> Result<Report, Violation> {
         let mut report = Report::default();
         for (index, &op) in ops.iter().enumerate() {
-            let op = match self.standard {
-                Standard::Fmi2 => op,
-                Standard::Fmi3 => op.in_fmi3(),
-            };
-            let mut op = op;
-            loop {
-                let t0 = Instant::now();
-                let r = self.call(op);
-                let dt = t0.elapsed();
-                report.calls += 1;
-                if dt > report.slowest {
-                    report.slowest = dt;
-                    report.slowest_op = format!("{op:?}");
+            self.make(index, op, &mut report)?;
+        }
+        report.events = self.events;
+        Ok(report)
+    }
+
+    /// A sequence of `len` ops drawn as it runs, from `seed`: each call, 13 times in 16, is one
+    /// the table allows in the state the oracle is in, with arguments it accepts and that do
+    /// not doom fmiExitInitializationMode (the first of up to 64 drawn codes); twice in 16 one
+    /// it allows with any arguments, once in 16 any op; so that the sequence spends its calls
+    /// in the states after initialisation rather than in Terminated. Returns the ops made
+    /// with the result.
+    pub fn run_guided(&mut self, seed: u64, len: usize) -> (Vec<Op>, Result<Report, Violation>) {
+        let mut rng = seed;
+        let mut ops = Vec::with_capacity(len);
+        let mut report = Report::default();
+        for index in 0..len {
+            // 0: any op; 1 and 2: one the table allows in the state, arguments as drawn;
+            // else one it allows with its arguments.
+            let kind = splitmix(&mut rng) % 16;
+            let mut op = Op::from_code(splitmix(&mut rng) as u32);
+            for _ in 0..64 {
+                if kind == 0 || self.allows(op, kind <= 2) {
+                    break;
                 }
-                let violation = |what: String| Violation {
-                    index,
-                    op: format!("{op:?}"),
-                    what,
-                };
-                let status = r.map_err(violation)?;
-                let actual = S::of(self.phase());
-                if actual != self.state {
-                    return Err(violation(format!(
-                        "the instance is in {actual:?}, the table says {:?}",
-                        self.state
-                    )));
-                }
-                // FMI 3.0 (2.2.3): after a discarded step the importer may call fmi3DoStep
-                // again with other arguments; every discarded step is retried with 1 ms.
-                let discarded_step = matches!(op, Op::DoStep(_)) && status == Fmi2Status::Discard;
-                if self.standard == Standard::Fmi3 && discarded_step {
-                    op = Op::Retry;
-                    continue;
-                }
-                break;
+                op = Op::from_code(splitmix(&mut rng) as u32);
+            }
+            ops.push(op);
+            if let Err(v) = self.make(index, op, &mut report) {
+                return (ops, Err(v));
             }
         }
-        Ok(report)
+        report.events = self.events;
+        (ops, Ok(report))
+    }
+
+    /// Whether the table allows `op` (of an FMI 2.0 sequence) in the oracle's state, and
+    /// unless `any_arguments`, with its arguments and leaving a later
+    /// fmiExitInitializationMode possible.
+    fn allows(&self, op: Op, any_arguments: bool) -> bool {
+        let op = match self.standard {
+            Standard::Fmi2 => op,
+            Standard::Fmi3 => op.in_fmi3(),
+        };
+        let table = match self.standard {
+            Standard::Fmi2 => allowed(self.kind, self.state, op),
+            Standard::Fmi3 => allowed3(self.kind, self.state, op),
+        };
+        table
+            && (any_arguments
+                || !self.refused_by_value(op)
+                    && !matches!(op, Op::BadParameter | Op::SetStructural(0)))
+    }
+
+    /// Makes the call of `op` (an op of an FMI 2.0 sequence, in the standard's terms) and
+    /// checks it, with the retry after a discarded FMI 3.0 step.
+    fn make(&mut self, index: usize, op: Op, report: &mut Report) -> Result<(), Violation> {
+        let mut op = match self.standard {
+            Standard::Fmi2 => op,
+            Standard::Fmi3 => op.in_fmi3(),
+        };
+        loop {
+            let t0 = Instant::now();
+            let r = self.call(op);
+            let dt = t0.elapsed();
+            report.calls += 1;
+            if dt > report.slowest {
+                report.slowest = dt;
+                report.slowest_op = format!("{op:?}");
+            }
+            let violation = |what: String| Violation {
+                index,
+                op: format!("{op:?}"),
+                what,
+            };
+            let status = r.map_err(violation)?;
+            let actual = S::of(self.phase());
+            if actual != self.state {
+                return Err(violation(format!(
+                    "the instance is in {actual:?}, the table says {:?}",
+                    self.state
+                )));
+            }
+            // FMI 3.0 (2.2.3): after a discarded step the importer may call fmi3DoStep again
+            // with other arguments; every discarded step is retried with 1 ms.
+            let discarded_step = matches!(op, Op::DoStep(_)) && status == Fmi2Status::Discard;
+            if self.standard == Standard::Fmi3 && discarded_step {
+                op = Op::Retry;
+                continue;
+            }
+            return Ok(());
+        }
     }
 }
 
@@ -644,12 +766,15 @@ impl<M: Model> Drop for Session<M> {
 pub fn sequence(seed: u64, len: usize) -> Vec<Op> {
     let mut s = seed;
     (0..len)
-        .map(|_| {
-            s = s.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = s;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            Op::from_code((z ^ (z >> 31)) as u32)
-        })
+        .map(|_| Op::from_code(splitmix(&mut s) as u32))
         .collect()
+}
+
+/// The next number of the SplitMix64 generator with state `s`.
+fn splitmix(s: &mut u64) -> u64 {
+    *s = s.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *s;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
 }

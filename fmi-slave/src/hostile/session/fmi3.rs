@@ -44,6 +44,9 @@ impl<M: Model> Session<M> {
                 Op::EnterInitStop(stop) => {
                     fmi3EnterInitializationMode::<M>(c, 0, 0.0, 0.0, FMI3_TRUE, stop)
                 }
+                Op::EnterInitTight => {
+                    fmi3EnterInitializationMode::<M>(c, FMI3_TRUE, 1e-17, 0.0, 0, 0.0)
+                }
                 Op::ExitInit => fmi3ExitInitializationMode::<M>(c),
                 Op::EnterConfiguration => fmi3EnterConfigurationMode::<M>(c),
                 Op::ExitConfiguration => fmi3ExitConfigurationMode::<M>(c),
