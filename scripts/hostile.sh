@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The long hostile-host run (outside CI): for each FMU, SEQUENCES random call sequences
-# (default 100000, half co-simulation, half model exchange) in child processes checked
-# against the FMI 2.0.4 state table, and as many FMI 3.0 sequences against the FMI 3.0 table,
-# with a per-call limit of 1 s; the bad-input table with
+# (default 100000, half co-simulation, half model exchange; half of any calls, half guided,
+# mostly of calls the table allows) in child processes checked against the FMI 2.0.4 state
+# table, and as many FMI 3.0 sequences against the FMI 3.0 table (FMI 3.0.2, read table by
+# table), with a per-call limit of 1 s; the bad-input table with
 # the slowest call of each case; a soak of SOAK simulated seconds (default 3600) at 1 ms
 # steps with every output finite and the energy balance reported; 8 threads against a
 # serial run; and the valgrind memcheck of scripts/memcheck.sh.

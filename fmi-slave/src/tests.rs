@@ -147,7 +147,8 @@ fn a_serialized_state_replays_bit_identically_and_a_damaged_one_is_refused() {
 // ---------------------------------------------------------------------------------------
 // The error and fatal states (FMI 2.0.4 section 2.1.3), through the C functions.
 
-use crate::hostile::{allowed, sequence, Op, Session, S};
+use crate::hostile::{allowed, allowed3, sequence, Op, Session, S};
+use crate::instance::Standard;
 use crate::types::Fmi2Type;
 
 /// Every call of the hostile host's repertoire, once.
@@ -177,7 +178,110 @@ fn every_op() -> Vec<Op> {
         Op::SetTime(0.0),
         Op::MoveStates(0.0),
         Op::GetDerivatives,
+        Op::SetupStop(0.0),
+        Op::SetStates(0.5),
+        Op::GetStatus(4),
     ]
+}
+
+/// Every call of the FMI 3.0 repertoire, once.
+fn every_op3() -> Vec<Op> {
+    let mut ops = every_op();
+    ops.extend([
+        Op::EnterInitStop(0.0),
+        Op::EnterInitTight,
+        Op::GetNumberOf,
+        Op::Retry,
+        Op::EnterConfiguration,
+        Op::ExitConfiguration,
+        Op::WrongValueCount,
+        Op::SetStructural(7),
+        Op::GetArrays,
+        Op::SetTime(-1e300),
+        Op::SetTime(2e-3),
+    ]);
+    ops
+}
+
+/// FMI 3.0: each state reached, then each call in it: what the table does not allow ends
+/// in Terminated (section 2.3.1); the session checks the rest (a stop time, the bounds of
+/// fmi3SetTime, Step Mode after a discarded step).
+#[test]
+fn every_call_in_every_state_follows_the_fmi3_table() {
+    let ct = [Op::EnterInit, Op::ExitInit, Op::EnterContinuousTimeMode];
+    let paths: Vec<(Fmi2Type, Vec<Op>)> = vec![
+        (Fmi2Type::CoSimulation, vec![]),
+        (Fmi2Type::CoSimulation, vec![Op::EnterInit]),
+        (Fmi2Type::CoSimulation, vec![Op::EnterInit, Op::ExitInit]),
+        (
+            Fmi2Type::CoSimulation,
+            vec![Op::EnterInitStop(0.0), Op::ExitInit],
+        ),
+        (
+            Fmi2Type::CoSimulation,
+            vec![
+                Op::EnterInit,
+                Op::ExitInit,
+                Op::SetInputs(1e300),
+                Op::DoStep(1e9),
+            ],
+        ),
+        (
+            Fmi2Type::CoSimulation,
+            vec![Op::EnterInit, Op::ExitInit, Op::Terminate],
+        ),
+        (Fmi2Type::ModelExchange, vec![]),
+        (Fmi2Type::ModelExchange, vec![Op::EnterInit, Op::ExitInit]),
+        (Fmi2Type::ModelExchange, ct.to_vec()),
+        (
+            Fmi2Type::ModelExchange,
+            [
+                &ct[..],
+                &[
+                    Op::SetTime(3e-3),
+                    Op::CompletedIntegratorStep,
+                    Op::SetTime(5e-3),
+                    Op::CompletedIntegratorStep,
+                ],
+            ]
+            .concat(),
+        ),
+        (
+            Fmi2Type::ModelExchange,
+            vec![Op::EnterInit, Op::ExitInit, Op::GetState, Op::DoStep(1e-3)],
+        ),
+    ];
+    let mut reached = std::collections::HashSet::new();
+    for (kind, path) in &paths {
+        for op in every_op3() {
+            let mut s = Session::<Decay>::with_standard(*kind, Standard::Fmi3);
+            s.run(path)
+                .unwrap_or_else(|v| panic!("{kind:?} path {path:?}: {v:?}"));
+            let before = S::of(s.phase());
+            reached.insert(format!("{kind:?} {before:?}"));
+            s.run(&[op])
+                .unwrap_or_else(|v| panic!("{kind:?} after {path:?}: {v:?}"));
+            if !allowed3(*kind, before, op.in_fmi3()) {
+                assert_eq!(S::of(s.phase()), S::Terminated, "{op:?} in {before:?}");
+            }
+            assert_ne!(
+                S::of(s.phase()),
+                S::StepFailed,
+                "FMI 3.0 has no StepDiscarded"
+            );
+        }
+    }
+    for state in [
+        "CoSimulation Instantiated",
+        "CoSimulation Init",
+        "CoSimulation StepComplete",
+        "CoSimulation Terminated",
+        "ModelExchange Event",
+        "ModelExchange Continuous",
+        "ModelExchange Terminated",
+    ] {
+        assert!(reached.contains(state), "{state}: {reached:?}");
+    }
 }
 
 /// Each state reached, then each call in it: the table says what is allowed and where it

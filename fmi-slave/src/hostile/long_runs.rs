@@ -245,7 +245,9 @@ pub fn threads<M: Model>(p: &'static Profile, n: u64, h: f64) -> Result<String, 
 }
 
 /// Runs sequences `first..first + count` (seed = index, even: co-simulation, odd: model
-/// exchange) of `standard` in this process; prints one summary line.
+/// exchange; of every four, two of any calls and two guided, mostly of calls the table
+/// allows, [`Session::run_guided`]) of `standard` in this process; prints the tally of
+/// [`EVENTS`] and one summary line.
 pub fn child<M: Model>(first: u64, count: u64, len: usize, standard: Standard) -> i32 {
     let mut violations = 0;
     let (mut calls, mut slowest, mut slowest_op, mut over) =
@@ -257,8 +259,13 @@ pub fn child<M: Model>(first: u64, count: u64, len: usize, standard: Standard) -
         } else {
             Fmi2Type::ModelExchange
         };
-        let ops = sequence(seed, len);
-        match Session::<M>::with_standard(kind, standard).run(&ops) {
+        let mut session = Session::<M>::with_standard(kind, standard);
+        let result = if (seed / 2) % 2 == 0 {
+            session.run(&sequence(seed, len))
+        } else {
+            session.run_guided(seed, len).1
+        };
+        match result {
             Ok(r) => {
                 calls += r.calls;
                 events.iter_mut().zip(r.events).for_each(|(a, b)| *a += b);
