@@ -143,8 +143,10 @@ def test_model_exchange_arrays_and_derivatives():
     m.instantiate()
     m.enterInitializationMode(startTime=0.0)
     m.exitInitializationMode()
-    m.enterContinuousTimeMode()
+    # In Event Mode: FMI 3.0 lists fmi3GetNumberOfContinuousStates in Instantiated and Event
+    # Mode only (sections 2.3.2 and 2.3.5).
     assert m.getNumberOfContinuousStates() == 4
+    m.enterContinuousTimeMode()
     m.setTime(0.01)
     x = (ctypes.c_double * 4)(0.4, 20.0, 0.0, 0.0)
     m.setContinuousStates(x, 4)
