@@ -169,9 +169,11 @@ int main(int argc, char **argv) {
     if (!m) return 3;
     EXPECT(fmi3EnterInitializationMode(m, false, 0.0, 0.0, false, 0.0), 0);
     EXPECT(fmi3ExitInitializationMode(m), 0);
-    EXPECT(fmi3EnterContinuousTimeMode(m), 0);
+    /* In Event Mode: FMI 3.0 lists fmi3GetNumberOfContinuousStates in Instantiated and Event
+       Mode only (sections 2.3.2 and 2.3.5). */
     size_t nx = 0;
     EXPECT(fmi3GetNumberOfContinuousStates(m, &nx), 0);
+    EXPECT(fmi3EnterContinuousTimeMode(m), 0);
     double *x = malloc(sizeof *x * (nx ? nx : 1)), *dx = malloc(sizeof *dx * (nx ? nx : 1));
     EXPECT(fmi3GetContinuousStates(m, x, nx), 0);
     for (int k = 0; k < 50; k++) {

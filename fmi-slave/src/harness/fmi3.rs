@@ -519,7 +519,6 @@ fn in_fmi3_words(m: &str) -> String {
         ("fmi2", "fmi3"),
         (" Real variable", " Float64 variable"),
         ("StepComplete", "StepMode"),
-        ("StepFailed", "StepDiscarded"),
         ("`test`", "`test3`"),
     ]
     .iter()

@@ -1,17 +1,22 @@
-//! A hostile host: random FMI 2.0 call sequences, legal and illegal, through the exported C
-//! functions of an FMU, each checked against an independent transcript of the FMI 2.0.4
-//! state tables (sections 3.2.3 and 4.2.4, with the error and fatal states of 2.1.3).
-//! Used by the FMUs' property tests (in CI) and by `scripts/hostile.sh` (long runs).
+//! A hostile host: random call sequences, legal and illegal, through the exported C
+//! functions of an FMU, each checked against an independent transcript of the standard's
+//! state tables: FMI 2.0.4 sections 3.2.3 and 4.2.4, with the error and fatal states of
+//! 2.1.3 ([`allowed`]), and FMI 3.0.2 read table by table, sections 2.3, 3.2.1 and 4.2.1
+//! ([`allowed3`]). Used by the FMUs' property tests (in CI) and by `scripts/hostile.sh` (long
+//! runs).
 //!
 //! The oracle knows only the standard: which call is allowed in which state, where a
-//! successful call leads, that fmi2Error leads to Error and that in Error only the get
-//! functions, the FMU-state functions, fmi2SetDebugLogging, fmi2Reset and fmi2FreeInstance
-//! are allowed. Calls whose success depends on data (a step that may be discarded, a getter
-//! in Error) are accepted with any status the standard allows, and the oracle follows the
-//! returned status.
+//! successful call leads, that fmi2Error leads to Error (fmi3Error to Terminated) and which
+//! calls remain there. The session adds what depends on arguments and history as the
+//! standard states it: a bad step size, a step past a defined stop time, fmi3SetTime before
+//! its bounds, a non-finite value must fail; a 1 ms fmi3DoStep after a discarded one must
+//! succeed from a tame state. Calls whose success depends on the model (a step that may be
+//! discarded, a getter in Error) are accepted with any status the standard allows, and the
+//! oracle follows the returned status.
 #![allow(non_snake_case)]
 //!
-//! - this module: the oracle (the standard's states, the operations, [`allowed`]).
+//! - this module: the oracle (the standard's states, the operations, [`allowed`],
+//!   [`allowed3`], [`past_stop`], [`EVENTS`]).
 //! - [`session`]: one instance driven through the exported functions, checked against the oracle.
 //! - [`long_runs`]: child processes, a soak and threads for `scripts/hostile.sh`.
 
