@@ -26,6 +26,10 @@ pub fn check_model3<M: Model>(f: &Fixture) {
         ("FMI 3.0 state machine", check_state_machine3::<M>),
         ("FMI 3.0 refusals as FMI 2.0's", check_same_refusals::<M>),
         ("FMI 3.0 FMU states", check_fmu_states3::<M>),
+        (
+            "FMI 3.0 as the standard reads (issue 25)",
+            super::conformance::check_as_the_standard_reads::<M>,
+        ),
         ("FMI 3.0 random sequences", check_random_sequences3::<M>),
     ];
     for (name, check) in checks {
@@ -215,8 +219,8 @@ pub fn check_instantiate3<M: Model>(_: &Fixture) {
 }
 
 /// The first Real parameter of the table.
-fn first_real_parameter<M: Model>() -> &'static crate::variables::Variable<M::Settings, M::Outputs>
-{
+pub(super) fn first_real_parameter<M: Model>(
+) -> &'static crate::variables::Variable<M::Settings, M::Outputs> {
     table::<M>()
         .0
         .iter()
@@ -225,7 +229,7 @@ fn first_real_parameter<M: Model>() -> &'static crate::variables::Variable<M::Se
 }
 
 /// The Real outputs of the table (every one, in table order).
-fn real_outputs<M: Model>() -> Vec<&'static str> {
+pub(super) fn real_outputs<M: Model>() -> Vec<&'static str> {
     table::<M>()
         .0
         .iter()
@@ -275,6 +279,14 @@ pub fn check_same_numbers<M: Model>(f: &Fixture) {
     let nx = M::States::LEN;
     // SAFETY: live instances; arrays of nx elements.
     unsafe {
+        // In Event Mode (after fmi3ExitInitializationMode): the number of states (FMI 3.0
+        // section 2.3.5).
+        let mut n = 0;
+        assert_eq!(
+            crate::exports3::fmi3GetNumberOfContinuousStates::<M>(me3.c, &mut n),
+            Fmi3Status::Ok
+        );
+        assert_eq!(n, nx);
         assert_eq!(
             crate::exports::fmi2EnterContinuousTimeMode::<M>(me2.c),
             Fmi2Status::Ok
@@ -312,12 +324,6 @@ pub fn check_same_numbers<M: Model>(f: &Fixture) {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&d2), bits(&d3), "derivatives at t = {t}");
         }
-        let mut n = 0;
-        assert_eq!(
-            crate::exports3::fmi3GetNumberOfContinuousStates::<M>(me3.c, &mut n),
-            Fmi3Status::Ok
-        );
-        assert_eq!(n, nx);
     }
 }
 
@@ -513,7 +519,6 @@ fn in_fmi3_words(m: &str) -> String {
         ("fmi2", "fmi3"),
         (" Real variable", " Float64 variable"),
         ("StepComplete", "StepMode"),
-        ("StepFailed", "StepDiscarded"),
         ("`test`", "`test3`"),
     ]
     .iter()
@@ -676,21 +681,51 @@ pub fn check_fmu_states3<M: Model>(f: &Fixture) {
     assert!(two.messages().contains("GUID"), "{}", two.messages());
 }
 
-/// Random FMI 3.0 call sequences, both interfaces, against the FMI 3.0 state tables.
+/// Random FMI 3.0 call sequences, both interfaces, against the FMI 3.0 state tables (of any
+/// calls, and guided: mostly of calls the table allows); the rules issue 25 added to the
+/// oracle must each have been exercised (gets in Configuration Mode only by an FMU with
+/// structural parameters).
 pub fn check_random_sequences3<M: Model>(f: &Fixture) {
-    use crate::hostile::{sequence, Session};
+    use crate::hostile::{sequence, Session, EVENTS};
     use crate::instance::Standard;
     use crate::types::Fmi2Type;
+    let mut events = [0u64; EVENTS.len()];
     for kind in [Fmi2Type::CoSimulation, Fmi2Type::ModelExchange] {
-        for seed in 0..u64::from(f.sequences) {
-            let ops = sequence(seed ^ 0x3000, 120);
-            let mut s = Session::<M>::with_standard(kind, Standard::Fmi3);
-            if let Err(v) = s.run(&ops) {
-                panic!(
-                    "{kind:?} seed {seed}: {v:?}\nsequence: {:?}",
+        // Sequences of any calls, and four times as many mostly of calls the table allows
+        // (those reach the states after initialisation and stay there).
+        for seed in 0..u64::from(f.sequences) * 5 {
+            let (what, ops, r) = if seed < u64::from(f.sequences) {
+                let ops = sequence(seed ^ 0x3000, 120);
+                let r = Session::<M>::with_standard(kind, Standard::Fmi3).run(&ops);
+                ("", ops, r)
+            } else {
+                let (ops, r) = Session::<M>::with_standard(kind, Standard::Fmi3)
+                    .run_guided(seed ^ 0x3300, 120);
+                (" guided", ops, r)
+            };
+            match r {
+                Ok(r) => events.iter_mut().zip(r.events).for_each(|(a, b)| *a += b),
+                Err(v) => panic!(
+                    "{kind:?}{what} seed {seed}: {v:?}\nsequence: {:?}",
                     &ops[..=v.index]
-                );
+                ),
             }
         }
+    }
+    let structural = table::<M>().0.iter().any(|v| v.structural);
+    let seen: Vec<String> = EVENTS
+        .iter()
+        .zip(events)
+        .map(|(e, n)| format!("{e}: {n}"))
+        .collect();
+    eprintln!("{}: {}", M::MODEL_IDENTIFIER, seen.join(", "));
+    for (i, (e, n)) in EVENTS.iter().zip(events).enumerate() {
+        let needed = structural || i != 9;
+        assert!(
+            n > 0 || !needed,
+            "{} random sequences per interface never exercised: {e} ({})",
+            f.sequences * 5,
+            seen.join(", ")
+        );
     }
 }

@@ -1,7 +1,7 @@
 //! Get and set of variables through the model's variable table.
 
 use super::*;
-use crate::model::Model;
+use crate::model::{Model, States};
 use crate::variables::{Access, ArrayOutput, BaseType, Variable};
 
 /// FMI 3.0: the refusal of a get or set whose `nValues` is not what its references hold.
@@ -344,8 +344,48 @@ impl<M: Model> Instance<M> {
         M::variables().iter().any(|v| v.structural)
     }
 
+    /// The position of `var` among the continuous states if the set function may set it
+    /// now (as the element of fmiSetContinuousStates). FMI 3.0: in Event Mode and
+    /// Continuous-Time Mode of model exchange (sections 2.3.5, "continuous-time states with
+    /// reinit = false", which these are, and 3.2.1, "and continuous-time states"); elsewhere
+    /// a state is a calculated output (initial = calculated: neither Instantiated, 2.3.2, nor
+    /// Initialization Mode, 2.3.3, sets it; Step Mode, 4.2.1, sets inputs and tunable
+    /// parameters only). FMI 2.0.4: in Continuous-Time Mode (section 3.2.3, condition 5 of
+    /// the table, "and for a continuous-time state variable"); Event Mode's condition 4 is
+    /// inputs and tunable parameters only.
+    fn settable_state(&self, var: &Variable<M::Settings, M::Outputs>) -> Option<usize> {
+        let now = match self.standard {
+            Standard::Fmi2 => matches!(self.core.phase, Phase::ContinuousTimeMode),
+            Standard::Fmi3 => matches!(
+                self.core.phase,
+                Phase::EventMode | Phase::ContinuousTimeMode
+            ),
+        };
+        if !now || self.kind != crate::types::Fmi2Type::ModelExchange {
+            return None;
+        }
+        self.index.state_position(var.vr)
+    }
+
     fn check_settable(&self, var: &Variable<M::Settings, M::Outputs>) -> CallResult {
         match var.access {
+            Access::RealOutput { .. } if self.settable_state(var).is_some() => Ok(()),
+            Access::RealOutput { .. } if self.index.state_position(var.vr).is_some() => {
+                Err(Failure::error(format!(
+                    "`{}` (value reference {}) is a continuous-time state (initial = calculated); {}, not in state {} of {}",
+                    var.name,
+                    var.vr,
+                    match self.standard {
+                        Standard::Fmi2 => "fmi2SetReal sets it in ContinuousTimeMode of model exchange only (FMI 2.0.4 section 3.2.3, condition 5 of the table)",
+                        Standard::Fmi3 => "fmi3SetFloat64 sets it in EventMode and ContinuousTimeMode of model exchange only (FMI 3.0 sections 2.3.5 and 3.2.1)",
+                    },
+                    self.core.phase.name_in(self.standard),
+                    match self.kind {
+                        crate::types::Fmi2Type::CoSimulation => "co-simulation",
+                        crate::types::Fmi2Type::ModelExchange => "model exchange",
+                    }
+                )))
+            }
             Access::RealOutput { .. } | Access::RealDerivative { .. } => Err(Failure::error(format!(
                 "`{}` (value reference {}) is {}; only inputs and parameters can be set",
                 var.name, var.vr,
@@ -383,6 +423,13 @@ impl<M: Model> Instance<M> {
                     var.name
                 )));
             }
+            if let Some(i) = self.settable_state(var).filter(|_| !x.is_finite()) {
+                // As fmi3SetContinuousStates refuses it.
+                return Err(Failure::error(format!(
+                    "state {i} (`{}`) must be finite, got {x}",
+                    var.name
+                )));
+            }
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             let var = self.lookup(BaseType::Real, vr)?;
@@ -394,6 +441,11 @@ impl<M: Model> Instance<M> {
                         .input_position(vr)
                         .expect("an input of the table");
                     self.core.inputs[i] = x;
+                }
+                // A continuous-time state: the element of fmi3SetContinuousStates.
+                Access::RealOutput { .. } => {
+                    let i = self.settable_state(var).expect("checked settable");
+                    self.core.x.as_mut_slice()[i] = x;
                 }
                 _ => unreachable!("checked settable"),
             }
