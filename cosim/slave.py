@@ -4,10 +4,11 @@ campaigns and the tests: name-based access and the FMU's log messages kept per i
 from __future__ import annotations
 
 import ctypes
-from ctypes import CFUNCTYPE, c_char_p, c_int, c_void_p
+import itertools
 from pathlib import Path
 
 from fmpy import calloc, free, read_model_description
+from fmpy.logging import addLoggerProxy
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -18,12 +19,22 @@ from fmpy.fmi2 import (
 
 from . import ssp
 
-# The project's FMUs always call the logger as (env, name, status, category, "%s", message).
-# On the x86-64 and aarch64 System V ABIs those six integer arguments reach a six-argument
-# callback exactly as passed, so each instance gets its own logger without fmpy's
-# process-wide formatting proxy (addLoggerProxy keeps one global logger: a freed instance's
-# callback would be called by the next instance).
-LoggerWithMessageTYPE = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
+# The FMU's variadic logger call (env, name, status, category, format, ...) is formatted by
+# fmpy's native proxy (addLoggerProxy, vsnprintf), as the FMU wrote it: "%s" for the project's
+# FMUs, "%g", "%d" ... for others (tests/third_party). The proxy keeps one process-wide Python
+# logger, so every instance shares this one callback, created once and never freed; it finds
+# the instance's message list by the component environment (a key per instance).
+_messages: dict[int, list[tuple[int, str, str]]] = {}
+_keys = itertools.count(1)
+
+
+def _log(env, instance_name, status, category, message):
+    target = _messages.get(env or 0)
+    if target is not None:
+        target.append((status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace")))
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_log)
 
 _descriptions: dict[Path, object] = {}
 
@@ -43,21 +54,25 @@ class Slave:
         self.md = md
         self.name = name
         self.messages: list[tuple[int, str, str]] = []
-
-        def logger(env, instance_name, status, category, fmt, message):
-            text = message.decode() if fmt == b"%s" else fmt.decode()
-            self.messages.append((status, category.decode(), text))
-
-        self._logger = LoggerWithMessageTYPE(logger)
+        self._key = next(_keys)
+        _messages[self._key] = self.messages
         cb = fmi2CallbackFunctions()
-        cb.logger = ctypes.cast(self._logger, fmi2CallbackLoggerTYPE)
+        cb.logger = _LOGGER
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        cb.componentEnvironment = self._key
+        addLoggerProxy(ctypes.byref(cb))
         self._callbacks = cb
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(unzipped),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+        try:
+            self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+        except Exception as e:
+            _messages.pop(self._key, None)
+            if self.messages:  # why, in cosim-master's wording (cosim-master/src/fmi2.rs)
+                raise RuntimeError(f"{e} (FMU log: {name}: {self.text()})") from e
+            raise
         self._open = True
 
     @classmethod
@@ -88,3 +103,4 @@ class Slave:
                 self.fmu.terminate()
             self.fmu.freeInstance()
             self._open = False
+            _messages.pop(self._key, None)

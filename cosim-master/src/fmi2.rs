@@ -1,5 +1,6 @@
 //! The FMI 2.0 co-simulation C API as a host sees it: an FMU's shared library opened with
-//! dlopen ([`Library`]), and one instance of it ([`Instance`]) whose logger messages are kept.
+//! dlopen ([`Library`]), and one instance of it ([`Instance`]) whose logger messages are kept,
+//! formatted as the FMU wrote them by src/logger.c (vsnprintf).
 //! Every `unsafe` block of the crate is here, at the FFI boundary.
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -12,19 +13,23 @@ type Status = c_int;
 type Component = *mut c_void;
 type ValueReference = u32;
 
-/// The fmi2 logger `(env, instance, status, category, format, ...)`, received as six pointer
-/// or integer arguments: the project's FMUs always call it with the format "%s" and the
-/// message as the one variadic argument. On the x86-64 System V and Linux aarch64 ABIs the
-/// arguments of a variadic call reach a six-argument function exactly as passed (cosim/slave.py
-/// does the same). A format other than "%s" is kept as it is, unformatted.
-type Logger = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    Status,
-    *const c_char,
-    *const c_char,
-    *const c_char,
-);
+/// The fmi2 logger `(env, instance, status, category, format, ...)`: src/logger.c, which formats
+/// the FMU's variadic arguments with vsnprintf (as the FMU wrote them: "%s" for the project's
+/// FMUs, "%g", "%d" ... for others) and hands the text to the sink of the environment.
+type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, ...);
+
+extern "C" {
+    /// src/logger.c.
+    fn cosim_master_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: Status,
+        category: *const c_char,
+        format: *const c_char,
+        ...
+    );
+}
 
 /// `fmi2CallbackFunctions`.
 #[repr(C)]
@@ -44,9 +49,25 @@ extern "C" {
 /// One message of an instance's log: (status, category, text).
 pub type Message = (i32, String, String);
 
-/// Where the logger of one instance puts its messages (the component environment).
-#[derive(Default)]
-struct Log(Mutex<Vec<Message>>);
+/// The sink src/logger.c calls with one formatted message.
+type Sink = unsafe extern "C" fn(*mut Log, Status, *const c_char, *const c_char);
+
+/// Where the logger of one instance puts its messages (the component environment): the sink
+/// first, as src/logger.c's `cosim_log_env` reads it.
+#[repr(C)]
+struct Log {
+    sink: Sink,
+    messages: Mutex<Vec<Message>>,
+}
+
+impl Default for Log {
+    fn default() -> Self {
+        Self {
+            sink: log_message,
+            messages: Mutex::default(),
+        }
+    }
+}
 
 /// Turns a C string into text; NULL is empty.
 ///
@@ -61,12 +82,11 @@ unsafe fn text(p: *const c_char) -> String {
     }
 }
 
+/// Keeps one message that src/logger.c formatted.
 unsafe extern "C" fn log_message(
-    env: *mut c_void,
-    _instance: *const c_char,
+    env: *mut Log,
     status: Status,
     category: *const c_char,
-    format: *const c_char,
     message: *const c_char,
 ) {
     // No panic may cross this C boundary: everything below is caught.
@@ -74,18 +94,12 @@ unsafe extern "C" fn log_message(
         if env.is_null() {
             return;
         }
-        // SAFETY: the FMU passes the strings of a logger call, valid during the call; the
-        // message argument is read only when the format says it is a string ("%s").
-        let (category, format) = unsafe { (text(category), text(format)) };
-        let body = if format == "%s" {
-            // SAFETY: with the format "%s" the variadic argument is a C string.
-            unsafe { text(message) }
-        } else {
-            format
-        };
+        // SAFETY: src/logger.c passes the category of the FMU's call and the formatted text,
+        // NUL-terminated and valid during the call.
+        let (category, body) = unsafe { (text(category), text(message)) };
         // SAFETY: `env` is the `Log` boxed by `Instance::new`, alive until freeInstance.
-        let log = unsafe { &*(env as *const Log) };
-        if let Ok(mut m) = log.0.lock() {
+        let log = unsafe { &*env };
+        if let Ok(mut m) = log.messages.lock() {
             m.push((status, category, body));
         }
     });
@@ -202,7 +216,7 @@ impl<'a> Instance<'a> {
         let (n, g, r) = (cstr(name)?, cstr(guid)?, cstr(resources)?);
         let log = Box::<Log>::default();
         let callbacks = Box::new(Callbacks {
-            logger: log_message,
+            logger: cosim_master_logger,
             allocate_memory: calloc,
             free_memory: free,
             step_finished: None,
@@ -214,7 +228,7 @@ impl<'a> Instance<'a> {
             (lib.api.instantiate)(n.as_ptr(), 1, g.as_ptr(), r.as_ptr(), &*callbacks, 0, 0)
         };
         if c.is_null() {
-            let mut messages = log.0.lock().map(|m| m.clone()).unwrap_or_default();
+            let mut messages = log.messages.lock().map(|m| m.clone()).unwrap_or_default();
             let why = messages
                 .drain(..)
                 .map(|m| m.2)
@@ -237,7 +251,7 @@ impl<'a> Instance<'a> {
 
     /// The messages logged so far, joined by newlines (cosim/slave.py's `text`).
     pub fn log_text(&self) -> Option<String> {
-        let m = self.log.0.lock().ok()?;
+        let m = self.log.messages.lock().ok()?;
         if m.is_empty() {
             None
         } else {
@@ -321,5 +335,93 @@ impl<'a> Instance<'a> {
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
         self.free();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The messages src/logger.c keeps for the calls `call` makes on a fresh environment.
+    fn logged(call: impl FnOnce(*mut c_void)) -> Vec<Message> {
+        let log = Box::<Log>::default();
+        call(&*log as *const Log as *mut c_void);
+        let m = log.messages.lock().expect("not poisoned").clone();
+        m
+    }
+
+    #[test]
+    fn the_logger_formats_the_variadic_arguments_as_written() {
+        let m = logged(|env| {
+            // SAFETY: the logger's C signature, called with arguments matching the formats.
+            unsafe {
+                cosim_master_logger(
+                    env,
+                    c"motor".as_ptr(),
+                    2,
+                    c"logStatusDiscard".as_ptr(),
+                    c"shaftSpeed %.6g rad/s at t = %g s, %d sub-steps (%s)".as_ptr(),
+                    31.41592653589793f64,
+                    0.125f64,
+                    10 as c_int,
+                    c"late".as_ptr(),
+                );
+                cosim_master_logger(
+                    env,
+                    c"v".as_ptr(),
+                    0,
+                    c"c".as_ptr(),
+                    c"%s".as_ptr(),
+                    c"100% plain".as_ptr(),
+                );
+            }
+        });
+        assert_eq!(
+            m,
+            [
+                (
+                    2,
+                    "logStatusDiscard".to_string(),
+                    "shaftSpeed 31.4159 rad/s at t = 0.125 s, 10 sub-steps (late)".to_string()
+                ),
+                (0, "c".to_string(), "100% plain".to_string()),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_long_message_is_kept_whole() {
+        let long = "x".repeat(5000);
+        let arg = CString::new(long.clone()).expect("no NUL");
+        let m = logged(|env| {
+            // SAFETY: as above; "%s [%d]" with a C string and an int.
+            unsafe {
+                cosim_master_logger(
+                    env,
+                    c"v".as_ptr(),
+                    3,
+                    c"e".as_ptr(),
+                    c"%s [%d]".as_ptr(),
+                    arg.as_ptr(),
+                    5000 as c_int,
+                );
+            }
+        });
+        assert_eq!(m, [(3, "e".to_string(), format!("{long} [5000]"))]);
+    }
+
+    #[test]
+    fn a_null_environment_is_ignored() {
+        // SAFETY: the logger ignores a NULL environment before reading any argument.
+        unsafe {
+            cosim_master_logger(
+                std::ptr::null_mut(),
+                c"v".as_ptr(),
+                0,
+                c"c".as_ptr(),
+                c"%d".as_ptr(),
+                1 as c_int,
+            )
+        };
     }
 }
