@@ -1,0 +1,209 @@
+"""A component that is not ours: the third-party drive tests/third_party/BrushedDcDrive (an FMI 2.0
+FMU hand-written in C, built here with gcc -Wall -Wextra -Werror) put into the SSP package in
+place of DcMotorDrive by cosim.byo (flapping-replace-component), and run by both masters:
+
+- the FMU is valid (fmpy's validation), has its own GUID and reads its resources folder when it
+  is instantiated (without it instantiation fails, saying which file);
+- its printf-style log messages arrive formatted as written, numbers included, through the fmpy
+  master (cosim/slave.py, fmpy's formatting proxy) and through cosim-master (its C logger,
+  cosim-master/src/logger.c), a long one whole;
+- it honours fmi2SetupExperiment's tolerance (its sub-steps; other results with another one);
+- the package's connectors are checked against its modelDescription.xml before anything runs:
+  a missing variable, a wrong causality and a wrong unit are refused, naming them;
+- cosim-master equals the fmpy master bit for bit on the new package (every recorded value,
+  Jacobi and Gauss-Seidel), and a campaign's rows (`--serial`) equal those of `--master fmpy`,
+  its discarded step a failed run with the FMU's message in both.
+"""
+
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy.validation import validate_fmu
+
+from cosim import byo, campaign, fmpy_master, native, ssp
+from cosim.slave import Slave
+
+sys.path.insert(0, str(Path(__file__).resolve().parent / "third_party"))
+import build_fmu  # noqa: E402
+
+pytestmark = pytest.mark.usefixtures("ssp_package")
+
+MAP = {"crankTorque": "shaftTorque", "crankSpeed": "shaftSpeed", "throttle": "dutyCycle"}
+STOP, STEP, WINDOW = 0.7, 1e-3, 0.5
+PARAMS = {"motor.dutyCycle": 0.9, "vehicle.twistRate": 1.1}
+
+
+def same_bits(a, b) -> bool:
+    return np.asarray(a, dtype=np.float64).tobytes() == np.asarray(b, dtype=np.float64).tobytes()
+
+
+@pytest.fixture(scope="module")
+def drive(tmp_path_factory):
+    return build_fmu.build(tmp_path_factory.mktemp("third_party"))
+
+
+@pytest.fixture(scope="module")
+def package(drive, tmp_path_factory):
+    return byo.replace_component(ssp.SSP, "motor", drive, MAP, tmp_path_factory.mktemp("byo") / "FlappingVehicle.ssp")
+
+
+@pytest.fixture(scope="module")
+def system(package):
+    return ssp.read(package)
+
+
+def test_the_fmu_is_valid_and_its_own(drive, ssp_package):
+    assert validate_fmu(str(drive)) == []
+    with zipfile.ZipFile(drive) as z:
+        names = set(z.namelist())
+    assert {"modelDescription.xml", "binaries/linux64/BrushedDcDrive.so", "resources/drive.dat"} <= names
+    ours = {c.name: c for c in ssp.read(ssp_package).components.values()}["motor"]
+    from cosim.slave import model_description
+
+    assert model_description(drive).guid != model_description(ours.fmu).guid
+
+
+def stepped_slave(fmu, max_speed, tolerance=None, logging_on=False):
+    s = Slave.from_fmu(fmu, "motor", logging_on=logging_on)
+    s.fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set_real(["dutyCycle", "maxShaftSpeed"], [0.843, max_speed])
+    s.fmu.exitInitializationMode()
+    s.set_real(["shaftSpeed"], [12.5])
+    return s
+
+
+def test_its_messages_are_formatted_with_their_numbers_in_the_fmpy_master(drive):
+    s = stepped_slave(drive, 10.0, tolerance=1e-8, logging_on=True)
+    with pytest.raises(Exception, match=r"fmi2DoStep failed with status 2 \(discard\)"):
+        s.do_step(0.0, 1e-3)
+    s.close(terminate=False)
+    assert (2, "logStatusDiscard", "doStep at t = 0 s: shaftSpeed 12.5 rad/s exceeds maxShaftSpeed 10 rad/s") in s.messages
+    assert (0, "logEvents", "tolerance 1e-08 (the host's): Euler sub-steps of at most 1e-05 s") in s.messages
+    read = [m for _, c, m in s.messages if m.startswith("read 5 values from ")]
+    assert len(read) == 1 and read[0].endswith("/resources/drive.dat (k = 0.002674 N.m/A, R = 1.1 Ohm)"), s.messages
+
+
+def test_its_resources_are_read_at_instantiation(tmp_path):
+    broken = build_fmu.build(tmp_path, resources=False)
+    with pytest.raises(RuntimeError, match=r"Failed to instantiate model \(FMU log: motor: cannot open the drive data "
+                                           r"/.*/resources/drive.dat\)"):
+        Slave.from_fmu(broken, "motor")
+
+
+def test_it_honours_the_tolerance(drive):
+    def energy(tolerance):
+        s = stepped_slave(drive, 200.0, tolerance)
+        for k in range(20):
+            s.do_step(k * 1e-3, 1e-3)
+        e, = s.get_real(["energyDrawn"])
+        s.close()
+        return e
+
+    none, default, tight = energy(None), energy(1e-6), energy(1e-10)
+    assert none == default  # without one, its default experiment's 1e-6
+    assert tight != default and abs(tight - default) < 1e-4 * tight  # 1000 Euler sub-steps per step, not 10
+
+
+@pytest.mark.parametrize("mapping, message", [
+    ({"crankTorque": "shaftTorque", "throttle": "dutyCycle"},
+     "motor.crankSpeed: BrushedDcDrive.fmu has no variable 'crankSpeed' (wanted: a Real with causality input, unit 'rad/s'"),
+    ({**MAP, "crankTorque": "shaftSpeed"},
+     "motor.shaftSpeed: causality 'input' in BrushedDcDrive.fmu, wanted output (connected to vehicle.crankTorque)"),
+    ({**MAP, "crankTorque": "motorCurrent"},
+     "motor.motorCurrent: unit 'A' in BrushedDcDrive.fmu, but vehicle.crankTorque has unit 'N.m'"),
+    ({**MAP, "throttle": "soc"}, "motor.soc: causality 'output' in BrushedDcDrive.fmu, wanted parameter or input"),
+    ({**MAP, "torque": "x"}, "--map names ['torque'], which are not connectors of motor"),
+])
+def test_connectors_are_checked_against_the_fmu_before_anything_runs(drive, tmp_path, mapping, message):
+    out = tmp_path / "bad.ssp"
+    with pytest.raises(byo.ConnectorError) as e:
+        byo.replace_component(ssp.SSP, "motor", drive, mapping, out)
+    assert message in str(e.value)
+    assert not out.exists()
+
+
+def test_the_package_names_the_new_fmu_and_its_variables(system, package):
+    motor = system.components["motor"]
+    assert motor.source == "resources/BrushedDcDrive.fmu"
+    assert motor.parameters == {"dutyCycle": 0.843}  # the package's start value, overriding the FMU's 0.5
+    assert motor.connectors["shaftTorque"].kind == "output" and motor.connectors["shaftTorque"].unit == "N.m"
+    assert system.connections == [(("motor", "shaftTorque"), ("vehicle", "crankTorque")),
+                                  (("vehicle", "crankSpeed"), ("motor", "shaftSpeed"))]
+    with zipfile.ZipFile(package) as z:
+        assert "resources/DcMotorDrive.fmu" not in z.namelist()
+    byo.check(system)
+
+
+@pytest.mark.parametrize("scheme", ["jacobi", "gauss-seidel"])
+def test_cosim_master_equals_the_fmpy_master_bit_for_bit(system, scheme):
+    job = native.job(system, STOP, STEP, scheme, WINDOW, "motor.driveCutOff")
+    assert job["probes"]["motor"] is None and job["probes"]["cutoff"] is None  # other names: no drive metrics
+    traced, = native.run_chunk(job, native.runs(system, job, [(0, PARAMS)], trace=True))
+    assert traced["status"] == "ok", traced["error"]
+    table, _ = fmpy_master.run(system, scheme, STOP, STEP, PARAMS)
+    assert {"vehicle.crankTorque", "motor.shaftSpeed", "motor.shaftTorque", "motor.energyDrawn"} <= set(job["trace_names"])
+    differ = [n for n, col in zip(job["trace_names"], traced["trace"]) if not same_bits(col, table[n])]
+    assert not differ, f"columns not bit for bit equal: {differ}"
+    reference = campaign.metrics(table, WINDOW, None)
+    assert reference["frequency_Hz"] is not None and reference["revolutions"] >= 1
+    for name, ref in reference.items():
+        got = traced["metrics"][name]
+        assert got is None if ref is None else same_bits(got, ref), (name, got, ref)
+
+
+def test_cosim_master_formats_its_messages_and_keeps_a_long_one_whole(system):
+    job = native.job(system, STOP, STEP, "jacobi", WINDOW, None)
+    job["components"][1]["guid"] = "{" + "x" * 3000 + "}"
+    bad, = native.run_chunk(job, native.runs(system, job, [(0, {})]))
+    assert bad["status"] == "failed"
+    assert bad["error"] == ("Failed to instantiate model (FMU log: motor: GUID {" + "x" * 3000
+                            + "} is not this FMU's {3b0c7e52-9d41-4f6a-8a2e-5c1d2f7e9b10})")
+
+
+SPEC = """
+[system]
+ssp = "{ssp}"
+
+[experiment]
+stop_time = 0.7
+step = 1e-3
+scheme = "gauss-seidel"
+window = 0.5
+
+[parameters]
+"motor.dutyCycle" = {{ values = [0.8, 0.9] }}
+"motor.maxShaftSpeed" = {{ values = [200.0, 5.0] }}
+"""
+
+
+def rows_of(path: Path):
+    import pyarrow.parquet as pq
+
+    return pq.read_table(path).to_pylist()
+
+
+def test_campaign_rows_equal_the_fmpy_masters_with_the_discarded_step(package, tmp_path):
+    spec = tmp_path / "byo.toml"
+    spec.write_text(SPEC.format(ssp=package))
+    rows = {}
+    for master in campaign.MASTERS:
+        s = campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
+        assert s["complete"]
+        rows[master] = rows_of(tmp_path / master / "results.parquet")
+    assert [r["status"] for r in rows["native"]] == [r["status"] for r in rows["fmpy"]] == ["ok", "failed", "ok", "failed"]
+    for got, ref in zip(rows["native"], rows["fmpy"]):
+        assert got.keys() == ref.keys()
+        for k in ref:
+            if k == "error":
+                continue
+            assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (k, got[k], ref[k])
+        if ref["status"] == "failed":
+            # The FMU's own message, its numbers formatted, the same in both masters.
+            assert got["error"].startswith("cosim-master: fmi2DoStep failed with status 2 (discard). (FMU log: motor: "
+                                           "doStep at t = ")
+            assert "rad/s exceeds maxShaftSpeed 5 rad/s" in got["error"]
+            assert got["error"].split(": ", 1)[1] == ref["error"].split(": ", 1)[1]
