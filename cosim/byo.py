@@ -100,7 +100,11 @@ def check(system: ssp.System) -> None:
     raises ConnectorError naming the first that does not match."""
     for name, c in system.components.items():
         for connector, (wanted, unit, other) in _roles(system, name).items():
-            _variable(name, c.fmu, connector, wanted, unit, other)
+            v = _variable(name, c.fmu, connector, wanted, unit, other)
+            own = c.connectors.get(connector)
+            if own is not None and own.unit is not None and not _same_unit(own.unit, _unit(v)):
+                raise ConnectorError(f"{name}.{connector}: unit {_unit(v)!r} in {Path(c.fmu).name}, but the "
+                                     f"package's connector has unit {own.unit!r}")
 
 
 def _kind(causality: str) -> str:

@@ -523,6 +523,13 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
     text = spec_path.read_text()
     spec = parse_spec(text)
     blob = spec.system_path.read_bytes()
+    if spec.system_kind == "ssp":  # every connector against its FMU's description, before any run
+        from . import byo
+
+        try:
+            byo.check(ssp.read(spec.system_path))
+        except byo.ConnectorError as e:
+            raise SpecError(f"[system] {spec.system_path}: {e}") from e
     if master == "native":
         from . import native
 

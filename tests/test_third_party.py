@@ -207,3 +207,22 @@ def test_campaign_rows_equal_the_fmpy_masters_with_the_discarded_step(package, t
                                            "doStep at t = ")
             assert "rad/s exceeds maxShaftSpeed 5 rad/s" in got["error"]
             assert got["error"].split(": ", 1)[1] == ref["error"].split(": ", 1)[1]
+
+
+def test_a_campaign_refuses_a_package_whose_connector_does_not_match_its_fmu(package, tmp_path):
+    bad = tmp_path / "FlappingVehicle.ssp"
+    with zipfile.ZipFile(package) as src, zipfile.ZipFile(bad, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "SystemStructure.ssd":  # the vehicle's end in A, the drive's torque in N.m
+                data = data.replace(b'<ssd:Connector name="crankTorque" kind="input">\n            <ssc:Real unit="N.m"',
+                                    b'<ssd:Connector name="crankTorque" kind="input">\n            <ssc:Real unit="A"')
+                assert b'unit="A"' in data
+            dst.writestr(item, data)
+    spec = tmp_path / "bad.toml"
+    spec.write_text(SPEC.format(ssp=bad))
+    for master in campaign.MASTERS:
+        with pytest.raises(campaign.SpecError, match=r"vehicle\.crankTorque: unit 'N\.m' in FlappingWing\.fmu, "
+                                                     r"but the package's connector has unit 'A'"):
+            campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
+        assert not (tmp_path / master).exists()
