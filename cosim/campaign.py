@@ -86,6 +86,8 @@ METRICS = {
 }
 
 SCHEMES = ("jacobi", "gauss-seidel")
+#: The variable types a parameter may have: FMI 2.0 Real, FMI 3.0 scalar Float64.
+REALS = ("Real", "Float64")
 
 
 class SpecError(ValueError):
@@ -239,11 +241,11 @@ def parse_spec(text: str) -> Spec:
             raise SpecError(f"unknown parameter {name!r}: expected <component>.<variable> with a component of {list(system.components)}")
         md = model_description(system.components[comp].fmu)
         variables = {v.name: v for v in md.modelVariables}
-        settable = sorted(v.name for v in md.modelVariables if v.causality in ("parameter", "input") and v.type == "Real")
+        settable = sorted(v.name for v in md.modelVariables if v.causality in ("parameter", "input") and v.type in REALS)
         v = variables.get(var)
         if v is None or v.causality not in ("parameter", "input"):
             raise SpecError(f"unknown parameter {name!r}: {system.components[comp].fmu.name} has no Real parameter or input {var!r} (it has: {', '.join(settable)})")
-        if v.type != "Real":
+        if v.type not in REALS or getattr(v, "dimensions", None):
             raise SpecError(f"parameter {name!r}: only Real variables can be varied, {var} is {v.type}")
         if not isinstance(p, dict) or len(p) != 1 or next(iter(p)) not in ("values", "linspace", "uniform"):
             raise SpecError(f"parameter {name!r}: expected exactly one of {{ values = [...] }}, {{ linspace = [start, stop, n] }}, {{ uniform = [low, high] }}, got {p!r}")
@@ -523,13 +525,14 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
     text = spec_path.read_text()
     spec = parse_spec(text)
     blob = spec.system_path.read_bytes()
-    if spec.system_kind == "ssp":  # every connector against its FMU's description, before any run
-        from . import byo
+    if master == "fmpy" and spec.system_kind == "ssp":
+        from .slave import model_description
 
-        try:
-            byo.check(ssp.read(spec.system_path))
-        except byo.ConnectorError as e:
-            raise SpecError(f"[system] {spec.system_path}: {e}") from e
+        three = [n for n, c in ssp.read(spec.system_path).components.items()
+                 if model_description(c.fmu).fmiVersion.startswith("3")]
+        if three:
+            raise SpecError(f"[system] {spec.system_path}: {three} are FMI 3.0 FMUs, which the fmpy master "
+                            "(FMI 2.0) does not run: use --master native")
     if master == "native":
         from . import native
 
@@ -539,6 +542,13 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
                        spec.scheme, spec.window, spec.cutoff_output)
         except KeyError as e:
             raise SpecError(f"[system] {spec.system_path}: the package names {e.args[0]}, which its FMU does not have") from e
+    if spec.system_kind == "ssp":  # every connector against its FMU's description, before any run
+        from . import byo
+
+        try:
+            byo.check(ssp.read(spec.system_path))
+        except byo.ConnectorError as e:
+            raise SpecError(f"[system] {spec.system_path}: {e}") from e
     design = spec.design()
     dhash = design_hash(spec, blob, design)
     out.mkdir(parents=True, exist_ok=True)

@@ -33,8 +33,9 @@ SCHEMES = ("gauss-seidel", "jacobi")
 
 
 def real_outputs(md) -> list[str]:
-    """The Real outputs of an FMU, in the order of its model description."""
-    return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    """The Real (FMI 3.0: scalar Float64) outputs of an FMU, in the order of its model description."""
+    return [v.name for v in md.modelVariables
+            if v.causality == "output" and v.type in ("Real", "Float64") and not getattr(v, "dimensions", None)]
 
 
 def default_record(system: ssp.System) -> dict[str, list[str]]:

@@ -43,6 +43,8 @@ VEHICLE_PROBES = {
     "crank_work": "crankWork",
 }
 LOSSES = ["batteryLoss", "copperLoss", "frictionLoss", "gearLoss"]  # common.LOSSES
+#: The variable types the master reads as doubles: FMI 2.0 Real, FMI 3.0 Float64.
+REALS = ("Real", "Float64")
 
 
 class MasterMissing(RuntimeError):
@@ -73,7 +75,7 @@ def job(system: ssp.System, stop: float, step: float, scheme: str, window: float
         cutoff: str | None) -> dict:
     """The master's job line for `system` (see campaign.run_one for the reads: the metrics'
     probes, the cutoff output, and the fmpy master's default record as the trace)."""
-    from fmpy import platform, sharedLibraryExtension
+    from fmpy import platform, platform_tuple, sharedLibraryExtension
 
     from .fmpy_master import default_record
     from .slave import model_description
@@ -93,16 +95,23 @@ def job(system: ssp.System, stop: float, step: float, scheme: str, window: float
         fmu = system.components[c].fmu
         md = model_description(fmu)
         d = ssp.extract(Path(fmu))
-        lib = d / "binaries" / platform / (md.coSimulation.modelIdentifier + sharedLibraryExtension)
-        components.append({"name": c, "library": str(lib), "guid": md.guid,
-                           "resources": Path(d, "resources").as_uri()})
+        if md.fmiVersion.startswith("3"):  # FMI 3.0: the platform tuple, the token, a resource path
+            lib = d / "binaries" / platform_tuple / (md.coSimulation.modelIdentifier + sharedLibraryExtension)
+            components.append({"name": c, "library": str(lib), "guid": md.instantiationToken,
+                               "resources": str(Path(d, "resources")) + os.sep, "fmi_version": "3.0",
+                               # FMI 3.0 logs nothing with logging off: its warnings and errors on
+                               "log_categories": [k.name for k in md.logCategories if k.name.startswith("logStatus")]})
+        else:
+            lib = d / "binaries" / platform / (md.coSimulation.modelIdentifier + sharedLibraryExtension)
+            components.append({"name": c, "library": str(lib), "guid": md.guid,
+                               "resources": Path(d, "resources").as_uri(), "fmi_version": "2.0"})
     starts = [{**var(c, n), "name": n, "value": bits(v)} for (c, n), v in system.parameters().items()]
     vehicle = "vehicle"
     probes: dict = {role: var(vehicle, n) for role, n in VEHICLE_PROBES.items()}
     motor = variables.get("motor", {})
     be = motor.get("batteryEnergy")
     probes["motor"] = None
-    if be is not None and be.causality == "output" and be.type == "Real":
+    if be is not None and be.causality == "output" and be.type in REALS:
         probes["motor"] = {"battery_energy": var("motor", "batteryEnergy"),
                            "state_of_charge": var("motor", "stateOfCharge"),
                            "losses": [var("motor", n) for n in LOSSES]}
@@ -111,9 +120,9 @@ def job(system: ssp.System, stop: float, step: float, scheme: str, window: float
     if cutoff is not None:
         comp, _, name = cutoff.partition(".")
         v = variables.get(comp, {}).get(name)
-        if v is not None and v.type in ("Boolean", "Real"):
+        if v is not None and v.type in ("Boolean",) + REALS:
             probes["cutoff"] = {"var": var(comp, name), "boolean": v.type == "Boolean"}
-            if v.type == "Real" and name not in record[comp]:
+            if v.type in REALS and name not in record[comp]:
                 record[comp].append(name)
     return {
         "components": components,

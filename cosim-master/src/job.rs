@@ -26,10 +26,17 @@ pub struct ComponentSpec {
     pub name: String,
     /// The shared library: `<extracted FMU>/binaries/<platform>/<modelIdentifier>.so`.
     pub library: String,
-    /// The modelDescription's guid.
+    /// The modelDescription's guid (FMI 3.0: its instantiationToken).
     pub guid: String,
-    /// The `file://` URI of the extracted FMU's resources directory (fmpy's).
+    /// The `file://` URI of the extracted FMU's resources directory (fmpy's); FMI 3.0: its
+    /// path, ending with a slash.
     pub resources: String,
+    /// The FMU's standard, "2.0" (the default) or "3.0": a system may mix them.
+    #[serde(default)]
+    pub fmi_version: crate::fmi::Version,
+    /// FMI 3.0: the log categories to turn on (empty: all of them).
+    #[serde(default)]
+    pub log_categories: Vec<String>,
 }
 
 /// A Real variable of a component.
@@ -89,7 +96,7 @@ pub struct MotorProbes {
 #[derive(Debug, Clone, Deserialize)]
 pub struct Cutoff {
     pub var: Var,
-    /// Read with fmi2GetBoolean (else fmi2GetReal).
+    /// Read with fmi2GetBoolean or fmi3GetBoolean (else as a Real, fmi2GetReal or fmi3GetFloat64).
     pub boolean: bool,
 }
 

@@ -5,7 +5,7 @@
 //! Exit status: 0 when every run was answered (a failed run is an answer), 2 when the input is
 //! not the protocol (the message on stderr).
 
-mod fmi2;
+mod fmi;
 mod job;
 mod master;
 mod metrics;
@@ -14,7 +14,7 @@ use std::io::{BufRead, BufWriter, Write};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use fmi2::Library;
+use fmi::Library;
 use job::{Job, RunRequest, RunResult, Value, Var};
 
 /// The Real and Boolean variables a run reads at every communication point: the trace (when
@@ -129,7 +129,7 @@ fn serve() -> Result<(), String> {
     let libs: Result<Vec<Library>, String> = job
         .components
         .iter()
-        .map(|c| Library::open(&c.library))
+        .map(|c| Library::open(&c.library, c.fmi_version))
         .collect();
     for line in lines {
         let line = line.map_err(|e| format!("reading a run: {e}"))?;

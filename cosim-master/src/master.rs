@@ -1,6 +1,7 @@
 //! The fixed-step loop, call for call as cosim/fmpy_master.py `run`: instantiate every
-//! component in SSD order; for each, fmi2SetupExperiment(start, stop), enter initialisation
-//! and one fmi2SetReal of its start values; exit initialisation for each; then at every
+//! component in SSD order; for each, fmi2SetupExperiment(start, stop) and enter initialisation
+//! (FMI 3.0: fmi3EnterInitializationMode(start, stop)) and one fmi2SetReal (fmi3SetFloat64) of
+//! its start values; exit initialisation for each; then at every
 //! communication point t_k = t0 + k h (k = 0..n, n = round((stop - t0) / h)): the transfer
 //! (Jacobi: every connected output read, then every input set; Gauss-Seidel: connection by
 //! connection, sorted by the order of their start components), the reads (one fmi2GetReal per
@@ -10,7 +11,7 @@
 
 use std::time::Instant;
 
-use crate::fmi2::{Instance, Library};
+use crate::fmi::{Instance, Library};
 use crate::job::{Job, RunRequest, Scheme, StartValue, Var};
 
 /// The columns read at every communication point: `values[j][k]` is `reads[j]` at t_k.
@@ -71,7 +72,13 @@ pub fn run(
 ) -> Result<Recorded, String> {
     let mut instances = Vec::with_capacity(job.components.len());
     for (c, lib) in job.components.iter().zip(libraries) {
-        instances.push(Instance::new(lib, &c.name, &c.guid, &c.resources)?);
+        instances.push(Instance::new(
+            lib,
+            &c.name,
+            &c.guid,
+            &c.resources,
+            &c.log_categories,
+        )?);
     }
     match stepped(job, &mut instances, run, reals, booleans) {
         Ok(rec) => {
@@ -115,8 +122,7 @@ fn stepped(
     let (t0, h) = (job.start_time, job.step);
     let starts = start_values(job, run);
     for (c, i) in inst.iter_mut().enumerate() {
-        i.setup_experiment(t0, job.stop_time)?;
-        i.enter_initialization_mode()?;
+        i.enter_initialization_mode(t0, job.stop_time)?;
         let mine: Vec<&StartValue> = starts.iter().filter(|s| s.component == c).collect();
         if !mine.is_empty() {
             let vr: Vec<u32> = mine.iter().map(|s| s.vr).collect();
