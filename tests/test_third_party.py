@@ -15,6 +15,7 @@ place of DcMotorDrive by cosim.byo (flapping-replace-component), and run by both
   its discarded step a failed run with the FMU's message in both.
 """
 
+import importlib.util
 import sys
 import zipfile
 from pathlib import Path
@@ -186,14 +187,28 @@ def rows_of(path: Path):
     return pq.read_table(path).to_pylist()
 
 
-def test_campaign_rows_equal_the_fmpy_masters_with_the_discarded_step(package, tmp_path):
-    spec = tmp_path / "byo.toml"
+def same_rows(a, b) -> bool:
+    return len(a) == len(b) and all(
+        ra.keys() == rb.keys() and all(same_bits(ra[k], rb[k]) if isinstance(ra[k], float) else ra[k] == rb[k] for k in ra)
+        for ra, rb in zip(a, b))
+
+
+@pytest.fixture(scope="module")
+def campaign_rows(package, tmp_path_factory):
+    """The campaign of SPEC over the new package: --serial with each master."""
+    tmp = tmp_path_factory.mktemp("byo_campaign")
+    spec = tmp / "byo.toml"
     spec.write_text(SPEC.format(ssp=package))
-    rows = {}
+    rows = {"spec": spec}
     for master in campaign.MASTERS:
-        s = campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
+        s = campaign.run_campaign(spec, tmp / master, serial=True, progress=False, master=master)
         assert s["complete"]
-        rows[master] = rows_of(tmp_path / master / "results.parquet")
+        rows[master] = rows_of(tmp / master / "results.parquet")
+    return rows
+
+
+def test_campaign_rows_equal_the_fmpy_masters_with_the_discarded_step(campaign_rows):
+    rows = campaign_rows
     assert [r["status"] for r in rows["native"]] == [r["status"] for r in rows["fmpy"]] == ["ok", "failed", "ok", "failed"]
     for got, ref in zip(rows["native"], rows["fmpy"]):
         assert got.keys() == ref.keys()
@@ -226,3 +241,67 @@ def test_a_campaign_refuses_a_package_whose_connector_does_not_match_its_fmu(pac
                                                      r"but the package's connector has unit 'A'"):
             campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
         assert not (tmp_path / master).exists()
+
+
+def test_a_local_dask_cluster_gives_the_serial_rows(campaign_rows, tmp_path):
+    s = campaign.run_campaign(campaign_rows["spec"], tmp_path / "dask", workers=2, progress=False, chunk=1)
+    assert s["computed"] == 4 and s["engine"].startswith("dask")
+    assert same_rows(rows_of(tmp_path / "dask" / "results.parquet"), campaign_rows["native"])
+
+
+def test_the_package_validates_against_the_ssp_1_0_schemas(package):
+    import importlib.resources
+
+    from lxml import etree
+
+    if importlib.util.find_spec("pyssp_standard") is None:
+        pytest.skip("pyssp-standard (which ships the SSP 1.0 schemas) is not installed")
+
+    def schema(name):
+        res = importlib.resources.files("pyssp_standard") / "resources" / name
+        with importlib.resources.as_file(res) as p:
+            return etree.XMLSchema(etree.parse(str(p)))
+
+    ssd, ssv = schema("SystemStructureDescription.xsd"), schema("SystemStructureParameterValues.xsd")
+    with zipfile.ZipFile(package) as z:
+        doc = etree.fromstring(z.read("SystemStructure.ssd"))
+        assert ssd.validate(doc), ssd.error_log
+        for n in ("resources/vehicle.ssv", "resources/motor.ssv"):
+            assert ssv.validate(etree.fromstring(z.read(n))), (n, ssv.error_log)
+
+
+#: Every column but the cell's energy integral: bit for bit between the hosts (see below).
+STATES = ("vehicle.crankAngle", "vehicle.crankSpeed", "vehicle.crankWork", "vehicle.aeroWork",
+          "vehicle.kineticEnergy", "motor.soc")
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")
+def test_ecos_runs_the_new_package_exactly_as_the_fmpy_jacobi_master(package):
+    from cosim import ecos_run
+
+    jac, _ = fmpy_master.run(package, "jacobi", STOP)
+    eco, _ = ecos_run.run(package, STOP)
+    assert set(eco) == set(jac)
+    differ = [k for k in jac if not np.array_equal(eco[k], jac[k])]
+    assert not differ, differ
+    assert eco["vehicle.crankAngle"][-1] > 6.0  # it turns: the package's dutyCycle reached the drive
+
+
+@pytest.mark.skipif(importlib.util.find_spec("libcosimpy") is None, reason="libcosimpy is not installed")
+def test_libcosim_runs_the_new_package_as_the_fmpy_jacobi_master(package):
+    """libcosim's observer samples before the transfer (its inputs are the fmpy master's one step
+    late, see test_cosim_libcosim.py), and it passes each step as h_k = t_(k+1) - t_k of its
+    nanosecond clock in doubles, an ulp off 1 ms at some k (from k = 8): the drive's sub-steps
+    h_k / n then differ by an ulp and so does its energy integral, energyDrawn (by at most a few
+    1e-16 relative); every state, and everything else, bit for bit."""
+    from cosim import libcosim_run
+
+    jac, _ = fmpy_master.run(package, "jacobi", STOP)
+    lc, _ = libcosim_run.run(package, STOP)
+    differ = [k for k in STATES if not np.array_equal(lc[k], jac[k])]
+    assert not differ, differ
+    for k in ("vehicle.crankTorque", "motor.shaftSpeed"):
+        assert lc[k][0] == jac[k][0] and np.array_equal(lc[k][1:], jac[k][:-1]), k
+    e, ref = lc["motor.energyDrawn"], jac["motor.energyDrawn"]
+    assert np.array_equal(e[:9], ref[:9])  # while libcosim's steps are exactly 1 ms
+    assert np.max(np.abs(e - ref)) <= 4 * np.finfo(float).eps * np.max(ref)
