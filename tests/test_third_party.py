@@ -270,11 +270,6 @@ def test_the_package_validates_against_the_ssp_1_0_schemas(package):
             assert ssv.validate(etree.fromstring(z.read(n))), (n, ssv.error_log)
 
 
-#: Every column but the cell's energy integral: bit for bit between the hosts (see below).
-STATES = ("vehicle.crankAngle", "vehicle.crankSpeed", "vehicle.crankWork", "vehicle.aeroWork",
-          "vehicle.kineticEnergy", "motor.soc")
-
-
 @pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")
 def test_ecos_runs_the_new_package_exactly_as_the_fmpy_jacobi_master(package):
     from cosim import ecos_run
@@ -289,19 +284,18 @@ def test_ecos_runs_the_new_package_exactly_as_the_fmpy_jacobi_master(package):
 
 @pytest.mark.skipif(importlib.util.find_spec("libcosimpy") is None, reason="libcosimpy is not installed")
 def test_libcosim_runs_the_new_package_as_the_fmpy_jacobi_master(package):
-    """libcosim's observer samples before the transfer (its inputs are the fmpy master's one step
-    late, see test_cosim_libcosim.py), and it passes each step as h_k = t_(k+1) - t_k of its
-    nanosecond clock in doubles, an ulp off 1 ms at some k (from k = 8): the drive's sub-steps
-    h_k / n then differ by an ulp and so does its energy integral, energyDrawn (by at most a few
-    1e-16 relative); every state, and everything else, bit for bit."""
+    """libcosim's observer samples before the transfer: its inputs (and the outputs that depend
+    on them) are the fmpy master's one step late, as with our drive (test_cosim_libcosim.py).
+    It passes each step as t_(k+1) - t_k of its nanosecond clock in doubles, an ulp off 1 ms at
+    some k, which the drive takes as the same step (as our FMUs do): every state and integral is
+    bit for bit the fmpy master's over the package's 5 s (the outputs that depend on the inputs
+    are not compared, as in test_cosim_libcosim.py)."""
     from cosim import libcosim_run
 
-    jac, _ = fmpy_master.run(package, "jacobi", STOP)
-    lc, _ = libcosim_run.run(package, STOP)
-    differ = [k for k in STATES if not np.array_equal(lc[k], jac[k])]
-    assert not differ, differ
+    jac, _ = fmpy_master.run(package, "jacobi")  # the package's 5 s
+    lc, _ = libcosim_run.run(package)
+    for k in ("vehicle.crankAngle", "vehicle.crankSpeed", "vehicle.crankWork", "vehicle.aeroWork", "vehicle.kineticEnergy",
+              "vehicle.potentialEnergy", "vehicle.flapAngleRight", "motor.soc", "motor.energyDrawn"):
+        assert np.array_equal(lc[k], jac[k]), k
     for k in ("vehicle.crankTorque", "motor.shaftSpeed"):
         assert lc[k][0] == jac[k][0] and np.array_equal(lc[k][1:], jac[k][:-1]), k
-    e, ref = lc["motor.energyDrawn"], jac["motor.energyDrawn"]
-    assert np.array_equal(e[:9], ref[:9])  # while libcosim's steps are exactly 1 ms
-    assert np.max(np.abs(e - ref)) <= 4 * np.finfo(float).eps * np.max(ref)
