@@ -70,7 +70,7 @@ class Slave:
             self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
         except Exception as e:
             _messages.pop(self._key, None)
-            if self.messages:  # why, in cosim-master's wording (cosim-master/src/fmi2.rs)
+            if self.messages:  # why, in cosim-master's wording (cosim-master/src/fmi.rs)
                 raise RuntimeError(f"{e} (FMU log: {name}: {self.text()})") from e
             raise
         self._open = True
