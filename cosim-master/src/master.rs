@@ -242,6 +242,25 @@ mod tests {
     }
 
     #[test]
+    fn a_component_is_fmi2_unless_it_says_fmi3() {
+        use crate::fmi::Version;
+        let j = job(0.0, 0.7, 1e-3);
+        assert_eq!(j.components[0].fmi_version, Version::Fmi2);
+        assert!(j.components[0].log_categories.is_empty());
+        let c: crate::job::ComponentSpec = serde_json::from_value(serde_json::json!({
+            "name": "vehicle", "library": "", "guid": "", "resources": "/r/",
+            "fmi_version": "3.0", "log_categories": ["logStatusError"]}))
+        .expect("a valid component");
+        assert_eq!(
+            (c.fmi_version, c.log_categories),
+            (Version::Fmi3, vec!["logStatusError".to_string()])
+        );
+        let bad = serde_json::from_value::<crate::job::ComponentSpec>(serde_json::json!({
+            "name": "v", "library": "", "guid": "", "resources": "", "fmi_version": "1.0"}));
+        assert!(bad.is_err());
+    }
+
+    #[test]
     fn run_values_override_in_place_and_new_ones_follow() {
         let j = job(0.0, 0.7, 1e-3);
         let run: RunRequest =
