@@ -299,3 +299,17 @@ def test_libcosim_runs_the_new_package_as_the_fmpy_jacobi_master(package):
         assert np.array_equal(lc[k], jac[k]), k
     for k in ("vehicle.crankTorque", "motor.shaftSpeed"):
         assert lc[k][0] == jac[k][0] and np.array_equal(lc[k][1:], jac[k][:-1]), k
+
+
+def test_the_command_writes_the_package_or_says_why(drive, tmp_path):
+    import subprocess
+
+    cmd = [sys.executable, "-m", "cosim.byo", "--fmu", str(drive), "--component", "motor"]
+    out = tmp_path / "FlappingVehicle.ssp"
+    bad = subprocess.run(cmd + ["--map", "crankTorque=shaftTorque", "--out", str(out)], capture_output=True, text=True)
+    assert bad.returncode == 2 and not out.exists()
+    assert bad.stderr.startswith("flapping-replace-component: motor.crankSpeed: BrushedDcDrive.fmu has no variable 'crankSpeed'")
+    maps = [x for k, v in MAP.items() for x in ("--map", f"{k}={v}")]
+    good = subprocess.run(cmd + maps + ["--out", str(out)], capture_output=True, text=True, check=True)
+    assert good.stdout.strip() == str(out)
+    assert ssp.read(out).components["motor"].parameters == {"dutyCycle": 0.843}
