@@ -1,5 +1,5 @@
 """A component that is not ours: the third-party drive tests/third_party/BrushedDcDrive (an FMI 2.0
-FMU hand-written in C, built here with gcc -Wall -Wextra -Werror) put into the SSP package in
+and 3.0 FMU hand-written in C, built here with gcc -Wall -Wextra -Werror) put into the SSP package in
 place of DcMotorDrive by cosim.byo (flapping-replace-component), and run by both masters:
 
 - the FMU is valid (fmpy's validation), has its own GUID and reads its resources folder when it
@@ -12,7 +12,11 @@ place of DcMotorDrive by cosim.byo (flapping-replace-component), and run by both
   a missing variable, a wrong causality and a wrong unit are refused, naming them;
 - cosim-master equals the fmpy master bit for bit on the new package (every recorded value,
   Jacobi and Gauss-Seidel), and a campaign's rows (`--serial`) equal those of `--master fmpy`,
-  its discarded step a failed run with the FMU's message in both.
+  its discarded step a failed run with the FMU's message in both;
+- ecos and libcosim run it as the fmpy Jacobi master, a local Dask cluster as --serial;
+- the same drive as an FMI 3.0 FMU (the same binary, modelDescription3.xml) in the FMI 3.0
+  package and beside the FMI 2.0 vehicle: cosim-master and ecos give the FMI 2.0 drive's numbers
+  bit for bit, its messages formatted, its resources read from the path cosim-master passes.
 """
 
 import importlib.util
@@ -313,3 +317,79 @@ def test_the_command_writes_the_package_or_says_why(drive, tmp_path):
     good = subprocess.run(cmd + maps + ["--out", str(out)], capture_output=True, text=True, check=True)
     assert good.stdout.strip() == str(out)
     assert ssp.read(out).components["motor"].parameters == {"dutyCycle": 0.843}
+
+
+# ---- The same drive as an FMI 3.0 FMU (the same binary, modelDescription3.xml) --------------
+
+SSP3 = ssp.ROOT / "target" / "ssp" / "fmi3" / "FlappingVehicle.ssp"
+
+
+@pytest.fixture(scope="module")
+def drive3(drive):
+    return build_fmu.build(Path(drive).parent, fmi3=True)
+
+
+@pytest.fixture(scope="module")
+def packages3(drive3, tmp_path_factory):
+    """The FMI 3.0 package with the FMI 3.0 drive, and the FMI 2.0 vehicle with the FMI 3.0 drive."""
+    assert SSP3.is_file(), f"{SSP3} is missing: run `cargo run --release -p packaging`"
+    tmp = tmp_path_factory.mktemp("byo3")
+    return {"fmi3": byo.replace_component(SSP3, "motor", drive3, MAP, tmp / "fmi3" / "FlappingVehicle.ssp"),
+            "mixed": byo.replace_component(ssp.SSP, "motor", drive3, MAP, tmp / "mixed" / "FlappingVehicle.ssp")}
+
+
+def test_the_fmi3_drive_is_valid_and_its_own(drive3):
+    assert validate_fmu(str(drive3)) == []
+    from cosim.slave import model_description
+
+    md = model_description(drive3)
+    assert md.fmiVersion == "3.0" and md.instantiationToken == "{9a4f2d61-3c7b-4e8a-b5d0-71e6c2a9f348}"
+    with zipfile.ZipFile(drive3) as z:
+        assert {"binaries/x86_64-linux/BrushedDcDrive.so", "resources/drive.dat"} <= set(z.namelist())
+
+
+@pytest.mark.parametrize("which", ["fmi3", "mixed"])
+def test_cosim_master_runs_the_fmi3_drive_as_the_fmi2_one(system, packages3, which):
+    """The same model through the FMI 3.0 calls (its resources read from the path cosim-master
+    passes): every recorded value and metric bit for bit the FMI 2.0 drive's."""
+    job2 = native.job(system, STOP, STEP, "gauss-seidel", WINDOW, None)
+    (two,) = native.run_chunk(job2, native.runs(system, job2, [(0, PARAMS)], trace=True))
+    other = ssp.read(packages3[which])
+    job3 = native.job(other, STOP, STEP, "gauss-seidel", WINDOW, None)
+    assert job3["components"][1]["fmi_version"] == "3.0"
+    (three,) = native.run_chunk(job3, native.runs(other, job3, [(0, PARAMS)], trace=True))
+    assert two["status"] == three["status"] == "ok", (two["error"], three["error"])
+    assert job3["trace_names"] == job2["trace_names"]
+    differ = [n for n, a, b in zip(job2["trace_names"], two["trace"], three["trace"]) if not same_bits(a, b)]
+    assert not differ, differ
+    assert all(same_bits(three["metrics"][k], v) if v is not None else three["metrics"][k] is None
+               for k, v in two["metrics"].items())
+
+
+def test_the_fmi3_drives_messages_its_resources_and_its_discard_in_cosim_master(packages3, tmp_path):
+    other = ssp.read(packages3["fmi3"])
+    job = native.job(other, STOP, STEP, "jacobi", WINDOW, None)
+    (r,) = native.run_chunk(job, native.runs(other, job, [(0, {"motor.maxShaftSpeed": 5.0})]))
+    assert r["status"] == "failed"
+    assert r["error"].startswith("fmi3DoStep failed with status 2 (discard). (FMU log: motor: doStep at t = 0.005 s: "
+                                 "shaftSpeed ")
+    assert r["error"].endswith(" rad/s exceeds maxShaftSpeed 5 rad/s)")  # only the asked categories: no events
+    broken = build_fmu.build(tmp_path, resources=False, fmi3=True)
+    pkg = byo.replace_component(SSP3, "motor", broken, MAP, tmp_path / "broken" / "FlappingVehicle.ssp")
+    bad_system = ssp.read(pkg)
+    bad_job = native.job(bad_system, STOP, STEP, "jacobi", WINDOW, None)
+    (b,) = native.run_chunk(bad_job, native.runs(bad_system, bad_job, [(0, {})]))
+    assert b["status"] == "failed"
+    assert b["error"].startswith("Failed to instantiate model (FMU log: motor: cannot open the drive data /")
+    assert b["error"].endswith("/resources/drive.dat)")
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")
+def test_ecos_runs_the_fmi3_drive_as_the_fmi2_one(package, packages3):
+    from cosim import ecos_run
+
+    record = fmpy_master.default_record(ssp.read(package))
+    two, _ = ecos_run.run(package, STOP, record=record)
+    three, _ = ecos_run.run(packages3["fmi3"], STOP, record=record)
+    differ = [k for k in two if not np.array_equal(two[k], three[k])]
+    assert not differ, differ
