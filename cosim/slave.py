@@ -23,7 +23,8 @@ from . import ssp
 # fmpy's native proxy (addLoggerProxy, vsnprintf), as the FMU wrote it: "%s" for the project's
 # FMUs, "%g", "%d" ... for others (tests/third_party). The proxy keeps one process-wide Python
 # logger, so every instance shares this one callback, created once and never freed; it finds
-# the instance's message list by the component environment (a key per instance).
+# the instance's message list by the component environment (a key per instance). The proxy
+# formats into 2048 bytes: a longer message keeps its first 2047 (cosim-master keeps it whole).
 _messages: dict[int, list[tuple[int, str, str]]] = {}
 _keys = itertools.count(1)
 

@@ -169,6 +169,19 @@ def test_cosim_master_formats_its_messages_and_keeps_a_long_one_whole(system):
                             + "} is not this FMU's {3b0c7e52-9d41-4f6a-8a2e-5c1d2f7e9b10})")
 
 
+def test_the_fmpy_master_keeps_the_first_2047_bytes_of_a_long_message(drive):
+    import copy
+
+    from cosim.slave import model_description
+
+    md = copy.copy(model_description(drive))
+    md.guid = "{" + "x" * 3000 + "}"
+    with pytest.raises(RuntimeError) as e:
+        Slave(md, ssp.extract(Path(drive)), "motor")
+    whole = "GUID {" + "x" * 3000 + "} is not this FMU's {3b0c7e52-9d41-4f6a-8a2e-5c1d2f7e9b10}"
+    assert str(e.value) == f"Failed to instantiate model (FMU log: motor: {whole[:2047]})"  # fmpy's proxy: 2048 bytes
+
+
 SPEC = """
 [system]
 ssp = "{ssp}"
