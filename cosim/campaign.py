@@ -380,7 +380,7 @@ def run_one(run_id: int, params: dict[str, float], kind: str, blob: bytes, name:
                 v = {x.name: x for x in model_description(system.components[comp].fmu).modelVariables}.get(var)
                 if v is not None and v.type == "Boolean":
                     record_bool[comp] = [var]
-                elif v is not None and v.type == "Real" and var not in record[comp]:
+                elif v is not None and v.type in REALS and var not in record[comp]:
                     record[comp].append(var)
         table, _ = fmpy_master.run(system, scheme, stop, step, params, record, record_bool)
         row.update(metrics(table, window, cutoff))
@@ -525,14 +525,6 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
     text = spec_path.read_text()
     spec = parse_spec(text)
     blob = spec.system_path.read_bytes()
-    if master == "fmpy" and spec.system_kind == "ssp":
-        from .slave import model_description
-
-        three = [n for n, c in ssp.read(spec.system_path).components.items()
-                 if model_description(c.fmu).fmiVersion.startswith("3")]
-        if three:
-            raise SpecError(f"[system] {spec.system_path}: {three} are FMI 3.0 FMUs, which the fmpy master "
-                            "(FMI 2.0) does not run: use --master native")
     if master == "native":
         from . import native
 

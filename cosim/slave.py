@@ -1,5 +1,6 @@
-"""One FMI 2.0 co-simulation slave through fmpy's FMU2Slave, shared by the masters, the
-campaigns and the tests: name-based access and the FMU's log messages kept per instance."""
+"""One co-simulation slave through fmpy's FMU2Slave (FMI 2.0) or FMU3Slave (FMI 3.0, behind the
+same calls), shared by the masters, the campaigns and the tests: name-based access and the
+FMU's log messages kept per instance."""
 
 from __future__ import annotations
 
@@ -40,6 +41,47 @@ _LOGGER = fmi2CallbackLoggerTYPE(_log)
 _descriptions: dict[Path, object] = {}
 
 
+class _Fmi3:
+    """An FMI 3.0 co-simulation instance (fmpy's FMU3Slave) behind the FMU2Slave calls the
+    masters make: setupExperiment's times and tolerance go to fmi3EnterInitializationMode,
+    getReal and setReal are fmi3GetFloat64 and fmi3SetFloat64 (scalars), doStep is fmi3DoStep
+    (a request to terminate the simulation fails the step), as cosim-master/src/fmi.rs does."""
+
+    def __init__(self, fmu):
+        self.fmu = fmu
+        self._experiment = (None, 0.0, None)
+
+    def setupExperiment(self, tolerance=None, startTime=0.0, stopTime=None):
+        self._experiment = (tolerance, startTime, stopTime)
+
+    def enterInitializationMode(self):
+        tolerance, start, stop = self._experiment
+        self.fmu.enterInitializationMode(tolerance=tolerance, startTime=start, stopTime=stop)
+
+    def exitInitializationMode(self):
+        self.fmu.exitInitializationMode()
+
+    def getReal(self, vr):
+        return self.fmu.getFloat64(vr)
+
+    def setReal(self, vr, values):
+        self.fmu.setFloat64(vr, values)
+
+    def getBoolean(self, vr):
+        return self.fmu.getBoolean(vr)
+
+    def doStep(self, currentCommunicationPoint, communicationStepSize):
+        _, terminate, _, _ = self.fmu.doStep(currentCommunicationPoint, communicationStepSize)
+        if terminate:
+            raise RuntimeError(f"fmi3DoStep at t = {currentCommunicationPoint} asked to terminate the simulation")
+
+    def terminate(self):
+        self.fmu.terminate()
+
+    def freeInstance(self):
+        self.fmu.freeInstance()
+
+
 def model_description(fmu: Path):
     """fmpy's model description of an FMU file (cached per process)."""
     fmu = Path(fmu).resolve()
@@ -55,6 +97,11 @@ class Slave:
         self.md = md
         self.name = name
         self.messages: list[tuple[int, str, str]] = []
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        if md.fmiVersion.startswith("3"):
+            self._instantiate3(md, unzipped, name, logging_on)
+            self._open = True
+            return
         self._key = next(_keys)
         _messages[self._key] = self.messages
         cb = fmi2CallbackFunctions()
@@ -64,7 +111,6 @@ class Slave:
         cb.componentEnvironment = self._key
         addLoggerProxy(ctypes.byref(cb))
         self._callbacks = cb
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(unzipped),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         try:
@@ -75,6 +121,32 @@ class Slave:
                 raise RuntimeError(f"{e} (FMU log: {name}: {self.text()})") from e
             raise
         self._open = True
+
+    def _instantiate3(self, md, unzipped, name: str, logging_on: bool):
+        """fmi3InstantiateCoSimulation with logging on (FMI 3.0 logs nothing without it) and,
+        unless `logging_on`, only the FMU's logStatus* categories, the status-OK messages of
+        the instantiation dropped (as cosim-master does)."""
+        from fmpy.fmi3 import FMU3Slave
+
+        self._key = None
+
+        def log(env, status, category, message):
+            self.messages.append((status, (category or b"").decode(errors="replace"),
+                                  (message or b"").decode(errors="replace")))
+
+        self._log3 = log
+        fmu = FMU3Slave(guid=md.instantiationToken, unzipDirectory=str(unzipped),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        try:
+            fmu.instantiate(loggingOn=True, logMessage=log)
+        except Exception as e:
+            why = f" (FMU log: {name}: {self.text()})" if self.messages else ""
+            raise RuntimeError(f"Failed to instantiate model{why}") from e
+        categories = [c.name for c in md.logCategories if c.name.startswith("logStatus")]
+        if categories and not logging_on:
+            fmu.setDebugLogging(True, categories)
+            self.messages[:] = [m for m in self.messages if m[0] != 0]
+        self.fmu = _Fmi3(fmu)
 
     @classmethod
     def from_fmu(cls, fmu: Path, name: str, logging_on: bool = False) -> "Slave":
@@ -104,4 +176,5 @@ class Slave:
                 self.fmu.terminate()
             self.fmu.freeInstance()
             self._open = False
-            _messages.pop(self._key, None)
+            if self._key is not None:
+                _messages.pop(self._key, None)

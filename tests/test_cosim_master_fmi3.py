@@ -7,7 +7,9 @@ drive (made by cosim.byo, as a user's toolchain would mix them) run as the FMI 2
   outputs are not recorded (the trace is the 2.0 package's);
 - a campaign (`--serial`) over each gives the FMI 2.0 package's rows bit for bit, its failed
   runs with the FMU's message through fmi3's log callback (the call named fmi3...);
-- a discarded FMI 3.0 step is a failed run with the FMU's message.
+- a discarded FMI 3.0 step is a failed run with the FMU's message;
+- the fmpy master (cosim/slave.py through fmpy's FMU3Slave) runs both packages as the FMI 2.0
+  one too, and a `--master fmpy` campaign gives the compiled master's rows.
 """
 
 import zipfile
@@ -116,6 +118,35 @@ def test_campaigns_over_the_fmi3_and_mixed_packages_give_the_fmi2_rows(packages,
                 assert got["error"].startswith("cosim-master: fmi3ExitInitializationMode failed with status 3 (error).")
                 assert got["error"].replace("fmi3", "fmi2") == ref["error"].replace("fmi3", "fmi2")
                 assert "invalid linkage" in got["error"]
+
+
+def test_the_fmpy_master_runs_them_as_the_fmi2_package(packages, tmp_path):
+    """cosim/slave.py runs an FMI 3.0 FMU through fmpy's FMU3Slave behind the same calls: the
+    fmpy master's every column and a --master fmpy campaign's rows equal the FMI 2.0 package's,
+    and so the compiled master's, bit for bit."""
+    from cosim import fmpy_master
+
+    two, _ = fmpy_master.run(packages["fmi2"], "gauss-seidel", STOP, STEP, PARAMS)
+    for which in ("fmi3", "mixed"):
+        three, _ = fmpy_master.run(packages[which], "gauss-seidel", STOP, STEP, PARAMS)
+        assert set(three) == set(two)
+        differ = [k for k in two if not same_bits(two[k], three[k])]
+        assert not differ, (which, differ)
+    rows = {}
+    for which in ("fmi3", "mixed"):
+        spec = tmp_path / f"{which}.toml"
+        spec.write_text(SPEC.format(ssp=packages[which]))
+        for master in campaign.MASTERS:
+            campaign.run_campaign(spec, tmp_path / f"{which}-{master}", serial=True, progress=False, master=master)
+            rows[which, master] = rows_of(tmp_path / f"{which}-{master}" / "results.parquet")
+        assert [r["status"] for r in rows[which, "fmpy"]] == ["ok", "failed", "ok", "failed"]
+        for got, ref in zip(rows[which, "native"], rows[which, "fmpy"]):
+            for k in ref:
+                if k != "error":
+                    assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (which, k)
+            if ref["status"] == "failed":  # the same message, fmpy's through its exception
+                assert ref["error"].startswith("RuntimeError: fmi3ExitInitializationMode failed with status 3 (error).")
+                assert got["error"].split(": ", 1)[1] == ref["error"].split(": ", 1)[1]
 
 
 def test_a_discarded_fmi3_step_is_a_failed_run_with_its_message(packages):

@@ -15,8 +15,9 @@ place of DcMotorDrive by cosim.byo (flapping-replace-component), and run by both
   its discarded step a failed run with the FMU's message in both;
 - ecos and libcosim run it as the fmpy Jacobi master, a local Dask cluster as --serial;
 - the same drive as an FMI 3.0 FMU (the same binary, modelDescription3.xml) in the FMI 3.0
-  package and beside the FMI 2.0 vehicle: cosim-master and ecos give the FMI 2.0 drive's numbers
-  bit for bit, its messages formatted, its resources read from the path cosim-master passes.
+  package and beside the FMI 2.0 vehicle: cosim-master, the fmpy master and ecos give the FMI
+  2.0 drive's numbers bit for bit, its messages formatted, its resources read from the path the
+  master passes.
 """
 
 import importlib.util
@@ -406,3 +407,18 @@ def test_ecos_runs_the_fmi3_drive_as_the_fmi2_one(package, packages3):
     three, _ = ecos_run.run(packages3["fmi3"], STOP, record=record)
     differ = [k for k in two if not np.array_equal(two[k], three[k])]
     assert not differ, differ
+
+
+def test_both_masters_campaigns_on_the_fmi3_drive_give_the_fmi2_drives_rows(campaign_rows, packages3, tmp_path):
+    spec = tmp_path / "byo3.toml"
+    spec.write_text(SPEC.format(ssp=packages3["fmi3"]))
+    for master in campaign.MASTERS:
+        campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
+        rows = rows_of(tmp_path / master / "results.parquet")
+        assert [r["status"] for r in rows] == ["ok", "failed", "ok", "failed"]
+        for got, ref in zip(rows, campaign_rows[master]):
+            for k in ref:
+                if k != "error":
+                    assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (master, k)
+            if ref["status"] == "failed":  # the drive's message through fmi3's callback
+                assert got["error"] == ref["error"].replace("fmi2DoStep", "fmi3DoStep"), (got["error"], ref["error"])
