@@ -185,6 +185,7 @@ def replace_component(package: Path | str, component: str, fmu: Path | str, mapp
     for b in el.iterfind("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", ns):
         for p in b.iterfind("ssv:Parameters/ssv:Parameter", ns):
             p.set("name", rename[p.get("name")])
+    ssd.set("generationTool", f"flapping-replace-component (cosim/byo.py), from {ssd.get('generationTool', 'a package')}")
     ET.indent(ssd, space="  ")
     files: dict[str, bytes] = {"SystemStructure.ssd": ET.tostring(ssd, xml_declaration=True, encoding="UTF-8")}
     with zipfile.ZipFile(package) as src:

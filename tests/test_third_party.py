@@ -141,6 +141,9 @@ def test_the_package_names_the_new_fmu_and_its_variables(system, package):
                                   (("vehicle", "crankSpeed"), ("motor", "shaftSpeed"))]
     with zipfile.ZipFile(package) as z:
         assert "resources/DcMotorDrive.fmu" not in z.namelist()
+        ssd = z.read("SystemStructure.ssd")
+    assert b'generationTool="flapping-replace-component (cosim/byo.py), from packaging ' in ssd
+    assert b'<oms:FixedStepMaster description="oms-ma" stepSize="0.001"' in ssd  # the rest copied
     byo.check(system)
 
 
