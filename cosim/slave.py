@@ -9,7 +9,6 @@ import itertools
 from pathlib import Path
 
 from fmpy import calloc, free, read_model_description
-from fmpy.logging import addLoggerProxy
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -37,6 +36,25 @@ def _log(env, instance_name, status, category, message):
 
 
 _LOGGER = fmi2CallbackLoggerTYPE(_log)
+
+try:  # fmpy ships the proxy for linux64, win64, win32 and darwin64 only
+    from fmpy.logging import addLoggerProxy
+except OSError:
+    addLoggerProxy = None
+
+# Without the proxy (e.g. on aarch64 Linux): the six arguments of a call with the format "%s"
+# (the project's FMUs') reach a six-argument callback exactly as passed on the System V ABIs;
+# another format is kept as it is, unformatted (its sixth argument, which may be no pointer, is
+# then never read).
+_SixArgumentLoggerTYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
+                                          ctypes.c_char_p, ctypes.c_void_p)
+
+
+def _log_six(env, instance_name, status, category, fmt, message):
+    _log(env, instance_name, status, category, ctypes.string_at(message) if fmt == b"%s" and message else fmt)
+
+
+_LOGGER_SIX = _SixArgumentLoggerTYPE(_log_six)
 
 _descriptions: dict[Path, object] = {}
 
@@ -105,11 +123,14 @@ class Slave:
         self._key = next(_keys)
         _messages[self._key] = self.messages
         cb = fmi2CallbackFunctions()
-        cb.logger = _LOGGER
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         cb.componentEnvironment = self._key
-        addLoggerProxy(ctypes.byref(cb))
+        if addLoggerProxy is not None:
+            cb.logger = _LOGGER
+            addLoggerProxy(ctypes.byref(cb))
+        else:
+            cb.logger = ctypes.cast(_LOGGER_SIX, fmi2CallbackLoggerTYPE)
         self._callbacks = cb
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(unzipped),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)

@@ -425,3 +425,24 @@ def test_both_masters_campaigns_on_the_fmi3_drive_give_the_fmi2_drives_rows(camp
                     assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (master, k)
             if ref["status"] == "failed":  # the drive's message through fmi3's callback
                 assert got["error"] == ref["error"].replace("fmi2DoStep", "fmi3DoStep"), (got["error"], ref["error"])
+
+
+def test_without_fmpys_proxy_the_fmpy_master_keeps_s_messages_and_formats_unformatted(drive, fmu_path, monkeypatch):
+    """Where fmpy ships no formatting proxy (aarch64 Linux): a "%s" message as written, another
+    format as it is, its arguments (doubles here, no pointer) never read."""
+    import cosim.slave as slave
+
+    monkeypatch.setattr(slave, "addLoggerProxy", None)
+    s = stepped_slave(drive, 10.0)
+    with pytest.raises(Exception, match=r"fmi2DoStep failed with status 2 \(discard\)"):
+        s.do_step(0.0, 1e-3)
+    s.close(terminate=False)
+    assert s.messages == [(2, "logStatusDiscard", "doStep at t = %.6g s: shaftSpeed %.6g rad/s exceeds maxShaftSpeed %.6g rad/s")]
+    v = Slave.from_fmu(fmu_path, "vehicle")
+    v.fmu.setupExperiment(startTime=0.0)
+    v.fmu.enterInitializationMode()
+    v.set_real(["crankLength"], [0.05])
+    with pytest.raises(Exception, match="fmi2ExitInitializationMode failed"):
+        v.fmu.exitInitializationMode()
+    v.close(terminate=False)
+    assert "invalid linkage" in v.text()
