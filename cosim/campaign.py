@@ -86,6 +86,8 @@ METRICS = {
 }
 
 SCHEMES = ("jacobi", "gauss-seidel")
+#: The variable types a parameter may have: FMI 2.0 Real, FMI 3.0 scalar Float64.
+REALS = ("Real", "Float64")
 
 
 class SpecError(ValueError):
@@ -239,11 +241,11 @@ def parse_spec(text: str) -> Spec:
             raise SpecError(f"unknown parameter {name!r}: expected <component>.<variable> with a component of {list(system.components)}")
         md = model_description(system.components[comp].fmu)
         variables = {v.name: v for v in md.modelVariables}
-        settable = sorted(v.name for v in md.modelVariables if v.causality in ("parameter", "input") and v.type == "Real")
+        settable = sorted(v.name for v in md.modelVariables if v.causality in ("parameter", "input") and v.type in REALS)
         v = variables.get(var)
         if v is None or v.causality not in ("parameter", "input"):
             raise SpecError(f"unknown parameter {name!r}: {system.components[comp].fmu.name} has no Real parameter or input {var!r} (it has: {', '.join(settable)})")
-        if v.type != "Real":
+        if v.type not in REALS or getattr(v, "dimensions", None):
             raise SpecError(f"parameter {name!r}: only Real variables can be varied, {var} is {v.type}")
         if not isinstance(p, dict) or len(p) != 1 or next(iter(p)) not in ("values", "linspace", "uniform"):
             raise SpecError(f"parameter {name!r}: expected exactly one of {{ values = [...] }}, {{ linspace = [start, stop, n] }}, {{ uniform = [low, high] }}, got {p!r}")
@@ -378,7 +380,7 @@ def run_one(run_id: int, params: dict[str, float], kind: str, blob: bytes, name:
                 v = {x.name: x for x in model_description(system.components[comp].fmu).modelVariables}.get(var)
                 if v is not None and v.type == "Boolean":
                     record_bool[comp] = [var]
-                elif v is not None and v.type == "Real" and var not in record[comp]:
+                elif v is not None and v.type in REALS and var not in record[comp]:
                     record[comp].append(var)
         table, _ = fmpy_master.run(system, scheme, stop, step, params, record, record_bool)
         row.update(metrics(table, window, cutoff))
@@ -532,6 +534,13 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
                        spec.scheme, spec.window, spec.cutoff_output)
         except KeyError as e:
             raise SpecError(f"[system] {spec.system_path}: the package names {e.args[0]}, which its FMU does not have") from e
+    if spec.system_kind == "ssp":  # every connector against its FMU's description, before any run
+        from . import byo
+
+        try:
+            byo.check(ssp.read(spec.system_path))
+        except byo.ConnectorError as e:
+            raise SpecError(f"[system] {spec.system_path}: {e}") from e
     design = spec.design()
     dhash = design_hash(spec, blob, design)
     out.mkdir(parents=True, exist_ok=True)
