@@ -26,10 +26,11 @@ if [ ${#need[@]} -gt 0 ]; then
     $SUDO apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}"
 fi
-# Debian's rustc must be at least the version Cargo.lock was resolved with (rustup's).
+# Debian's rustc builds the cross targets: older than rustup's, it may be too old for a
+# dependency in Cargo.lock (bookworm main's 1.85 is); say so before the build does.
 have=$(/usr/bin/rustc -V | awk '{print $2}')
 want=$(rustc -V | awk '{print $2}')
 if [ "$(printf '%s\n%s\n' "$want" "$have" | sort -V | head -1)" != "$want" ]; then
-    echo "setup-cross: Debian's rustc $have is older than $want (enable bookworm-security)" >&2
-    exit 1
+    echo "setup-cross: warning: Debian's rustc $have is older than rustup's $want; if the cross" \
+        "build fails on a dependency's Rust version, enable bookworm-security" >&2
 fi
