@@ -8,6 +8,7 @@ import pathlib
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 
@@ -23,6 +24,18 @@ def packaged(path):
     path = pathlib.Path(path)
     assert path.is_file(), f"{path} is missing: run `cargo run --release -p packaging`"
     return str(path)
+
+
+def same_bits(a, b) -> bool:
+    """Whether two numbers or arrays are the same doubles, bit for bit."""
+    return np.asarray(a, dtype=np.float64).tobytes() == np.asarray(b, dtype=np.float64).tobytes()
+
+
+def rows_of(path):
+    """The rows of a campaign's Parquet table, as dicts."""
+    import pyarrow.parquet as pq
+
+    return pq.read_table(path).to_pylist()
 
 
 def binaries_in(names, identifier, fmi2=True):

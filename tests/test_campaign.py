@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import rows_of
 from cosim import campaign, ssp
 
 pytestmark = pytest.mark.usefixtures("ssp_package")
@@ -35,12 +36,6 @@ window = 0.7
 "motor.throttle" = { values = [0.8, 0.9] }
 "vehicle.crankLength" = { values = [0.006, 0.05] }
 """
-
-
-def rows_of(path: Path):
-    import pyarrow.parquet as pq
-
-    return pq.read_table(path).to_pylist()
 
 
 def same_rows(a, b):

@@ -21,19 +21,15 @@ import time
 import zipfile
 from pathlib import Path
 
-import numpy as np
 import pytest
 
+from conftest import rows_of, same_bits
 from cosim import campaign, fmpy_master, native, ssp
 
 pytestmark = pytest.mark.usefixtures("ssp_package")
 
 STOP, STEP, WINDOW = 0.7, 1e-3, 0.5
 PARAMS = {"motor.throttle": 0.9, "vehicle.twistRate": 1.1}
-
-
-def same_bits(a, b) -> bool:
-    return np.asarray(a, dtype=np.float64).tobytes() == np.asarray(b, dtype=np.float64).tobytes()
 
 
 @pytest.fixture(scope="module")
@@ -81,12 +77,6 @@ window = {WINDOW}
 "motor.throttle" = {{ values = [0.8, 0.9] }}
 "vehicle.crankLength" = {{ values = [0.006, 0.05] }}
 """
-
-
-def rows_of(path: Path):
-    import pyarrow.parquet as pq
-
-    return pq.read_table(path).to_pylist()
 
 
 @pytest.fixture(scope="module")

@@ -15,9 +15,9 @@ drive (made by cosim.byo, as a user's toolchain would mix them) run as the FMI 2
 import zipfile
 from pathlib import Path
 
-import numpy as np
 import pytest
 
+from conftest import rows_of, same_bits
 from cosim import byo, campaign, native, ssp
 
 pytestmark = pytest.mark.usefixtures("ssp_package")
@@ -27,10 +27,6 @@ SSP3 = ROOT / "target" / "ssp" / "fmi3" / "FlappingVehicle.ssp"
 FMU3 = ROOT / "target" / "fmu" / "fmi3"
 STOP, STEP, WINDOW = 0.7, 1e-3, 0.5
 PARAMS = {"motor.throttle": 0.9, "vehicle.twistRate": 1.1}
-
-
-def same_bits(a, b) -> bool:
-    return np.asarray(a, dtype=np.float64).tobytes() == np.asarray(b, dtype=np.float64).tobytes()
 
 
 @pytest.fixture(scope="module")
@@ -89,12 +85,6 @@ window = 0.5
 "motor.throttle" = {{ values = [0.8, 0.9] }}
 "vehicle.crankLength" = {{ values = [0.006, 0.05] }}
 """
-
-
-def rows_of(path: Path):
-    import pyarrow.parquet as pq
-
-    return pq.read_table(path).to_pylist()
 
 
 def test_campaigns_over_the_fmi3_and_mixed_packages_give_the_fmi2_rows(packages, tmp_path):

@@ -29,6 +29,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
+from conftest import rows_of, same_bits
 from cosim import byo, campaign, fmpy_master, native, ssp
 from cosim.slave import Slave
 
@@ -40,10 +41,6 @@ pytestmark = pytest.mark.usefixtures("ssp_package")
 MAP = {"crankTorque": "shaftTorque", "crankSpeed": "shaftSpeed", "throttle": "dutyCycle"}
 STOP, STEP, WINDOW = 0.7, 1e-3, 0.5
 PARAMS = {"motor.dutyCycle": 0.9, "vehicle.twistRate": 1.1}
-
-
-def same_bits(a, b) -> bool:
-    return np.asarray(a, dtype=np.float64).tobytes() == np.asarray(b, dtype=np.float64).tobytes()
 
 
 @pytest.fixture(scope="module")
@@ -200,12 +197,6 @@ window = 0.5
 "motor.dutyCycle" = {{ values = [0.8, 0.9] }}
 "motor.maxShaftSpeed" = {{ values = [200.0, 5.0] }}
 """
-
-
-def rows_of(path: Path):
-    import pyarrow.parquet as pq
-
-    return pq.read_table(path).to_pylist()
 
 
 def same_rows(a, b) -> bool:
