@@ -26,7 +26,6 @@
  *   get_array VR N               fmi3GetFloat64 of one array variable of N elements
  *   step T H                     fmi2DoStep / fmi3DoStep
  *   steps N T0 H VR...           N steps from T0 (t = T0 + k H), VR... read after each
- *   run N T0 H                   N steps from T0, only the last status and the count printed
  *   time T | states N X... | get_states N | derivs N | indicators N
  *   event | cont | discrete | completed   the model-exchange mode changes and updates
  *   get_state | set_state | free_state | serialize | deserialize
@@ -197,7 +196,6 @@ static void get_reals(const VR *vrs, size_t n) {
         for (size_t i = 0; i < n; i++) print_double(v[i]);
 }
 
-static int quiet; /* `run`: do_step prints nothing */
 static int do_step(double t, double h) {
     if (cur->standard == 2)
         return ((int (*)(Inst, double, double, int))sym("fmi2DoStep"))(cur->inst, t, h, 1);
@@ -205,7 +203,7 @@ static int do_step(double t, double h) {
     double last = 0;
     int s = ((int (*)(Inst, double, double, bool, bool *, bool *, bool *, double *))sym(
         "fmi3DoStep"))(cur->inst, t, h, true, &event, &terminate, &early, &last);
-    if (s <= 2 && !quiet) {
+    if (s <= 2) {
         printf(" %d %d %d", event, terminate, early);
         print_double(last);
     }
@@ -429,16 +427,6 @@ static void run(const char *cmd) {
             }
             if (s > 1) break;
         }
-    } else if (!strcmp(cmd, "run")) {
-        /* N steps from T0 printing nothing but the last status and the steps made (the
-         * envelope benchmark's callgrind runs: the host's own cost stays a few Ir a step). */
-        int n = atoi(tok[1]);
-        double t0 = x_at(2), h = x_at(3);
-        int s = 0, k = 0;
-        quiet = 1;
-        for (; k < n && s <= 1; k++) s = do_step(t0 + k * h, h);
-        quiet = 0;
-        printf(" %d %d", s, k);
     } else if (!strcmp(cmd, "time")) {
         printf(" %d", ((int (*)(Inst, double))sym(cur->standard == 2 ? "fmi2SetTime" : "fmi3SetTime"))(
                           cur->inst, x_at(1)));
