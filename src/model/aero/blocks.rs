@@ -197,8 +197,8 @@ impl StripBlocks {
     /// acceleration 0, with its gain dphi/dt1 in `flap_gain` by which its flap moment enters
     /// the crank torque). Both wings share the crank angle and speed, so the pitch of each
     /// strip is shared; its sine and cosine follow the span by angle addition (the feathering
-    /// twist is affine in y). `crank_sin_cos` is `motions[0].crank_angle.sin_cos()` (the
-    /// kinematics have it already).
+    /// twist is affine in y). `crank_sin_cos` is the sine and cosine of
+    /// `motions[0].crank_angle` (the kinematics have them already).
     pub fn build(&mut self, m: &StripModel, motions: &[WingMotion; 2], crank_sin_cos: (f64, f64)) {
         // The pitch step between strips, d_theta = -beta0 dy cos(t1), and its sine and cosine:
         // computed here, outside the lanes' dispatch, so that the libm call stays out of the
