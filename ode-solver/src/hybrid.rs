@@ -6,7 +6,9 @@
 //! margin, positive while the held mode is consistent at (t, y) and continuous along the
 //! solution; a step whose end has a negative margin is cut at the margin's zero, located by
 //! the Illinois method on the step's dense output, and the integration goes on from there in
-//! the mode the system reports.
+//! the mode the system reports. So is a step whose end is back in the held mode after a dip
+//! out of it, where a stage inside the step had a negative margin and the dense output there
+//! confirms it (a strip past its stall limit and back within one step).
 
 use std::cell::Cell;
 
@@ -278,30 +280,46 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         if !control.judge(err, h_step).map_err(|s| s.at(t, &y))? {
             continue;
         }
-        if margin_end >= 0.0 {
-            t = t_new;
-            y = trial.y_new;
-            if exact_end {
-                (k1, m1) = (trial.k7, margin_end);
+        // The first stage inside the step with a negative margin, and the secant guess of
+        // where the margin crosses zero before it.
+        let (neg, guess) = stage_guess(m1, &stage_margins);
+        // Where into the step the held mode is known to have ended [s], the margin and the
+        // state there (with the system locating from then on): at the step's end, or inside a
+        // step whose end is back in the held mode, where a stage's margin said the mode dipped
+        // out of it and the dense output confirms it (a strip past its limit and back within
+        // one step).
+        let ended = if margin_end < 0.0 {
+            sys.locating(true);
+            Some((h_step, margin_end, trial.y_new))
+        } else if let Some(c) = neg {
+            sys.locating(true);
+            let yc = trial.dense.at(c);
+            held(sys, t + c * h_step, &yc, &mode, Purpose::Locate)
+                .map_err(|e| rhs_error(t, &y, e))?;
+            let m = last.get().0;
+            if m >= 0.0 {
+                sys.locating(false);
+                None
             } else {
-                (mode, k1, m1) = mode_at(sys, t, &y)?;
+                Some((c * h_step, m, yc))
             }
         } else {
+            None
+        };
+        if let Some((hi_end, m_end, y_end)) = ended {
             // The held mode ends inside the step: the first zero of the margin on the dense
             // output, bracketed by (lo, m_lo >= 0) and (hi, m_hi < 0).
             let tol_t =
                 (rtol * h_step.max(h_proposed)).max(64.0 * f64::EPSILON * t.abs().max(t_new.abs()));
-            let mut b = Bracket::new((0.0, m1), (h_step, margin_end), rtol * S::MARGIN_SCALE);
+            let mut b = Bracket::new((0.0, m1), (hi_end, m_end), rtol * S::MARGIN_SCALE);
             // The first points: the first stage with a margin < 0 (so that the bracket holds
             // the first end of the held mode, not a later one), then the secant between it and
             // the stage before (stage states are close to the solution).
-            let (neg, guess) = stage_guess(m1, &stage_margins);
             let mut firsts = [neg, guess].map(|c| c.map(|c| c * h_step)).into_iter();
-            let mut y_hi = trial.y_new;
+            let mut y_hi = y_end;
             // Illinois converges superlinearly on a smooth margin; the cap covers a margin
             // that rounding makes noisy at its zero.
             let mut iterations = 0;
-            sys.locating(true);
             while b.hi - b.lo > tol_t && iterations < LOCATE_ITERATIONS {
                 iterations += 1;
                 let tau = b.next(firsts.next().flatten());
@@ -332,6 +350,14 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             t = t_hi;
             y = y_hi;
             (mode, k1, m1) = mode_at(sys, t, &y)?;
+        } else {
+            t = t_new;
+            y = trial.y_new;
+            if exact_end {
+                (k1, m1) = (trial.k7, margin_end);
+            } else {
+                (mode, k1, m1) = mode_at(sys, t, &y)?;
+            }
         }
         if t == t_end {
             return Ok(HybridOutcome {
@@ -483,44 +509,48 @@ mod tests {
         assert!(e.to_string().contains("budget"), "{e}");
     }
 
-    /// y' = 1 with a margin that is negative on (0.25, 0.5) and after 0.95 (and positive
-    /// at the stage nodes 0.2, 0.8 and 8/9 of a unit step): the end of the held mode is the
-    /// first zero, 0.25, not a later one.
-    #[test]
-    fn the_first_end_of_a_held_mode_is_located() {
-        struct Dips {
-            switched_at: Option<f64>,
-        }
-        impl Hybrid<1> for Dips {
-            type Mode = bool;
-            fn mode_at(&mut self, t: f64, y: &[f64; 1]) -> Result<(bool, Held<1>), String> {
-                if t > 0.0 && self.switched_at.is_none() {
-                    self.switched_at = Some(t);
-                }
-                let mode = t == 0.0;
-                Ok((mode, self.held(t, y, &mode, Purpose::StepEnd)?))
+    /// y' = 1 from 0, in the held mode `true` with the margin `margin(y)`, until a switch
+    /// (then `false` for ever, with an infinite margin); records when it switched.
+    struct Margin1 {
+        margin: fn(f64) -> f64,
+        switched_at: Option<f64>,
+    }
+
+    impl Hybrid<1> for Margin1 {
+        type Mode = bool;
+        fn mode_at(&mut self, t: f64, y: &[f64; 1]) -> Result<(bool, Held<1>), String> {
+            if t > 0.0 && self.switched_at.is_none() {
+                self.switched_at = Some(t);
             }
-            fn held(
-                &mut self,
-                _t: f64,
-                y: &[f64; 1],
-                mode: &bool,
-                _p: Purpose,
-            ) -> Result<Held<1>, String> {
-                let x = y[0];
-                let margin = if *mode {
-                    -(x - 0.25) * (x - 0.5) * (x - 0.95)
-                } else {
-                    f64::INFINITY
-                };
-                Ok(Held {
-                    f: [1.0],
-                    margin,
-                    exact: true,
-                })
-            }
+            let mode = t == 0.0;
+            Ok((mode, self.held(t, y, &mode, Purpose::StepEnd)?))
         }
-        let mut sys = Dips { switched_at: None };
+        fn held(
+            &mut self,
+            _t: f64,
+            y: &[f64; 1],
+            mode: &bool,
+            _p: Purpose,
+        ) -> Result<Held<1>, String> {
+            let margin = if *mode {
+                (self.margin)(y[0])
+            } else {
+                f64::INFINITY
+            };
+            Ok(Held {
+                f: [1.0],
+                margin,
+                exact: true,
+            })
+        }
+    }
+
+    /// One unit step of [`Margin1`] from 0 to 1: where it switched, and the outcome.
+    fn one_unit_step(margin: fn(f64) -> f64) -> (f64, HybridOutcome<1, bool>) {
+        let mut sys = Margin1 {
+            margin,
+            switched_at: None,
+        };
         let out = integrate_hybrid(
             &mut sys,
             0.0,
@@ -532,7 +562,26 @@ mod tests {
             1000,
         )
         .unwrap();
-        let t = sys.switched_at.expect("the held mode ended");
+        (sys.switched_at.expect("the held mode ended"), out)
+    }
+
+    /// A margin negative only on (0.15, 0.35): the held mode ends inside a unit step whose
+    /// end is back in it (stages 2 and 3, at 0.2 and 0.3, are in the dip), and the switch is
+    /// located at 0.15 rather than missed.
+    #[test]
+    fn a_dip_out_of_the_held_mode_within_one_step_is_located() {
+        let (t, out) = one_unit_step(|x| (x - 0.15) * (x - 0.35));
+        assert!((t - 0.15).abs() < 1e-7, "switched at {t}");
+        assert_eq!(out.switches, 1);
+        assert!((out.y[0] - 1.0).abs() < 1e-12);
+    }
+
+    /// A margin that is negative on (0.25, 0.5) and after 0.95 (and positive at the stage
+    /// nodes 0.2, 0.8 and 8/9 of a unit step): the end of the held mode is the first zero,
+    /// 0.25, not a later one.
+    #[test]
+    fn the_first_end_of_a_held_mode_is_located() {
+        let (t, out) = one_unit_step(|x| -(x - 0.25) * (x - 0.5) * (x - 0.95));
         assert!((t - 0.25).abs() < 1e-7, "switched at {t}");
         assert_eq!(out.switches, 1);
         assert!((out.y[0] - 1.0).abs() < 1e-12);
