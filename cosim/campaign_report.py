@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from .campaign_metrics import METRICS
 from .campaign_plots import heat_map, scatter
 
 PLOTTED = ["frequency_Hz", "mean_lift_N", "mean_thrust_N", "mean_battery_power_W"]
@@ -39,8 +40,6 @@ def write(out: Path, rows: list[dict], spec, summary: dict) -> None:
             if p.kind == "uniform" else ", ".join(f"{v:.6g}" for v in p.values)
         lines.append(f"| `{p.name}` | {p.kind} | {what} |")
     lines += ["", "| metric | min | max |", "|---|---|---|"]
-    from .campaign import METRICS
-
     for m in METRICS:
         vals = [r[m] for r in rows if r[m] is not None]
         lines.append(f"| `{m}` | {_fmt(min(vals)) if vals else '-'} | {_fmt(max(vals)) if vals else '-'} |")

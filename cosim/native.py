@@ -3,7 +3,7 @@ from Python: a chunk of runs goes to one master process as JSON lines and comes 
 result line per run (see cosim-master/src/job.rs for the protocol).
 
 The master steps exactly as cosim/fmpy_master.py (the same FMI calls on the same doubles,
-Jacobi or Gauss-Seidel; an FMI 3.0 component through the FMI 3.0 calls of the same meaning) and reduces each run to campaign.METRICS without a Python call per
+Jacobi or Gauss-Seidel; an FMI 3.0 component through the FMI 3.0 calls of the same meaning) and reduces each run to campaign_metrics.METRICS without a Python call per
 step. Its job is built here from the same SSP reading (cosim/ssp.py) and model descriptions
 the fmpy master uses, every variable resolved to its value reference.
 

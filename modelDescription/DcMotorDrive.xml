@@ -104,7 +104,7 @@
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="throttle" valueReference="21" description="Throttle = PWM duty cycle, clamped to [0, 1]; start: 22 rad/s (3.5 Hz) at the vehicle&apos;s mean load on a fresh battery" causality="input" variability="continuous">
-      <Real start="0.843"/>
+      <Real min="0" max="1" start="0.843"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="crankTorque" valueReference="30" description="Torque the drive applies to the crank (connect to the vehicle&apos;s crankTorque)" causality="output" variability="continuous" initial="calculated">

@@ -141,7 +141,7 @@
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="flappingAxisAngle" valueReference="15" description="Pitch of the flapping axis to the stream theta_a" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.06981317007977318"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948963" max="1.5707963267948963" start="0.06981317007977318"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="twistRate" valueReference="16" description="Feathering twist rate beta0: theta_d = -beta0*y*cos(crankAngle)" causality="parameter" variability="fixed" initial="exact">
@@ -169,15 +169,15 @@
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="torsionStiffness" valueReference="32" description="Torsion spring stiffness kt at each rocker pivot: torque -kt*(phi - phi0) on the wing (0: no torsion springs)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="0"/>
+      <Real unit="N.m/rad" min="0" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="torsionNeutralRight" valueReference="33" description="Neutral flap angle phi0 of the right wing&apos;s torsion spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.1415926535897927" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="torsionNeutralLeft" valueReference="34" description="Neutral flap angle phi0 of the left wing&apos;s torsion spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.1415926535897927" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="crankAngleStart" valueReference="21" description="Crank angle at the start time" causality="parameter" variability="fixed" initial="exact">
@@ -220,8 +220,8 @@
       <Real unit="m2/s" min="2.2250738585072014e-308" max="1" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="frictionCoefficient" valueReference="31" description="Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58" causality="parameter" variability="fixed" initial="exact">
-      <Real max="1" start="0"/>
+    <ScalarVariable name="frictionCoefficient" valueReference="31" description="Skin-friction drag coefficient Cdf, in [0, 1]; 0 (the start): computed as 0.89/(log10 Re)^2.58, Re = U*c/nu" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="crankTorque" valueReference="40" description="Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults" causality="input" variability="continuous">

@@ -5,7 +5,7 @@
 //! - [`model`]: the physics (no FMI).
 //! - [`solver`]: the adaptive Runge-Kutta integrator (the `ode-solver` crate, re-exported).
 //!
-//! No FMI here: the FlappingWing FMU (the variable table and the binding to `fmi-slave`) is
+//! No FMI here: the FlappingWing FMU (the variable table and the binding to `fmi-export`) is
 //! the crate `flapping-wing-fmu` in `flapping-wing-fmu/`.
 
 #![forbid(unsafe_code)]

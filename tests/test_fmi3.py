@@ -165,11 +165,42 @@ def test_published_ranges_in_both_standards():
                                 ("FlappingWing", "suctionEfficiency", 0.0, 1.0),
                                 ("FlappingWing", "crankSpeedStart", -1e5, 1e5),
                                 ("DcMotorDrive", "gearRatio", 2.2250738585072014e-308, 1e4),
-                                ("DcMotorDrive", "socStart", 0.0, 1.0)]:
+                                ("DcMotorDrive", "socStart", 0.0, 1.0),
+                                # issue 26: the ranges that were missing, and the throttle's
+                                ("FlappingWing", "flappingAxisAngle", -1.5707963267948963, 1.5707963267948963),
+                                ("FlappingWing", "torsionStiffness", 0.0, 1e3),
+                                ("FlappingWing", "torsionNeutralRight", -3.1415926535897927, 3.141592653589793),
+                                ("FlappingWing", "torsionNeutralLeft", -3.1415926535897927, 3.141592653589793),
+                                ("FlappingWing", "frictionCoefficient", 0.0, 1.0),
+                                ("DcMotorDrive", "throttle", 0.0, 1.0)]:
         for path in (FMU2[model], FMU3[model]):
             v = next(v for v in read_model_description(packaged(path)).modelVariables
                      if v.name == name)
             assert (float(v.min), float(v.max)) == (lo, hi), (path, name)
+    # fmpy reads no min and max of a UInt64: the FMI 3.0 structural parameter from the XML.
+    with zipfile.ZipFile(packaged(FMU3["FlappingWing"])) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    strips = next(e for e in root.find("ModelVariables") if e.get("name") == "strips")
+    assert (strips.tag, strips.get("min"), strips.get("max")) == ("UInt64", "1", "1000")
+
+
+@pytest.mark.parametrize("model", ["FlappingWing", "DcMotorDrive"])
+def test_fmi3_units_are_declared_types_with_the_fmi2_units(model):
+    """The FMI 3.0 descriptions give units as the Reference FMUs do: each variable with a unit
+    names a Float64Type (quantity, unit, display unit) in declaredType and has no unit of its
+    own; as fmpy reads them, unit and display unit are the FMI 2.0 variable's."""
+    two = {v.name: v for v in read_model_description(packaged(FMU2[model])).modelVariables}
+    three = read_model_description(packaged(FMU3[model]))
+    assert {t.name for t in three.typeDefinitions} and all(t.quantity for t in three.typeDefinitions)
+    declared = 0
+    for v in three.modelVariables:
+        assert v.unit is None and v.displayUnit is None, v.name
+        t = v.declaredType
+        unit, display = (None, None) if t is None else (t.unit, t.displayUnit)
+        if v.name in two:
+            assert (unit, display) == (two[v.name].unit, two[v.name].displayUnit), v.name
+        declared += t is not None
+    assert declared > 10
 
 
 def test_an_fmi3_error_ends_in_terminated_where_reset_works():
@@ -228,7 +259,8 @@ SSP3 = ROOT / "target" / "ssp" / "fmi3" / "FlappingVehicle.ssp"
 def test_the_fmi3_package_declares_what_its_fmi3_fmus_have():
     """target/ssp/fmi3/FlappingVehicle.ssp is the package with the FMI 3.0 FMUs as resources;
     its connectors were read from the FMI 2.0 descriptions, so every connector must be a
-    variable of the FMI 3.0 FMU with the same causality and unit."""
+    variable of the FMI 3.0 FMU with the same causality and unit (the FMI 3.0 descriptions give
+    a variable's unit through its declaredType, a Float64Type of TypeDefinitions)."""
     from cosim import ssp
 
     system = ssp.read(packaged(SSP3))
@@ -236,11 +268,15 @@ def test_the_fmi3_package_declares_what_its_fmi3_fmus_have():
         with zipfile.ZipFile(c.fmu) as z:
             root = ET.fromstring(z.read("modelDescription.xml"))
         assert root.get("fmiVersion") == "3.0", name
+        types = {t.get("name"): t for t in root.find("TypeDefinitions")}
         variables = {e.get("name"): e for e in root.find("ModelVariables")}
         for conn in c.connectors.values():
             v = variables[conn.name]
             assert v.get("causality") == conn.kind, (name, conn.name)
-            assert v.get("unit") == conn.unit, (name, conn.name)
+            assert v.get("unit") is None, (name, conn.name)
+            declared = v.get("declaredType")
+            unit = None if declared is None else types[declared].get("unit")
+            assert unit == conn.unit, (name, conn.name)
 
 
 @pytest.mark.skipif(importlib.util.find_spec("ecospy") is None, reason="ecospy is not installed")

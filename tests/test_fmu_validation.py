@@ -59,7 +59,7 @@ def test_contract_names_are_present(model_description):
 
 def test_the_fmi2_and_fmi3_functions_are_exported(unzipped):
     """The 44 FMI 2.0 functions and the 75 of fmi3Functions.h (the same binary serves the FMI
-    3.0 FMU; fmi_slave::harness lists the 3.0 names), nothing else."""
+    3.0 FMU; fmi_check::harness lists the 3.0 names), nothing else."""
     so = pathlib.Path(unzipped) / "binaries" / "linux64" / "FlappingWing.so"
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
     symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}

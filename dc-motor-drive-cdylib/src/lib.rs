@@ -7,5 +7,5 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-fmi_slave::export_fmi2!(dc_motor_drive_fmu::DriveFmu);
-fmi_slave::export_fmi3!(dc_motor_drive_fmu::DriveFmu);
+fmi_export::export_fmi2!(dc_motor_drive_fmu::DriveFmu);
+fmi_export::export_fmi3!(dc_motor_drive_fmu::DriveFmu);

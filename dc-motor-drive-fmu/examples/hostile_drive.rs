@@ -1,8 +1,8 @@
 //! The hostile-host runner for DcMotorDrive (scripts/hostile.sh): random call sequences in
-//! child processes, a soak, 8 threads against serial. Usage: see `fmi_slave::hostile`.
+//! child processes, a soak, 8 threads against serial. Usage: see `fmi_check::hostile`.
 
 use dc_motor_drive_fmu::DriveFmu;
-use fmi_slave::hostile::{main_for, Profile, Worst};
+use fmi_check::hostile::{main_for, Profile, Worst};
 
 /// The crank held at 22 rad/s at throttle 0.85: the 240 mAh battery runs empty within the
 /// hour, so the soak crosses the cutoff. Chemical energy = losses + shaft work.

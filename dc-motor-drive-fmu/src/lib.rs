@@ -1,10 +1,10 @@
 //! The DcMotorDrive FMU: the binding of the drive physics of [`dc_motor_drive`] to the
-//! generic FMI 2.0 layer of `fmi-slave`. No motor equations and no FMI machinery here.
+//! generic FMI layer of `fmi-export`. No motor equations and no FMI machinery here.
 //!
 //! - [`variables`]: THE variable table (value references, names, units, start values).
 //! - [`DriveFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
 //!
-//! The `extern "C"` functions are emitted by [`fmi_slave::export_fmi2!`] in the cdylib-only
+//! The `extern "C"` functions are emitted by [`fmi_export::export_fmi2!`] in the cdylib-only
 //! crate `dc-motor-drive-cdylib` (`dc-motor-drive-cdylib/`): this rlib exports no symbol.
 //!
 //! The parameters are [`DriveParams`] (the OCV table stays at its sourced default). Inputs:
@@ -20,11 +20,11 @@
 
 pub mod variables;
 
-pub use fmi_slave::types;
+pub use fmi_export::types;
 
 use dc_motor_drive::{operating_point, soc_rate, DriveParams, Operating};
-use fmi_slave::variables::{Bounds, Unit, Variable};
-use fmi_slave::Model;
+use fmi_export::variables::{Bounds, Unit, Variable};
+use fmi_export::Model;
 
 /// The continuous states: state of charge [1], then the energies [J] battery (chemical),
 /// battery loss, copper loss, friction loss, gear loss and shaft work.
@@ -85,8 +85,17 @@ impl Model for DriveFmu {
         variables::UNITS
     }
 
-    /// From the validators' table ([`dc_motor_drive::bounds_of`]).
+    /// From the validators' table ([`dc_motor_drive::bounds_of`]); the input `throttle`
+    /// publishes the duty cycle's [`dc_motor_drive::THROTTLE_RANGE`], which the model clamps
+    /// to (a value beyond it is accepted and saturates: docs/coupling.md).
     fn bounds(v: &Variable<DriveParams, DriveOutputs>) -> Bounds {
+        if v.vr == variables::VR_THROTTLE {
+            let (min, max) = dc_motor_drive::THROTTLE_RANGE;
+            return Bounds {
+                min: Some(min),
+                max: Some(max),
+            };
+        }
         v.field
             .and_then(dc_motor_drive::bounds_of)
             .map_or(Bounds::NONE, |(min, max)| Bounds { min, max })

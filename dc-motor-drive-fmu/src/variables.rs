@@ -1,18 +1,18 @@
 //! THE variable table of the DcMotorDrive FMU: the one source of truth for value references,
 //! names, units, start values, dependencies and get/set dispatch. modelDescription.xml, the
-//! GUID, the serialized FMU state and the README's variable table are all generated from it
-//! (by the generic layer in `fmi-slave`). Parameter start values are those of
+//! GUID, the serialized FMU state and the variable table of docs/fmi.md are all generated from it
+//! (by the generic layer in `fmi-export`). Parameter start values are those of
 //! [`DriveParams::default`].
 
 use super::DriveOutputs;
 use dc_motor_drive::{DriveError, DriveParams};
-use fmi_slave::units::display::{G_CM2, MA_H, RPM};
-use fmi_slave::units::*;
-use fmi_slave::variables::{InitialDeps::Only, Table, Unit};
-use fmi_slave::{derivative, real_param};
+use fmi_export::units::display::{G_CM2, MA_H, RPM};
+use fmi_export::units::*;
+use fmi_export::variables::{InitialDeps::Only, Table, Unit};
+use fmi_export::{derivative, real_param};
 
 /// A variable of this FMU.
-pub type Variable = fmi_slave::variables::Variable<DriveParams, DriveOutputs>;
+pub type Variable = fmi_export::variables::Variable<DriveParams, DriveOutputs>;
 
 /// Every unit used in [`VARIABLES`], with its display units, in modelDescription.xml order
 /// (a shared check says each is used and no other is).
@@ -100,7 +100,7 @@ fn set_cells(s: &mut DriveParams, v: i32) -> Result<(), String> {
 
 /// A validation error in the FMU's terms, e.g. "invalid parameter `gearEfficiency`
 /// (gearbox.efficiency): must be finite and in (0, 1], got 1.5": the parameter is the one
-/// whose [`field`](fmi_slave::variables::Variable::field) is the error's (the OCV table and
+/// whose [`field`](fmi_export::variables::Variable::field) is the error's (the OCV table and
 /// the nominal voltage are not parameters of the FMU).
 pub fn explain(e: &DriveError) -> String {
     match e {
@@ -139,13 +139,13 @@ pub fn vr(name: &str) -> u32 {
 
 /// The GUID of this FMU (a hash of the table).
 pub fn guid() -> String {
-    fmi_slave::guid::<super::DriveFmu>()
+    fmi_export::guid::<super::DriveFmu>()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_slave::variables::{format_real, Access};
+    use fmi_export::variables::{format_real, Access};
 
     /// The table's consistency, units, states, GUID and ranges are shared checks
     /// (tests/shared_checks.rs); the model reads its inputs in this order.

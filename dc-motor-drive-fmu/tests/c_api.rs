@@ -1,12 +1,12 @@
 //! DcMotorDrive's own results through the exported C functions, called in-process as a host
-//! calls them (fmi_slave::harness::Slave). The checks every FMU passes are in tests/shared_checks.rs.
+//! calls them (fmi_check::harness::Slave). The checks every FMU passes are in tests/shared_checks.rs.
 
 use std::ffi::c_int;
 
 use dc_motor_drive_fmu::types::*;
 use dc_motor_drive_fmu::DriveFmu;
-use fmi_slave::exports::*;
-use fmi_slave::harness::Slave;
+use fmi_check::harness::Slave;
+use fmi_export::exports::*;
 
 type Drive = Slave<DriveFmu>;
 

@@ -5,8 +5,8 @@
 use dc_motor_drive::DriveParams;
 use dc_motor_drive_fmu::variables::{vr, THROTTLE_START};
 use dc_motor_drive_fmu::DriveFmu;
-use fmi_slave::harness::{get_reals, initializing};
-use fmi_slave::instance::Instance;
+use fmi_check::harness::{get_reals, initializing};
+use fmi_export::instance::Instance;
 
 fn initialised(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
     let (mut inst, _) = initializing::<DriveFmu>(reals);
@@ -150,7 +150,7 @@ fn default_experiment_matches_the_reference() {
         "/../tests/reference/DcMotorDrive_ref.csv"
     );
     let checked_in = std::fs::read_to_string(path).unwrap();
-    let generated = fmi_slave::reference::default_experiment_csv::<DriveFmu>().unwrap();
+    let generated = fmi_export::reference::default_experiment_csv::<DriveFmu>().unwrap();
     let (a, b): (Vec<_>, Vec<_>) = (checked_in.lines().collect(), generated.lines().collect());
     assert_eq!(a.len(), b.len());
     assert_eq!(a[0], b[0], "columns");
@@ -201,7 +201,7 @@ fn input_derivatives_extrapolate_the_crank_speed() {
 /// FMU state blobs of this FMU round-trip exactly and carry its name.
 #[test]
 fn serialized_state_round_trips() {
-    use fmi_slave::serialize::{decode, encode};
+    use fmi_export::serialize::{decode, encode};
     let mut inst = initialised(&[("crankSpeed", 22.0), ("gearRatio", 40.0)]);
     for k in 0..10 {
         inst.do_step(f64::from(k) * 1e-2, 1e-2).unwrap();
@@ -210,4 +210,58 @@ fn serialized_state_round_trips() {
     assert_eq!(&decode::<DriveFmu>(&blob).unwrap(), inst.core());
     let e = decode::<DriveFmu>(b"hello world, not a state").unwrap_err();
     assert!(e.contains("not a serialized DcMotorDrive FMU state"), "{e}");
+}
+
+/// The input `throttle` publishes the duty cycle's [0, 1] (min and max in both
+/// descriptions) and clamps beyond it: a master may overshoot (a controller's output, an
+/// extrapolated or iterated coupling value), and a PWM duty saturates, so a value outside is
+/// accepted and gives bit for bit what the nearer bound gives, a doStep included
+/// (docs/coupling.md, "The throttle's range").
+#[test]
+fn a_throttle_outside_its_published_range_is_clamped_to_it() {
+    let element = |x: &str| {
+        let at = x.find("name=\"throttle\"").expect("throttle");
+        x[at..].split_once("/>").unwrap().0.to_owned()
+    };
+    for x in [
+        fmi_export::xml::model_description::<DriveFmu>(),
+        fmi_export::xml3::model_description::<DriveFmu>(),
+    ] {
+        let e = element(&x);
+        assert!(e.contains("min=\"0\" max=\"1\""), "{e}");
+    }
+    assert_eq!(dc_motor_drive::THROTTLE_RANGE, (0.0, 1.0));
+    let names = [
+        "duty",
+        "crankTorque",
+        "motorCurrent",
+        "batteryCurrent",
+        "motorVoltage",
+        "stateOfCharge",
+        "batteryEnergy",
+        "shaftWork",
+    ];
+    let run = |throttle: f64| {
+        let mut inst = initialised(&[]);
+        inst.set_real(&[vr("crankSpeed"), vr("throttle")], &[22.0, throttle])
+            .unwrap_or_else(|f| panic!("throttle {throttle} refused: {}", f.message));
+        let before = get(&mut inst, &names);
+        inst.do_step(0.0, 0.1).unwrap();
+        let after = get(&mut inst, &names);
+        [before, after]
+            .concat()
+            .iter()
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
+    for (bound, beyond) in [
+        (1.0, [1.0f64.next_up(), 1.5, 1e6, f64::MAX]),
+        (0.0, [-f64::MIN_POSITIVE, -0.5, -1e6, f64::MIN]),
+    ] {
+        let at = run(bound);
+        assert_eq!(f64::from_bits(at[0]), bound, "duty at the bound");
+        for b in beyond {
+            assert_eq!(run(b), at, "throttle {b} against {bound}");
+        }
+    }
 }

@@ -2,8 +2,8 @@
 //! ends (the random call sequences and the NaN-input blob are shared checks, tests/shared_checks.rs).
 
 use dc_motor_drive_fmu::DriveFmu;
-use fmi_slave::harness::{get_reals, initializing};
-use fmi_slave::instance::Instance;
+use fmi_check::harness::{get_reals, initializing};
+use fmi_export::instance::Instance;
 
 fn instance(reals: &[(&str, f64)]) -> Instance<DriveFmu> {
     initializing::<DriveFmu>(reals).0
@@ -85,7 +85,7 @@ fn an_hour_stalled_empties_the_battery_and_stops_at_zero() {
 /// the FMU variable (the NaN input is a shared check).
 #[test]
 fn a_blob_with_an_invalid_parameter_and_a_valid_checksum_is_refused() {
-    use fmi_slave::serialize::{decode, encode};
+    use fmi_export::serialize::{decode, encode};
     let mut i = instance(&[]);
     i.exit_initialization_mode().unwrap();
     let mut core = i.core().clone();

@@ -1,12 +1,12 @@
-//! The checks every FMU passes, FMI 2.0 and FMI 3.0 (fmi_slave::harness: the variable table, the checked-in
-//! modelDescription/DcMotorDrive.xml and the README table, the GUID, the exported symbols,
+//! The checks every FMU passes, FMI 2.0 and FMI 3.0 (fmi_check::harness: the variable table, the checked-in
+//! modelDescription/DcMotorDrive.xml and the table in docs/fmi.md, the GUID, the exported symbols,
 //! the C-API state machine, FMU states and random call sequences), and what of the
 //! model description is DcMotorDrive's own. Regenerate the checked-in files with
 //! `cargo run --release -p packaging`.
 
 use dc_motor_drive_fmu::{variables, DriveFmu};
-use fmi_slave::harness::{check_model, check_model3, Fixture};
-use fmi_slave::xml;
+use fmi_check::harness::{check_model, check_model3, Fixture};
+use fmi_export::xml;
 
 const FIXTURE: Fixture = Fixture {
     model_description: "modelDescription/DcMotorDrive.xml",

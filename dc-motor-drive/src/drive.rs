@@ -5,6 +5,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::{DriveError, DriveParams};
 
+/// The throttle's range [-]: the PWM duty cycle of the bridge, 0 (off, terminals shorted) to
+/// 1 (full battery voltage). [`operating_point`] clamps a throttle outside it (a PWM duty
+/// saturates), and the FMU publishes it as the input's `min` and `max`.
+pub const THROTTLE_RANGE: (f64, f64) = (0.0, 1.0);
+
 /// Everything the drive does at one instant. Powers are in W, positive in the direction of
 /// the named loss or flow; they satisfy exactly (up to rounding)
 /// `chemical_power = battery_loss + copper_loss + friction_loss + gear_loss + shaft_power`.
@@ -124,7 +129,7 @@ pub fn operating_point(p: &DriveParams, soc: f64, throttle: f64, crank_speed: f6
     let d = if throttle.is_nan() {
         0.0
     } else {
-        throttle.clamp(0.0, 1.0)
+        throttle.clamp(THROTTLE_RANGE.0, THROTTLE_RANGE.1)
     };
     let w_c = if crank_speed.is_finite() {
         crank_speed

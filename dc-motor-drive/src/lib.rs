@@ -25,6 +25,7 @@ mod params;
 
 pub use drive::{
     crank_torque_speed_curve, operating_point, soc_rate, try_operating_point, Operating,
+    THROTTLE_RANGE,
 };
 pub use params::{
     bounds_of, BatteryParams, DriveParams, GearboxParams, MotorParams, OcvPoint, Range, MAX_CELLS,

@@ -7,5 +7,5 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-fmi_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
-fmi_slave::export_fmi3!(flapping_wing_fmu::VehicleFmu);
+fmi_export::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+fmi_export::export_fmi3!(flapping_wing_fmu::VehicleFmu);

@@ -8,7 +8,7 @@ use flapping_wing::model::cycle::{constant_speed_cycle, DEFAULT_SAMPLES};
 use flapping_wing::model::{Params, Vehicle};
 use flapping_wing_fmu::settings::crank_torque_start;
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::instance::{Instance, Quiet};
+use fmi_export::instance::{Instance, Quiet};
 use std::hint::black_box;
 
 /// A co-simulation instance initialised at the defaults, tolerance unset.

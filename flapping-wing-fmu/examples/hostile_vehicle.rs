@@ -1,8 +1,8 @@
 //! The hostile-host runner for FlappingWing (scripts/hostile.sh): random call sequences in
-//! child processes, a soak, 8 threads against serial. Usage: see `fmi_slave::hostile`.
+//! child processes, a soak, 8 threads against serial. Usage: see `fmi_check::hostile`.
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::hostile::{main_for, Profile, Worst};
+use fmi_check::hostile::{main_for, Profile, Worst};
 
 /// Default inputs (the start crankTorque); work at the crank = air work + kinetic and
 /// potential energy gained.

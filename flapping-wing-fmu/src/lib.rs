@@ -1,4 +1,4 @@
-//! The FlappingWing FMU: the vehicle's binding to the generic FMI 2.0 layer of `fmi-slave`.
+//! The FlappingWing FMU: the vehicle's binding to the generic FMI layer of `fmi-export`.
 //! It knows the model only through [`flapping_wing::model::Params`],
 //! [`flapping_wing::model::Vehicle`] and [`flapping_wing::model::Snapshot`]; no aerodynamics and no FMI machinery here.
 //!
@@ -6,7 +6,7 @@
 //! - [`settings`]: what a host sets before initialisation.
 //! - [`VehicleFmu`]: the [`Model`] implementation (continuous states, derivatives, outputs).
 //!
-//! The `extern "C"` functions are emitted by [`fmi_slave::export_fmi2!`] in the cdylib-only
+//! The `extern "C"` functions are emitted by [`fmi_export::export_fmi2!`] in the cdylib-only
 //! crate `flapping-wing-cdylib` (`flapping-wing-cdylib/`): this rlib exports no symbol.
 //!
 //! Continuous states: `crankAngle` [rad], `crankSpeed` [rad/s], `crankWork` [J] and
@@ -19,16 +19,17 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod arrays;
 pub mod names;
 pub mod settings;
 pub mod stepping;
 pub mod variables;
 
-pub use fmi_slave::types;
+pub use fmi_export::types;
 
 use flapping_wing::model::{Rates, Snapshot, Vehicle};
-use fmi_slave::variables::{Bounds, Unit, Variable};
-use fmi_slave::Model;
+use fmi_export::variables::{Bounds, Unit, Variable};
+use fmi_export::Model;
 use settings::Settings;
 
 /// The continuous states: crank angle [rad], crank speed [rad/s], crank work [J], air work [J].
@@ -70,6 +71,8 @@ pub struct VehicleFmu {
     angle_origin: f64,
     /// At prescribed speed, the integrals over one revolution (built on demand).
     table: std::cell::RefCell<Option<Box<stepping::RevolutionTable>>>,
+    /// The spanwise distribution of the arrays last read, with its time, state and input.
+    spanwise: arrays::SpanwiseCache,
 }
 
 impl VehicleFmu {
@@ -115,15 +118,16 @@ impl Model for VehicleFmu {
         variables::UNITS
     }
 
-    fn arrays() -> &'static [fmi_slave::variables::ArrayOutput] {
+    fn arrays() -> &'static [fmi_export::variables::ArrayOutput] {
         variables::ARRAYS
     }
 
     /// The spanwise loads of the full strip model at the state (prescribed: at 2 pi f and no
-    /// acceleration; torque-driven: at the solved acceleration), or the strips' stations.
+    /// acceleration; torque-driven: at the solved acceleration), computed once for all the
+    /// arrays read at one time, state and input; or the strips' stations.
     fn array_output(
         &self,
-        _t: f64,
+        t: f64,
         x: &VehicleStates,
         u: &[f64],
         index: usize,
@@ -136,22 +140,20 @@ impl Model for VehicleFmu {
                 .for_each(|(o, y)| *o = y);
             return Ok(());
         }
-        let d = match self.prescribed_speed {
-            Some(w) => self.vehicle.spanwise(angle, w, 0.0),
+        if !(1..=4).contains(&index) {
+            return Err(format!("no array {index}"));
+        }
+        let compute = || match self.prescribed_speed {
+            Some(w) => Ok(self.vehicle.spanwise(angle, w, 0.0)),
             None => self
                 .vehicle
                 .spanwise_torque_driven(angle, speed, u[0])
-                .map_err(|e| e.to_string())?,
+                .map_err(|e| e.to_string()),
         };
-        let values = match index {
-            1 => &d.lift[0],
-            2 => &d.lift[1],
-            3 => &d.thrust[0],
-            4 => &d.thrust[1],
-            i => return Err(format!("no array {i}")),
-        };
-        out.iter_mut().zip(values).for_each(|(o, v)| *o = *v);
-        Ok(())
+        self.spanwise.read((t, x, u), compute, |d| {
+            let values = [&d.lift[0], &d.lift[1], &d.thrust[0], &d.thrust[1]][index - 1];
+            out.iter_mut().zip(values).for_each(|(o, v)| *o = *v);
+        })
     }
 
     /// From the validators' tables: the model's ranges
@@ -183,6 +185,7 @@ impl Model for VehicleFmu {
             carry: std::cell::Cell::new(None),
             angle_origin: settings.crank_angle_start,
             table: std::cell::RefCell::new(None),
+            spanwise: arrays::SpanwiseCache::default(),
         })
     }
 
@@ -235,9 +238,9 @@ impl Model for VehicleFmu {
         t_end: f64,
         u: &[f64],
         h_start: f64,
-        opts: &fmi_slave::ode_solver::Options,
+        opts: &fmi_export::ode_solver::Options,
         budget: u64,
-    ) -> Option<Result<fmi_slave::StepResult<VehicleStates>, fmi_slave::ode_solver::SolverError>>
+    ) -> Option<Result<fmi_export::StepResult<VehicleStates>, fmi_export::ode_solver::SolverError>>
     {
         let (prescribed, torque_driven) = stepping::LOCATED.get();
         if !(if self.prescribed_speed.is_some() {

@@ -4,7 +4,7 @@
 use flapping_wing::model::ParamError;
 
 /// The FMU variable of a model field, if it has one: the parameter whose
-/// [`field`](fmi_slave::variables::Variable::field) is `params.<field>` in the table.
+/// [`field`](fmi_export::variables::Variable::field) is `params.<field>` in the table.
 pub fn variable_of(field: &str) -> Option<&'static str> {
     crate::variables::table()
         .parameter_of_field(&format!("params.{field}"))

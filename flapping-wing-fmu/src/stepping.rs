@@ -185,7 +185,7 @@ fn key(t: f64, x: &VehicleStates, u: f64) -> [u64; 6] {
 }
 
 /// One co-simulation step of `fmu` from (t, x) to `t_end` under the held torque `u`; see
-/// [`fmi_slave::Model::step`].
+/// [`fmi_export::Model::step`].
 #[allow(clippy::too_many_arguments)] // those of `Model::step`
 pub(crate) fn step(
     fmu: &VehicleFmu,

@@ -1,10 +1,10 @@
 //! The vehicle's binding through the generic instance, in-process (no C).
 
 use super::*;
-use fmi_slave::harness::Captured;
-use fmi_slave::instance::{Call, Clock, Core, Instance, Phase};
-use fmi_slave::serialize::{decode, encode};
-use fmi_slave::types::Fmi2Status;
+use fmi_check::harness::Captured;
+use fmi_export::instance::{Call, Clock, Core, Instance, Phase};
+use fmi_export::serialize::{decode, encode};
+use fmi_export::types::Fmi2Status;
 
 const VR_CRANK_TORQUE: u32 = 40;
 
@@ -314,4 +314,72 @@ fn the_revolution_table_is_built_once_and_kept_across_restores() {
     fresh.restore(&saved).unwrap();
     let (_, fresh_xs) = steps(&mut fresh, 300, 400);
     assert_eq!(fresh_xs, first, "a fresh instance's replay");
+}
+
+/// The four spanwise arrays at one time, state and input come from one computation of the
+/// distribution, bit for bit the values of a fresh one; a new input, state or time (a set, a
+/// step) computes it again; the stations need none.
+#[test]
+fn spanwise_arrays_share_one_computation_per_state_and_input() {
+    for prescribed in [false, true] {
+        let settings = Settings {
+            prescribed_speed: prescribed,
+            ..Settings::default()
+        };
+        let m = VehicleFmu::build(&settings).unwrap();
+        let n = settings.params.aero.strips as usize;
+        let x = VehicleFmu::initial_states(&settings);
+        let read = |t: f64, x: &VehicleStates, u: f64| -> Vec<Vec<f64>> {
+            (0..5)
+                .map(|index| {
+                    let mut out = vec![0.0; n];
+                    m.array_output(t, x, &[u], index, &mut out).unwrap();
+                    out
+                })
+                .collect()
+        };
+        let bits = |a: &[Vec<f64>]| -> Vec<Vec<u64>> {
+            a.iter()
+                .map(|v| v.iter().map(|y| y.to_bits()).collect())
+                .collect()
+        };
+        let fresh = |x: &VehicleStates, u: f64| {
+            let d = match m.prescribed_speed {
+                Some(w) => m.vehicle.spanwise(x[0], w, 0.0),
+                None => m.vehicle.spanwise_torque_driven(x[0], x[1], u).unwrap(),
+            };
+            let stations = m.vehicle.strip_stations();
+            bits(&[
+                stations,
+                d.lift[0].clone(),
+                d.lift[1].clone(),
+                d.thrust[0].clone(),
+                d.thrust[1].clone(),
+            ])
+        };
+        let u = 0.06;
+        let first = read(0.0, &x, u);
+        assert_eq!(m.spanwise.computations(), 1, "prescribed {prescribed}");
+        assert_eq!(bits(&first), fresh(&x, u), "prescribed {prescribed}");
+        assert_eq!(bits(&read(0.0, &x, u)), bits(&first));
+        assert_eq!(
+            m.spanwise.computations(),
+            1,
+            "the same bits: no new computation"
+        );
+        let mut moved = x;
+        moved[0] += 0.3;
+        for (k, (t, x, u)) in [(0.0, x, 0.07), (1e-3, x, 0.07), (1e-3, moved, 0.07)]
+            .into_iter()
+            .enumerate()
+        {
+            let again = read(t, &x, u);
+            assert_eq!(
+                m.spanwise.computations(),
+                2 + k as u64,
+                "prescribed {prescribed}"
+            );
+            assert_eq!(bits(&again), fresh(&x, u), "prescribed {prescribed}");
+        }
+    }
 }

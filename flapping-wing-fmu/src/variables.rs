@@ -1,17 +1,17 @@
 //! THE variable table of the FlappingWing FMU: the one source of truth for value
 //! references, names, units, start values, dependencies and get/set dispatch.
-//! modelDescription.xml, the GUID, the serialized FMU state and the README's variable table
-//! are all generated from it (by the generic layer in `fmi-slave`).
+//! modelDescription.xml, the GUID, the serialized FMU state and the variable table of docs/fmi.md
+//! are all generated from it (by the generic layer in `fmi-export`).
 
 use super::settings::{crank_torque_start, Settings};
 use super::VehicleOutputs;
-use fmi_slave::units::display::{DEG, DEG_PER_M, DEG_PER_S, DEG_PER_S2, G, MM, RPM};
-use fmi_slave::units::*;
-use fmi_slave::variables::{ArrayOutput, InitialDeps::Only, Table, Unit};
-use fmi_slave::{derivative, real_param};
+use fmi_export::units::display::{DEG, DEG_PER_M, DEG_PER_S, DEG_PER_S2, G, MM, RPM};
+use fmi_export::units::*;
+use fmi_export::variables::{ArrayOutput, InitialDeps::Only, Table, Unit};
+use fmi_export::{derivative, real_param};
 
 /// A variable of this FMU.
-pub type Variable = fmi_slave::variables::Variable<Settings, VehicleOutputs>;
+pub type Variable = fmi_export::variables::Variable<Settings, VehicleOutputs>;
 
 /// Every unit used in [`VARIABLES`], with its display units, in modelDescription.xml order
 /// (a shared check says each is used and no other is).
@@ -86,7 +86,7 @@ pub static VARIABLES: &[Variable] = &[
     real_param!(28, "separatedApparentMass", params.aero.separated_apparent_mass).doc("Factor on the apparent-mass force in separated flow"),
     real_param!(29, "gravity", params.flight.gravity).unit(&M_PER_S2).doc("Gravitational acceleration g"),
     real_param!(30, "kinematicViscosity", params.flight.kinematic_viscosity).unit(&M2_PER_S).doc("Kinematic viscosity of air nu (skin-friction Reynolds number)"),
-    Variable::real_parameter(31, "frictionCoefficient", |s| s.params.aero.friction_coefficient.unwrap_or(0.0), set_friction_coefficient).field("params.aero.friction_coefficient").doc("Skin-friction drag coefficient Cdf; 0 or negative: computed as 0.89/(log10 Re)^2.58"),
+    Variable::real_parameter(31, "frictionCoefficient", |s| s.params.aero.friction_coefficient.unwrap_or(0.0), set_friction_coefficient).field("params.aero.friction_coefficient").doc("Skin-friction drag coefficient Cdf, in [0, 1]; 0 (the start): computed as 0.89/(log10 Re)^2.58, Re = U*c/nu"),
     Variable::input(VR_CRANK_TORQUE, "crankTorque", crank_torque_start).unit(&N_M).doc("Motor torque applied to the crank (torque-driven mode; ignored when prescribedSpeed); start: the constant-speed mean load torque of the defaults"),
     Variable::output(50, "crankAngle", |o| o.snap.crank_angle).unit(&RAD).display("deg").depends(ANGLE).initial_deps(Only(&["crankAngleStart"])).doc("Crank angle t1, continuous (not wrapped to one turn)"),
     Variable::output(51, "crankSpeed", |o| o.snap.crank_speed).unit(&RAD_PER_S).display("rpm").depends(&["crankSpeed"]).initial_deps(Only(&["prescribedSpeed", "flappingFrequency", "crankSpeedStart"])).doc("Crank speed"),
@@ -138,9 +138,11 @@ fn set_strips(s: &mut Settings, v: i32) -> Result<(), String> {
     Ok(())
 }
 
-/// `frictionCoefficient` <= 0 means "computed from the Reynolds number" (`None`).
+/// `frictionCoefficient` = 0 means "computed from the Reynolds number" (`None`): no wing in a
+/// gas is without skin friction, so 0 is free to be the sentinel. Any other value is the
+/// coefficient, checked against [0, 1] by the model (a negative one is refused there).
 fn set_friction_coefficient(s: &mut Settings, v: f64) {
-    s.params.aero.friction_coefficient = if v > 0.0 || v.is_nan() { Some(v) } else { None };
+    s.params.aero.friction_coefficient = if v == 0.0 { None } else { Some(v) };
 }
 
 /// The table with its lookups.
@@ -155,7 +157,7 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 
 /// The GUID of this FMU (a hash of the table).
 pub fn guid() -> String {
-    fmi_slave::guid::<super::VehicleFmu>()
+    fmi_export::guid::<super::VehicleFmu>()
 }
 
 #[cfg(test)]
@@ -170,7 +172,7 @@ mod tests {
         let p = flapping_wing::model::Params::default();
         assert_eq!(
             by_name("wingChord").unwrap().start_text(),
-            Some(fmi_slave::variables::format_real(p.aero.chord))
+            Some(fmi_export::variables::format_real(p.aero.chord))
         );
         assert_eq!(
             by_name("strips").unwrap().start_text(),

@@ -6,9 +6,9 @@ use flapping_wing::model::Vehicle;
 use flapping_wing_fmu::settings::{crank_torque_start, Settings};
 use flapping_wing_fmu::stepping::{Counts, Located, COUNTS, LOCATED, TABULATED};
 use flapping_wing_fmu::{VehicleFmu, VehicleStates};
-use fmi_slave::instance::{Instance, Quiet};
-use fmi_slave::ode_solver::{integrate, integrate_from, Options};
-use fmi_slave::Model;
+use fmi_export::instance::{Instance, Quiet};
+use fmi_export::ode_solver::{integrate, integrate_from, Options};
+use fmi_export::Model;
 
 /// crankAngle [rad] and crankWork [J] after 2 s of 1 ms steps, torque-driven, as the FMU
 /// integrates by default.

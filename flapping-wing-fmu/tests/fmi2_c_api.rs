@@ -1,16 +1,16 @@
 //! FlappingWing's own results through the exported C functions, called in-process as a
-//! host calls them (fmi_slave::harness::Slave). The checks every FMU passes are in
+//! host calls them (fmi_check::harness::Slave). The checks every FMU passes are in
 //! tests/shared_checks.rs.
 
 use exports::*;
 
 /// The 44 C functions, emitted into this test executable as the cdylib emits them.
 mod exports {
-    fmi_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+    fmi_export::export_fmi2!(flapping_wing_fmu::VehicleFmu);
 }
 use flapping_wing_fmu::types::*;
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::harness::{vr, Slave};
+use fmi_check::harness::{vr, Slave};
 
 type Fmu = Slave<VehicleFmu>;
 

@@ -1,10 +1,10 @@
 //! The packaged FMU loaded through the `fmi` crate's FMI 2.0 importer and stepped
-//! (fmi_slave::harness::with_packaged_fmu: skipped without target/fmu/FlappingWing.fmu
+//! (fmi_check::harness::with_packaged_fmu: skipped without target/fmu/FlappingWing.fmu
 //! unless FMU_REQUIRED=1, as scripts/test.sh sets).
 
 use flapping_wing_fmu::VehicleFmu;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi_slave::harness::{vr, with_packaged_fmu};
+use fmi_check::harness::{vr, with_packaged_fmu};
 
 #[test]
 fn packaged_fmu_loads_and_steps_through_the_fmi_crate() {

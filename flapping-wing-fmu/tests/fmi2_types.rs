@@ -113,7 +113,7 @@ fn structs_have_the_headers_layout() {
 #[test]
 fn exported_functions_have_the_headers_signatures() {
     mod e {
-        fmi_slave::export_fmi2!(flapping_wing_fmu::VehicleFmu);
+        fmi_export::export_fmi2!(flapping_wing_fmu::VehicleFmu);
     }
     let _: unsafe extern "C" fn() -> *const std::ffi::c_char = e::fmi2GetVersion;
     let _: unsafe extern "C" fn() -> *const std::ffi::c_char = e::fmi2GetTypesPlatform;

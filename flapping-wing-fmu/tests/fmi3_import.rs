@@ -1,82 +1,59 @@
 //! The FMI 3.0 FMU through the `fmi` crate's FMI 3.0 importer (rust-fmi 0.8, feature fmi3).
 //!
-//! rust-fmi 0.8 cannot read this FMU's modelDescription.xml: its FMI 3.0 schema has no `unit`
-//! and `displayUnit` on Float64 (the standard has them; the Reference FMUs put their units in
-//! TypeDefinitions instead) and no `A` on BaseUnit, and it refuses unknown attributes. The
-//! test asserts that refusal, so that it fails (and this file is revisited) when rust-fmi
-//! reads the standard's attributes; then it imports a copy of the
-//! FMU without the units and drives the binary through rust-fmi's FMI 3.0 instance API:
-//! Configuration Mode with `strips`, prescribed speed, 100 doSteps, the arrays. Skipped without
+//! rust-fmi 0.8's FMI 3.0 schema has no `unit` and `displayUnit` on Float64 and refuses
+//! unknown attributes; the description declares its units as the Reference FMUs do, through
+//! TypeDefinitions (`Float64Type` with quantity, unit and display unit, each variable's
+//! `declaredType`), which it reads. So the packaged FMU itself is imported, its declared
+//! types checked as rust-fmi reads them, and the binary driven through rust-fmi's FMI 3.0
+//! instance API: Configuration Mode with `strips`, prescribed speed, 100 doSteps, the arrays.
+//! (The drive's description still has a BaseUnit with `A`, which rust-fmi 0.8 refuses:
+//! dc-motor-drive-fmu/tests/import.rs asserts that.) Skipped without
 //! target/fmu/fmi3/FlappingWing.fmu unless FMU_REQUIRED=1 (as scripts/test.sh sets).
-
-use std::io::{Read, Write};
 
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
-
-/// The XML without its ` unit="…"` and ` displayUnit="…"` attributes and its
-/// UnitDefinitions: what rust-fmi 0.8's schema can read.
-fn without_units(x: &str) -> String {
-    let mut out = String::with_capacity(x.len());
-    let mut rest = x;
-    while let Some((i, n)) = [" unit=\"", " displayUnit=\""]
-        .iter()
-        .filter_map(|p| rest.find(p).map(|i| (i, p.len())))
-        .min()
-    {
-        out.push_str(&rest[..i]);
-        let value = &rest[i + n..];
-        rest = &value[value.find('"').map_or(value.len(), |e| e + 1)..];
-    }
-    out.push_str(rest);
-    match (
-        out.find("<UnitDefinitions>"),
-        out.find("</UnitDefinitions>"),
-    ) {
-        (Some(a), Some(b)) => format!("{}{}", &out[..a], &out[b + "</UnitDefinitions>".len()..]),
-        _ => out,
-    }
-}
+use fmi::schema::fmi3::TypeDefinition;
+use fmi::traits::FmiImport;
 
 #[test]
 fn the_fmi3_fmu_runs_through_rust_fmis_fmi3_import() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../target/fmu/fmi3/FlappingWing.fmu");
-    if !path.is_file() {
-        assert!(
-            std::env::var("FMU_REQUIRED").as_deref() != Ok("1"),
-            "{} is missing; run `cargo run --release -p packaging`",
-            path.display()
-        );
+    let Some(path) = fmi_check::harness::packaged_fmu3::<flapping_wing_fmu::VehicleFmu>() else {
         return;
-    }
-    let why = match fmi::import::from_path::<Fmi3Import>(&path) {
-        Ok(_) => panic!("rust-fmi now reads the units: import the FMU itself here"),
-        Err(e) => e.to_string(),
     };
-    assert!(why.contains("unit") || why.contains("\"A\""), "{why}");
-
-    // A copy without the units.
-    let copy = std::env::temp_dir().join(format!("fmi3-import-{}.fmu", std::process::id()));
-    {
-        let mut zin = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
-        let mut zout = zip::ZipWriter::new(std::fs::File::create(&copy).unwrap());
-        let opts = zip::write::SimpleFileOptions::default();
-        for i in 0..zin.len() {
-            let mut f = zin.by_index(i).unwrap();
-            let name = f.name().unwrap().to_string();
-            let mut bytes = Vec::new();
-            f.read_to_end(&mut bytes).unwrap();
-            if name == "modelDescription.xml" {
-                bytes = without_units(std::str::from_utf8(&bytes).unwrap()).into_bytes();
+    let import = fmi::import::from_path::<Fmi3Import>(&path)
+        .unwrap_or_else(|e| panic!("rust-fmi refuses FlappingWing's FMI 3.0 description: {e}"));
+    // The declared types as rust-fmi reads them: the crank speed's unit and display unit.
+    let md = import.model_description();
+    let speed = md
+        .model_variables
+        .float64()
+        .into_iter()
+        .find(|v| v.name == "crankSpeed")
+        .expect("crankSpeed");
+    assert_eq!(speed.declared_type.as_deref(), Some("AngularVelocity.rpm"));
+    let ty = md
+        .type_definitions
+        .as_ref()
+        .expect("TypeDefinitions")
+        .type_definitions
+        .iter()
+        .find_map(|t| match t {
+            TypeDefinition::Float64(t)
+                if Some(t.name.as_str()) == speed.declared_type.as_deref() =>
+            {
+                Some(t)
             }
-            zout.start_file(name.as_str(), opts).unwrap();
-            zout.write_all(&bytes).unwrap();
-        }
-        zout.finish().unwrap();
-    }
-    let import = fmi::import::from_path::<Fmi3Import>(&copy)
-        .unwrap_or_else(|e| panic!("rust-fmi refuses the copy without units: {e}"));
+            _ => None,
+        })
+        .expect("the declared type");
+    assert_eq!(
+        (
+            ty.quantity.as_deref(),
+            ty.unit.as_deref(),
+            ty.display_unit.as_deref()
+        ),
+        (Some("AngularVelocity"), Some("rad/s"), Some("rpm"))
+    );
     let mut inst = import
         .instantiate_cs("rust-fmi", false, true, false, false, &[])
         .expect("instantiates");
@@ -123,5 +100,4 @@ fn the_fmi3_fmu_runs_through_rust_fmis_fmi3_import() {
         strip.iter().map(|x| x.abs()).sum::<f64>(),
     );
     assert!((sum - v[2]).abs() <= 1e-12 * scale, "{sum} vs {}", v[2]);
-    let _ = std::fs::remove_file(&copy);
 }

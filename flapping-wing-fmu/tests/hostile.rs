@@ -3,16 +3,16 @@
 //! checks (tests/shared_checks.rs).
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::harness::{initializing, Captured};
-use fmi_slave::instance::Instance;
-use fmi_slave::types::Fmi2Status;
+use fmi_check::harness::{initializing, Captured};
+use fmi_export::instance::Instance;
+use fmi_export::types::Fmi2Status;
 
 fn instance() -> (Instance<VehicleFmu>, Captured) {
     initializing::<VehicleFmu>(&[])
 }
 
 fn vr(name: &str) -> u32 {
-    fmi_slave::harness::vr::<VehicleFmu>(name)
+    fmi_check::harness::vr::<VehicleFmu>(name)
 }
 
 /// Exit initialisation with one parameter set: the message, if refused.
@@ -48,6 +48,14 @@ fn out_of_range_parameters_are_refused_naming_the_fmu_variable() {
         ("driveInertia", Some(1e300), None),
         ("crankSpeedStart", Some(1e300), None),
         ("crankAngleStart", Some(1e300), None),
+        // Issue 26: the ranges that were missing.
+        ("torsionStiffness", Some(-1.0), None),
+        ("torsionStiffness", Some(1e300), None),
+        ("flappingAxisAngle", Some(std::f64::consts::FRAC_PI_2), None),
+        ("flappingAxisAngle", Some(-2.0), None),
+        ("torsionNeutralRight", Some(4.0), None),
+        ("torsionNeutralLeft", Some(-std::f64::consts::PI), None),
+        ("frictionCoefficient", Some(-0.01), None),
     ] {
         let e = exit_with(name, real, int).expect_err(name);
         assert!(e.contains(&format!("`{name}`")), "{name}: {e}");
@@ -56,6 +64,8 @@ fn out_of_range_parameters_are_refused_naming_the_fmu_variable() {
     exit_with("strips", None, Some(1000)).unwrap();
     exit_with("suctionEfficiency", Some(1.0), None).unwrap();
     exit_with("frictionCoefficient", Some(1.0), None).unwrap();
+    exit_with("torsionStiffness", Some(1e3), None).unwrap();
+    exit_with("torsionNeutralLeft", Some(std::f64::consts::PI), None).unwrap();
 }
 
 #[test]
@@ -63,7 +73,7 @@ fn every_range_field_names_a_variable_that_sets_it() {
     use flapping_wing::model::ranges::RANGES;
     use flapping_wing_fmu::names::variable_of;
     use flapping_wing_fmu::settings::Settings;
-    use fmi_slave::variables::Access;
+    use fmi_export::variables::Access;
     for r in RANGES {
         let name = variable_of(r.field).unwrap_or_else(|| panic!("{} has no variable", r.field));
         let v = flapping_wing_fmu::variables::by_name(name).unwrap();
@@ -94,7 +104,7 @@ fn calls_that_blocked_now_discard_within_the_budget() {
         let f = i.do_step(0.0, h).expect_err("discarded");
         assert_eq!(f.status, Fmi2Status::Discard, "{}", f.message);
         let t = i
-            .real_status(fmi_slave::types::Fmi2StatusKind::LastSuccessfulTime)
+            .real_status(fmi_export::types::Fmi2StatusKind::LastSuccessfulTime)
             .unwrap();
         assert!(t >= 0.0 && t < h, "{t}");
         assert!(
@@ -111,7 +121,7 @@ fn calls_that_blocked_now_discard_within_the_budget() {
 /// naming the FMU variable (the NaN input is a shared check).
 #[test]
 fn a_blob_with_an_invalid_parameter_and_a_valid_checksum_is_refused() {
-    use fmi_slave::serialize::{decode, encode};
+    use fmi_export::serialize::{decode, encode};
     let (mut i, _) = instance();
     i.exit_initialization_mode().unwrap();
     let mut core = i.core().clone();

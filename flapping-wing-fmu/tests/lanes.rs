@@ -7,7 +7,7 @@ use flapping_wing::model::aero::{avx_in_use, use_avx};
 use flapping_wing::model::cycle::{constant_speed_cycle, DEFAULT_SAMPLES};
 use flapping_wing::model::{Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::instance::{Instance, Quiet};
+use fmi_export::instance::{Instance, Quiet};
 
 /// Value references 50..=83: every output and state derivative.
 const OUTPUTS: std::ops::RangeInclusive<u32> = 50..=83;

@@ -1,10 +1,10 @@
-//! The checks every FMU passes, FMI 2.0 and FMI 3.0 (fmi_slave::harness: the variable table, the checked-in
-//! modelDescription/modelDescription.xml and the README table, the GUID, the exported
+//! The checks every FMU passes, FMI 2.0 and FMI 3.0 (fmi_check::harness: the variable table, the checked-in
+//! modelDescription/modelDescription.xml and the table in docs/fmi.md, the GUID, the exported
 //! symbols, the C-API state machine, FMU states and random call sequences), on FlappingWing.
 //! Regenerate the checked-in files with `cargo run --release -p packaging`.
 
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::harness::{check_model, check_model3, Fixture};
+use fmi_check::harness::{check_model, check_model3, Fixture};
 
 const FIXTURE: Fixture = Fixture {
     model_description: "modelDescription/modelDescription.xml",

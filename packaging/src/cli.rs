@@ -86,7 +86,7 @@ pub struct Mode {
     /// to PATH.
     #[arg(long, value_name = "PATH")]
     pub write_reference: Option<PathBuf>,
-    /// Prints the model's variable table as Markdown (the README's copy).
+    /// Prints the model's variable table as Markdown (the copy in docs/fmi.md).
     #[arg(long)]
     pub print_variables: bool,
     /// Prints the library's constant-speed cycle means as JSON (FlappingWing only).

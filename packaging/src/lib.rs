@@ -17,7 +17,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use fmi_slave::{reference, xml, xml3, Model};
+use fmi_export::{reference, xml, xml3, Model};
 use platforms::{CrossToolchain, Platform};
 
 /// The workspace root (the parent of `packaging/`).

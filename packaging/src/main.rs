@@ -43,7 +43,7 @@ use cli::{Action, Cli, ModelId};
 use dc_motor_drive_fmu::DriveFmu;
 use flapping_wing::model::{cycle, Params, Vehicle};
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::{reference, xml, xml3, Model};
+use fmi_export::{reference, xml, xml3, Model};
 use packaging::{build_binaries, html_escape, icons, package, target_dir, Look};
 
 /// documentation/index.html of FlappingWing.fmu.
