@@ -2,7 +2,8 @@
 
 1. per-step cost of each master and host on one coupled run of the SSP package (1.5 s of
    1 ms steps, Jacobi, from rest): the fmpy master, the compiled master (cosim-master),
-   libcosim and ecos (when installed); the median of --repeat runs, wall and CPU;
+   libcosim and ecos (when installed); the median of --repeat runs, wall and CPU; and the
+   same for both masters at one point of the flight envelope far from cruise (FAR_POINT);
 2. `flapping-campaign --serial` as a command, for each master: the marginal cost of one run
    and the fixed cost (start to first task, Parquet, report), from two campaign sizes
    (wall = fixed + runs x marginal), and the fixed cost of a campaign of 2-step runs;
@@ -56,11 +57,19 @@ def children_cpu() -> float:
     return r.ru_utime + r.ru_stime
 
 
-def per_step(stop: float, repeat: int) -> dict:
-    """Per-step wall [us] of each master's loop and per-run wall and CPU [ms], medians."""
+# One point of the flight envelope far from cruise (docs/performance.md, "Over the flight
+# envelope": the vehicle's most expensive doStep, chord 0.05 m at 4 m/s, costs 4.2x the
+# defaults' torque-driven), so that the system's speed is not measured at its cheapest point.
+FAR_POINT = {"vehicle.wingChord": 0.05, "vehicle.flightSpeed": 4.0}
+
+
+def per_step(stop: float, repeat: int, extra: dict | None = None, hosts: bool = True) -> dict:
+    """Per-step wall [us] of each master's loop and per-run wall and CPU [ms], medians, at
+    throttle 0.85 and the parameters `extra`; `hosts`: libcosim and ecos too (they run the
+    package as it is, so only without `extra`)."""
     system = ssp.read(ssp.SSP)
     n = int(round(stop / system.step))
-    params = {"motor.throttle": 0.85}
+    params = {"motor.throttle": 0.85, **(extra or {})}
     out = {}
 
     loops, walls, cpus = [], [], []
@@ -90,7 +99,7 @@ def per_step(stop: float, repeat: int) -> dict:
                            "run_cpu_ms": 1e3 * chunk_cpu / (repeat + 1),
                            "chunk_process_ms": 1e3 * (chunk_wall - sum(r["wall_s"] for r in res) - res[0]["wall_s"])}
 
-    for name, module in (("libcosim", "libcosim_run"), ("ecos", "ecos_run")):
+    for name, module in (("libcosim", "libcosim_run"), ("ecos", "ecos_run")) if hosts else ():
         try:
             mod = __import__(f"cosim.{module}", fromlist=["run"])
             mod.run(ssp.SSP, 0.01)
@@ -201,6 +210,16 @@ def main(argv=None):
     f, c = steps["fmpy master"], steps["cosim-master"]
     print(f"cosim-master / fmpy master per run: wall {c['run_ms'] / f['run_ms']:.3f} (1/{f['run_ms'] / c['run_ms']:.1f}), "
           f"CPU {c['run_cpu_ms'] / f['run_cpu_ms']:.3f} (1/{f['run_cpu_ms'] / c['run_cpu_ms']:.1f})", flush=True)
+
+    results["far_point"] = {"parameters": FAR_POINT}
+    results["far_point"]["per_step"] = far = per_step(a.stop_time, a.repeat, FAR_POINT, hosts=False)
+    print(f"\nthe same run far from cruise ({', '.join(f'{k} = {v}' for k, v in FAR_POINT.items())}), median of {a.repeat}:")
+    print(f"{'':14s} {'loop [us/step]':>14s} {'run [ms]':>9s} {'x cruise':>9s}")
+    for name, r in far.items():
+        ratio = r["loop_us_per_step"] / steps[name]["loop_us_per_step"]
+        print(f"{name:14s} {r['loop_us_per_step']:14.1f} {r['run_ms']:9.1f} {ratio:9.2f}")
+    results["far_point"]["loop_over_cruise"] = {k: far[k]["loop_us_per_step"] / steps[k]["loop_us_per_step"] for k in far}
+    print(flush=True)
 
     results["serial"] = ser = serial(a.out, a.stop_time, a.repeat)
     print(f"\nflapping-campaign --serial (the command, start to exit), median of {a.repeat}:")

@@ -5,17 +5,23 @@
 //! this program prints the rest:
 //!
 //!   cargo run --release -p flapping-wing-fmu --example envelope -- table
-//!   cargo run --release -p flapping-wing-fmu --example envelope -- run I N
+//!   cargo run --release -p flapping-wing-fmu --example envelope -- run I N [TOL]
+//!   cargo run --release -p flapping-wing-fmu --example envelope -- values
+//!   cargo run --release -p flapping-wing-fmu --example envelope -- errors
 //!
 //! `table`, per point, over doSteps 200 to 1200 of 1 ms from the default start (the located
 //! steps' counters, `stepping::COUNTS`): evaluations, accepted and rejected integration steps
 //! and located stall switches per doStep; and after 1 s the errors of crankAngle, lift and
 //! crankWork against the same run at tolerance 1e-12 (at prescribed speed the crank angle
 //! and so lift are exact: crankWork, from the revolution table, carries the error).
+//! `values` prints the three after 1 s to 17 digits at the default tolerance and at 1e-11,
+//! 1e-12 and 1e-13 (to compare two builds against the same tight runs); `errors` the largest
+//! and RMS errors of crankAngle and lift over the 1000 doSteps of the first second against
+//! the run at 1e-13 (one sample at 1 s is a noisy measure of a switching trajectory).
 
 use flapping_wing_fmu::stepping::{Counts, COUNTS};
 use flapping_wing_fmu::VehicleFmu;
-use fmi_slave::instance::{Instance, Quiet};
+use fmi_export::instance::{Instance, Quiet};
 
 /// One operating point: the parameters set in Initialization Mode.
 struct Point {
@@ -77,7 +83,7 @@ const VR_CRANK_WORK: u32 = 74;
 /// An initialised instance at `p` with the host tolerance `tolerance`.
 fn instance(p: &Point, tolerance: Option<f64>) -> Result<Instance<VehicleFmu>, String> {
     let mut i = Instance::<VehicleFmu>::new("envelope", Box::new(Quiet), false);
-    let e = |e: fmi_slave::instance::Failure| e.message;
+    let e = |e: fmi_export::instance::Failure| e.message;
     i.setup_experiment(tolerance, 0.0, None).map_err(e)?;
     i.enter_initialization_mode().map_err(e)?;
     i.set_real(&[VR_CHORD, VR_SPEED], &[p.chord, p.speed])
@@ -147,25 +153,78 @@ fn table() -> Result<(), String> {
     Ok(())
 }
 
+/// Per point, crankAngle, lift and crankWork after 1 s to 17 digits at the default tolerance
+/// and at 1e-11, 1e-12 and 1e-13: to compare two builds' errors against the same tight runs.
+fn values() -> Result<(), String> {
+    for (n, p) in GRID.iter().enumerate() {
+        for tol in [None, Some(1e-11), Some(1e-12), Some(1e-13)] {
+            let [a, l, w] = after_one_second(p, tol)?;
+            let tol = tol.map_or("default".to_string(), |t| format!("{t:e}"));
+            println!("{n} {tol} {a:.17e} {l:.17e} {w:.17e}");
+        }
+    }
+    Ok(())
+}
+
+/// Per point, the largest error of crankAngle [rad] and of lift [N] at the 1000 doSteps of
+/// the first second against the same run at tolerance 1e-13, and the RMS of each.
+fn errors() -> Result<(), String> {
+    println!("| # | max crankAngle error [rad] | RMS crankAngle error [rad] | max lift error [N] | RMS lift error [N] |");
+    println!("|---|---|---|---|---|");
+    for (n, p) in GRID
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.prescribed.is_none())
+    {
+        let (mut a, mut b) = (instance(p, None)?, instance(p, Some(1e-13))?);
+        let (mut max, mut sum) = ([0.0f64; 2], [0.0f64; 2]);
+        for k in 0..1000 {
+            let mut v = [[0.0; 2]; 2];
+            for (i, out) in [&mut a, &mut b].into_iter().zip(v.iter_mut()) {
+                i.do_step(k as f64 * 1e-3, 1e-3).map_err(|e| e.message)?;
+                i.get_real(&[VR_CRANK_ANGLE, VR_LIFT], out)
+                    .map_err(|e| e.message)?;
+            }
+            for j in 0..2 {
+                let e = (v[0][j] - v[1][j]).abs();
+                max[j] = max[j].max(e);
+                sum[j] += e * e;
+            }
+        }
+        let rms = sum.map(|s| libm::sqrt(s / 1000.0));
+        println!(
+            "| {n} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |",
+            max[0], rms[0], max[1], rms[1]
+        );
+    }
+    Ok(())
+}
+
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
         ["table"] => table(),
+        ["values"] => values(),
+        ["errors"] => errors(),
         ["points"] => {
             println!("{}", GRID.len());
             Ok(())
         }
-        ["run", i, n] => (|| {
+        ["run", i, n] | ["run", i, n, _] => (|| {
             let p = i
                 .parse::<usize>()
                 .ok()
                 .and_then(|i| GRID.get(i))
                 .ok_or("no such point")?;
             let n: usize = n.parse().map_err(|_| "N: a number of doSteps")?;
-            let mut inst = instance(p, None)?;
+            let tolerance = match args.get(3) {
+                Some(t) => Some(t.parse::<f64>().map_err(|_| "TOL: a tolerance")?),
+                None => None,
+            };
+            let mut inst = instance(p, tolerance)?;
             steps(&mut inst, 0, n)
         })(),
-        _ => Err("usage: envelope table | points | run I N".into()),
+        _ => Err("usage: envelope table | values | errors | points | run I N [TOL]".into()),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
