@@ -4,8 +4,9 @@
 # 0.05 to 0.16356 m, torque-driven and at prescribed speed 2 to 6 Hz), the callgrind Ir per
 # 1 ms doStep ((Ir of 1200 doSteps - Ir of 200) / 1000, as scripts/bench.sh measures; here
 # in-process through the FMI layer's Instance, without the C ABI's few Ir), beside the
-# example's table: evaluations, accepted and rejected steps and located stall switches per
-# doStep, and the errors of crankAngle and lift after 1 s against tolerance 1e-12.
+# example's table: evaluations (in stages, locating), accepted and rejected steps and
+# located stall switches per doStep, and the errors of crankAngle and lift after 1 s
+# against tolerance 1e-12.
 #
 #   bash scripts/bench_envelope.sh        # about 10 minutes on 2 cores
 set -euo pipefail

@@ -10,7 +10,8 @@
 //!   cargo run --release -p flapping-wing-fmu --example envelope -- errors
 //!
 //! `table`, per point, over doSteps 200 to 1200 of 1 ms from the default start (the located
-//! steps' counters, `stepping::COUNTS`): evaluations, accepted and rejected integration steps
+//! steps' counters, `stepping::COUNTS`): evaluations (all; in the integrator's stages and
+//! stall-state queries; locating switches on the dense output), accepted and rejected steps
 //! and located stall switches per doStep; and after 1 s the errors of crankAngle, lift and
 //! crankWork against the same run at tolerance 1e-12 (at prescribed speed the crank angle
 //! and so lift are exact: crankWork, from the revolution table, carries the error).
@@ -123,10 +124,11 @@ fn describe(p: &Point) -> String {
 
 fn table() -> Result<(), String> {
     println!(
-        "| # | wingChord [m] | flightSpeed [m/s] | drive | evaluations | accepted | rejected | \
-         switches | crankAngle error [rad] | lift error [N] | crankWork error [J] |"
+        "| # | wingChord [m] | flightSpeed [m/s] | drive | evaluations | in stages | locating | \
+         accepted | rejected | switches | crankAngle error [rad] | lift error [N] | \
+         crankWork error [J] |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (n, p) in GRID.iter().enumerate() {
         let mut i = instance(p, None)?;
         steps(&mut i, 0, 200)?;
@@ -139,9 +141,11 @@ fn table() -> Result<(), String> {
         let got = after_one_second(p, None)?;
         let tight = after_one_second(p, Some(1e-12))?;
         println!(
-            "| {n} | {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.1e} | {:.1e} | {:.1e} |",
+            "| {n} | {} | {:.2} | {:.2} | {:.2} | {:.3} | {:.3} | {:.3} | {:.1e} | {:.1e} | {:.1e} |",
             describe(p),
             per(c.evaluations),
+            per(c.evaluations - c.locating),
+            per(c.locating),
             per(c.accepted),
             per(c.rejected),
             per(c.switches),

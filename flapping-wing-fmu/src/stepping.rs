@@ -41,6 +41,9 @@ pub struct Counts {
     /// Evaluations (held and stall-state queries; at prescribed speed, those that extended
     /// the revolution table).
     pub evaluations: u64,
+    /// Of them, those that located stall switches on a step's dense output (the rest: the
+    /// integrator's stages and the stall-state queries at step ends and after switches).
+    pub locating: u64,
     /// Accepted integration steps (a step cut at a switch counts as one).
     pub accepted: u64,
     /// Rejected integration steps.
@@ -54,19 +57,22 @@ impl Counts {
     pub const ZERO: Self = Self {
         do_steps: 0,
         evaluations: 0,
+        locating: 0,
         accepted: 0,
         rejected: 0,
         switches: 0,
     };
 }
 
-/// Adds one co-simulation step with its evaluations, accepted and rejected steps (at
-/// prescribed speed: pieces of the revolution table) and switches to [`COUNTS`].
-fn count([evaluations, accepted, rejected, switches]: [usize; 4]) {
+/// Adds one co-simulation step with its evaluations (all, and those that located), accepted
+/// and rejected steps (at prescribed speed: pieces of the revolution table) and switches to
+/// [`COUNTS`].
+fn count([evaluations, locating, accepted, rejected, switches]: [usize; 5]) {
     let c = COUNTS.get();
     COUNTS.set(Counts {
         do_steps: c.do_steps + 1,
         evaluations: c.evaluations + evaluations as u64,
+        locating: c.locating + locating as u64,
         accepted: c.accepted + accepted as u64,
         rejected: c.rejected + rejected as u64,
         switches: c.switches + switches as u64,
@@ -213,7 +219,13 @@ pub(crate) fn step(
     };
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
     let out = integrate_hybrid(&mut crank, t, *x, start, t_end, h_start, opts, budget)?;
-    count([out.evaluations, out.accepted, out.rejected, out.switches]);
+    count([
+        out.evaluations,
+        out.locating,
+        out.accepted,
+        out.rejected,
+        out.switches,
+    ]);
     carried.set(Some(Carry {
         key: key(t_end, &out.y, u),
         mode: out.end.0,
@@ -336,7 +348,13 @@ pub(crate) fn step_prescribed(
     let budget = usize::try_from(budget).unwrap_or(usize::MAX);
     let mut work = TableWork::default();
     let gained = table.between(&mut sys, a - origin, b - origin, budget, &mut work);
-    count([work.evaluations, work.pieces, work.rejected, work.switches]);
+    count([
+        work.evaluations,
+        work.locating,
+        work.pieces,
+        work.rejected,
+        work.switches,
+    ]);
     let g = gained.map_err(fail)?;
     let y = [b, speed, x[2] + g[0], x[3] + g[1]];
     if !y.iter().all(|v| v.is_finite()) {

@@ -113,6 +113,10 @@ pub struct HybridOutcome<const N: usize, M> {
     pub rejected: usize,
     /// Evaluations (held and mode).
     pub evaluations: usize,
+    /// Of them, the held evaluations on a step's dense output that located the end of a held
+    /// mode (or confirmed a dip out of it); the rest are the stages, the first-step heuristic
+    /// and the mode queries at a step's end and after a switch.
+    pub locating: usize,
     /// Located mode switches.
     pub switches: usize,
     /// The step size the controller proposes next.
@@ -153,6 +157,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
     } = *opts;
     let tol = Tol { rtol, atol };
     let evaluations = Cell::new(0usize);
+    let mut locating = 0usize;
     let over_budget = || evaluations.get() >= max_evaluations;
     let budget_error = |t: f64, y: &[f64; N]| SolverError::Rhs {
         t,
@@ -190,6 +195,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
             accepted: 0,
             rejected: 0,
             evaluations: evaluations.get(),
+            locating: 0,
             switches: 0,
             h_next: if given_h {
                 h_start.max(h_min).min(h_max)
@@ -294,6 +300,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
         } else if let Some(c) = neg {
             sys.locating(true);
             let yc = trial.dense.at(c);
+            locating += 1;
             held(sys, t + c * h_step, &yc, &mode, Purpose::Locate)
                 .map_err(|e| rhs_error(t, &y, e))?;
             let m = last.get().0;
@@ -324,6 +331,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                 iterations += 1;
                 let tau = b.next(firsts.next().flatten());
                 let yt = trial.dense.at(tau / h_step);
+                locating += 1;
                 held(sys, t + tau, &yt, &mode, Purpose::Locate).map_err(|e| rhs_error(t, &y, e))?;
                 match b.update(tau, last.get().0) {
                     Landed::Located => {
@@ -367,6 +375,7 @@ pub fn integrate_hybrid<const N: usize, S: Hybrid<N>>(
                 accepted: control.accepted,
                 rejected: control.rejected,
                 evaluations: evaluations.get(),
+                locating,
                 switches,
                 h_next: control.h,
             });
@@ -510,10 +519,12 @@ mod tests {
     }
 
     /// y' = 1 from 0, in the held mode `true` with the margin `margin(y)`, until a switch
-    /// (then `false` for ever, with an infinite margin); records when it switched.
+    /// (then `false` for ever, with an infinite margin); records when it switched and how
+    /// many held evaluations were asked for to locate.
     struct Margin1 {
         margin: fn(f64) -> f64,
         switched_at: Option<f64>,
+        locate_calls: usize,
     }
 
     impl Hybrid<1> for Margin1 {
@@ -530,8 +541,9 @@ mod tests {
             _t: f64,
             y: &[f64; 1],
             mode: &bool,
-            _p: Purpose,
+            p: Purpose,
         ) -> Result<Held<1>, String> {
+            self.locate_calls += usize::from(p == Purpose::Locate);
             let margin = if *mode {
                 (self.margin)(y[0])
             } else {
@@ -545,11 +557,13 @@ mod tests {
         }
     }
 
-    /// One unit step of [`Margin1`] from 0 to 1: where it switched, and the outcome.
+    /// One unit step of [`Margin1`] from 0 to 1: where it switched, and the outcome (whose
+    /// count of locating evaluations is checked against the system's).
     fn one_unit_step(margin: fn(f64) -> f64) -> (f64, HybridOutcome<1, bool>) {
         let mut sys = Margin1 {
             margin,
             switched_at: None,
+            locate_calls: 0,
         };
         let out = integrate_hybrid(
             &mut sys,
@@ -562,6 +576,9 @@ mod tests {
             1000,
         )
         .unwrap();
+        assert!(sys.locate_calls > 0);
+        assert_eq!(out.locating, sys.locate_calls);
+        assert!(out.locating < out.evaluations);
         (sys.switched_at.expect("the held mode ended"), out)
     }
 

@@ -114,6 +114,8 @@ pub struct TableWork {
     pub pieces: usize,
     /// Rejected pieces.
     pub rejected: usize,
+    /// Of the evaluations, those that located the end of a held mode.
+    pub locating: usize,
     /// Located ends of held modes.
     pub switches: usize,
 }
@@ -449,6 +451,7 @@ impl<const N: usize, M: Clone + std::fmt::Debug> PeriodicTable<N, M> {
                 iterations += 1;
                 let x = b.next(None);
                 spend(work)?;
+                work.locating += 1;
                 let m = sys.held(x, mode)?.margin;
                 if b.update(x, m) == Landed::Located {
                     break;
@@ -511,9 +514,22 @@ mod tests {
         }
     }
 
-    /// 1 while sin x < 0.3 (mode `false`), 2 + cos x while above (`true`).
+    /// 1 while sin x < 0.3 (mode `false`), 2 + cos x while above (`true`); counts the
+    /// locations and the held evaluations made while locating.
     struct Step {
         locating: usize,
+        locate_calls: usize,
+        on: bool,
+    }
+
+    impl Step {
+        fn new() -> Self {
+            Self {
+                locating: 0,
+                locate_calls: 0,
+                on: false,
+            }
+        }
     }
 
     const LEVEL: f64 = 0.3;
@@ -526,6 +542,7 @@ mod tests {
             Ok((up, self.held(x, &up)?))
         }
         fn held(&mut self, x: f64, up: &bool) -> Result<Held<1>, String> {
+            self.locate_calls += usize::from(self.on);
             let d = libm::sin(x) - LEVEL;
             Ok(Held {
                 f: [if *up { 2.0 + libm::cos(x) } else { 1.0 }],
@@ -535,6 +552,7 @@ mod tests {
         }
         fn locating(&mut self, on: bool) {
             self.locating += usize::from(on);
+            self.on = on;
         }
     }
 
@@ -650,7 +668,7 @@ mod tests {
     #[test]
     fn pieces_end_at_the_switches_of_the_mode() {
         for rtol in [1e-6, 1e-8, 1e-10] {
-            let mut sys = Step { locating: 0 };
+            let mut sys = Step::new();
             let mut t = PeriodicTable::new(TAU, &opts(rtol)).unwrap();
             let mut work = TableWork::default();
             for k in -20..=200 {
@@ -668,6 +686,8 @@ mod tests {
             // Two switches per period, each located once.
             assert_eq!(work.switches, 2, "rtol {rtol:e}");
             assert_eq!(sys.locating, 2, "rtol {rtol:e}");
+            assert!(work.locating > 0, "rtol {rtol:e}");
+            assert_eq!(work.locating, sys.locate_calls, "rtol {rtol:e}");
             let ends: Vec<f64> = t.pieces.iter().map(|p| p.hi).collect();
             for s in [libm::asin(LEVEL), std::f64::consts::PI - libm::asin(LEVEL)] {
                 assert!(
@@ -737,13 +757,13 @@ mod tests {
             calls: 0,
         };
         assert!(extended_in_parts(smooth, 1.3) > 3);
-        extended_in_parts(|| Step { locating: 0 }, 0.05);
-        extended_in_parts(|| Step { locating: 0 }, 1.3);
+        extended_in_parts(Step::new, 0.05);
+        extended_in_parts(Step::new, 1.3);
     }
 
     #[test]
     fn between_is_the_difference_of_the_running_integrals() {
-        let mut sys = Step { locating: 0 };
+        let mut sys = Step::new();
         let mut t = PeriodicTable::new(TAU, &opts(1e-8)).unwrap();
         let mut work = TableWork::default();
         let mut g = |x: f64| t.integral(&mut sys, x, usize::MAX, &mut work).unwrap()[0];
@@ -755,7 +775,7 @@ mod tests {
             (7.0, 7.0),
         ];
         let want: Vec<f64> = pairs.iter().map(|&(a, b)| g(b) - g(a)).collect();
-        let mut sys = Step { locating: 0 };
+        let mut sys = Step::new();
         for (&(a, b), w) in pairs.iter().zip(want) {
             let d = t.between(&mut sys, a, b, usize::MAX, &mut work).unwrap()[0];
             assert!(
@@ -808,7 +828,7 @@ mod tests {
         assert!(PeriodicTable::<1, bool>::new(1.0, &opts(f64::NAN)).is_err());
         let mut t = PeriodicTable::new(TAU, &opts(1e-8)).unwrap();
         let mut work = TableWork::default();
-        let mut sys = Step { locating: 0 };
+        let mut sys = Step::new();
         assert!(t
             .integral(&mut sys, f64::INFINITY, usize::MAX, &mut work)
             .is_err());
