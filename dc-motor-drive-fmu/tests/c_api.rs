@@ -1,14 +1,14 @@
 //! DcMotorDrive's own results through the exported C functions, called in-process as a host
-//! calls them (fmi_check::harness::Slave). The checks every FMU passes are in tests/shared_checks.rs.
+//! calls them (fmi_check::harness::Hosted). The checks every FMU passes are in tests/shared_checks.rs.
 
 use std::ffi::c_int;
 
 use dc_motor_drive_fmu::types::*;
 use dc_motor_drive_fmu::DriveFmu;
-use fmi_check::harness::Slave;
+use fmi_check::harness::Hosted;
 use fmi_export::exports::*;
 
-type Drive = Slave<DriveFmu>;
+type Drive = Hosted<DriveFmu>;
 
 /// Instantiate, initialise with a parameter, step at a constant crank speed, read outputs.
 #[test]

@@ -1,5 +1,5 @@
 //! FlappingWing's own results through the exported C functions, called in-process as a
-//! host calls them (fmi_check::harness::Slave). The checks every FMU passes are in
+//! host calls them (fmi_check::harness::Hosted). The checks every FMU passes are in
 //! tests/shared_checks.rs.
 
 use exports::*;
@@ -10,9 +10,9 @@ mod exports {
 }
 use flapping_wing_fmu::types::*;
 use flapping_wing_fmu::VehicleFmu;
-use fmi_check::harness::{vr, Slave};
+use fmi_check::harness::{vr, Hosted};
 
-type Fmu = Slave<VehicleFmu>;
+type Fmu = Hosted<VehicleFmu>;
 
 /// The vehicle's runs: the drive mode, and the crank torque as the input.
 trait Vehicle {
@@ -32,7 +32,7 @@ impl Vehicle for Fmu {
     }
 
     fn drive(&self, t0: f64, n: usize, h: f64, u: impl Fn(f64) -> f64) -> Vec<Vec<f64>> {
-        Slave::run(
+        Hosted::run(
             self,
             t0,
             n,

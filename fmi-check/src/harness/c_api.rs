@@ -1,4 +1,4 @@
-//! The C-API checks every FMU must pass, through the exported functions of [`Slave`]: what
+//! The C-API checks every FMU must pass, through the exported functions of [`Hosted`]: what
 //! fmi2Instantiate refuses, calls in the wrong state or with bad arguments (fmi2Error with
 //! the reason logged, FMI 2.0.4 sections 2.1.3, 3.2.3 and 4.2.4), the model-exchange state
 //! machine, FMU states, reset, parallel instances and random call sequences.
@@ -7,7 +7,7 @@ use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
 use super::host::Captured;
-use super::slave::Slave;
+use super::hosted::Hosted;
 use super::Fixture;
 use crate::hostile::{Op, Session};
 use fmi_export::exports::*;
@@ -33,7 +33,7 @@ pub fn check_instantiate<M: Model>(_: &Fixture) {
         assert!(fmi2Instantiate::<M>(name.as_ptr(), 1, g.as_ptr(), null(), null(), 0, 0).is_null());
         assert!(fmi2Instantiate::<M>(name.as_ptr(), 1, g.as_ptr(), null(), &cb, 0, 0).is_null());
     }
-    let Err(log) = Slave::<M>::instantiate(1, "{00000000-0000-0000-0000-000000000000}") else {
+    let Err(log) = Hosted::<M>::instantiate(1, "{00000000-0000-0000-0000-000000000000}") else {
         panic!("a wrong GUID is accepted")
     };
     let first = &log.entries()[0].message;
@@ -43,7 +43,7 @@ pub fn check_instantiate<M: Model>(_: &Fixture) {
         "{}",
         log.messages()
     );
-    let Err(log) = Slave::<M>::instantiate(2, &fmi_export::guid::<M>()) else {
+    let Err(log) = Hosted::<M>::instantiate(2, &fmi_export::guid::<M>()) else {
         panic!("fmuType 2 is accepted")
     };
     assert!(log.entries()[0]
@@ -55,7 +55,7 @@ pub fn check_instantiate<M: Model>(_: &Fixture) {
 /// return fmi2Error and log why; every fmi2Error puts the instance in the error state,
 /// which fmi2Reset leaves.
 pub fn check_wrong_calls<M: Model>(f: &Fixture) {
-    let s = Slave::<M>::co_simulation();
+    let s = Hosted::<M>::co_simulation();
     let has = |text: &str| {
         let m = s.messages();
         assert!(m.contains(text), "`{text}` not logged:\n{m}");
@@ -139,7 +139,7 @@ pub fn check_wrong_calls<M: Model>(f: &Fixture) {
 /// after each refused call fmi2SetFMUstate goes back to the state saved before it. The state
 /// and derivative variables read what fmi2GetContinuousStates and fmi2GetDerivatives give.
 pub fn check_model_exchange<M: Model>(f: &Fixture) {
-    let s = Slave::<M>::model_exchange();
+    let s = Hosted::<M>::model_exchange();
     let has = |text: &str| {
         let m = s.messages();
         assert!(m.contains(text), "`{text}` not logged:\n{m}");
@@ -281,7 +281,7 @@ fn outputs<M: Model>() -> Vec<&'static str> {
 pub fn check_fmu_states<M: Model>(f: &Fixture) {
     let h = M::DEFAULT_EXPERIMENT.2;
     let names = outputs::<M>();
-    let s = Slave::<M>::co_simulation();
+    let s = Hosted::<M>::co_simulation();
     s.init(f.parameters);
     s.run(0.0, 50, h, f.inputs, &names);
     let state = s.save();
@@ -320,9 +320,9 @@ pub fn check_fmu_states<M: Model>(f: &Fixture) {
         assert!(restored.is_null());
     }
 
-    let me = Slave::<M>::model_exchange();
+    let me = Hosted::<M>::model_exchange();
     me.init(&[]);
-    let cs = Slave::<M>::co_simulation();
+    let cs = Hosted::<M>::co_simulation();
     let n = f.states.len();
     // SAFETY: live instances; arrays of the length passed; the state is freed by the
     // instance that made it.
@@ -358,7 +358,7 @@ pub fn check_fmu_states<M: Model>(f: &Fixture) {
 pub fn check_reset_reruns<M: Model>(f: &Fixture) {
     let h = M::DEFAULT_EXPERIMENT.2;
     let names = outputs::<M>();
-    let s = Slave::<M>::co_simulation();
+    let s = Hosted::<M>::co_simulation();
     s.init(f.parameters);
     let first = s.run(0.0, 100, h, f.inputs, &names);
     assert_eq!(s.terminate(), Fmi2Status::Ok);
@@ -372,7 +372,7 @@ pub fn check_reset_reruns<M: Model>(f: &Fixture) {
 pub fn check_threads<M: Model>(f: &Fixture) {
     let (parameters, inputs, (name, values)) = (f.parameters, f.inputs, f.vary);
     let solo = move |x: f64| {
-        let s = Slave::<M>::co_simulation();
+        let s = Hosted::<M>::co_simulation();
         let mut reals = parameters.to_vec();
         reals.push((name, x));
         s.init(&reals);

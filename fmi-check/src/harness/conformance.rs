@@ -2,9 +2,9 @@
 //! (FMI 3.0.2), where the FMUs once followed FMI 2.0's, and the stop time in both standards.
 //! Each check states the sentence it holds the FMU to.
 
-use super::slave::vr;
-use super::slave3::Slave3;
-use super::{Fixture, Slave};
+use super::hosted::vr;
+use super::hosted3::Hosted3;
+use super::{Fixture, Hosted};
 use fmi_export::exports3::*;
 use fmi_export::model::{Model, States};
 use fmi_export::types::Fmi2Status;
@@ -65,7 +65,7 @@ fn other_outputs<M: Model>() -> Vec<u32> {
 
 /// The fixture's parameters set, then fmi3EnterInitializationMode from t = 0 with this
 /// tolerance and stop time, and fmi3ExitInitializationMode (each must succeed).
-fn init3<M: Model>(s: &Slave3<M>, f: &Fixture, tolerance: Option<f64>, stop: Option<f64>) {
+fn init3<M: Model>(s: &Hosted3<M>, f: &Fixture, tolerance: Option<f64>, stop: Option<f64>) {
     for (n, x) in f.parameters {
         assert_eq!(s.set_real(n, *x), Fmi3Status::Ok, "{n}: {}", s.messages());
     }
@@ -95,7 +95,7 @@ fn bits(v: &[f64]) -> Vec<u64> {
 }
 
 /// fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives and the other outputs.
-fn me_view3<M: Model>(s: &Slave3<M>) -> (Vec<u64>, Vec<u64>, Vec<u64>) {
+fn me_view3<M: Model>(s: &Hosted3<M>) -> (Vec<u64>, Vec<u64>, Vec<u64>) {
     let nx = M::States::LEN;
     let (mut x, mut dx) = (vec![0.0; nx], vec![0.0; nx]);
     // SAFETY: live instance; arrays of nx elements.
@@ -134,7 +134,7 @@ pub fn check_set_states3<M: Model>(f: &Fixture) {
             .collect()
     };
     // Event Mode, right after fmi3ExitInitializationMode (the issue's reproducer: one state).
-    let a = Slave3::<M>::model_exchange();
+    let a = Hosted3::<M>::model_exchange();
     a.init(f.parameters);
     let mut x0 = vec![0.0; nx];
     // SAFETY: live instance; an array of nx elements.
@@ -156,7 +156,7 @@ pub fn check_set_states3<M: Model>(f: &Fixture) {
     );
     assert_eq!(bits(&x[1..]), bits(&x0[1..]), "the other states unchanged");
     // Continuous-Time Mode: every state through fmi3SetFloat64 against fmi3SetContinuousStates.
-    let b = Slave3::<M>::model_exchange();
+    let b = Hosted3::<M>::model_exchange();
     b.init(f.parameters);
     let u = (f.inputs)(0.02);
     for s in [&a, &b] {
@@ -198,9 +198,9 @@ pub fn check_set_states3<M: Model>(f: &Fixture) {
     );
 
     // Refused where the standard does not list the states: Initialization Mode, Step Mode.
-    let init = Slave3::<M>::model_exchange();
+    let init = Hosted3::<M>::model_exchange();
     assert_eq!(init.enter_initialization_mode(), Fmi3Status::Ok);
-    let cs = Slave3::<M>::co_simulation();
+    let cs = Hosted3::<M>::co_simulation();
     cs.init(f.parameters);
     for (s, state) in [(&init, "InitializationMode"), (&cs, "StepMode")] {
         // SAFETY: live instance; one reference and one value.
@@ -225,7 +225,7 @@ pub fn check_set_states2<M: Model>(f: &Fixture) {
     use fmi_export::exports::*;
     let vrs = state_vrs::<M>();
     let nx = vrs.len();
-    let a = Slave::<M>::model_exchange();
+    let a = Hosted::<M>::model_exchange();
     a.init(f.parameters);
     // Event Mode: refused.
     // SAFETY: live instance; one reference and one value.
@@ -238,7 +238,7 @@ pub fn check_set_states2<M: Model>(f: &Fixture) {
         a.messages()
     );
     assert_eq!(a.reset(), Fmi2Status::Ok);
-    let b = Slave::<M>::model_exchange();
+    let b = Hosted::<M>::model_exchange();
     for s in [&a, &b] {
         s.init(f.parameters);
         // SAFETY: live instance.
@@ -293,9 +293,9 @@ pub fn check_retry_after_discard3<M: Model>(f: &Fixture) {
     // whose default tolerance makes it) at a tolerance of 1e-18, where 1 ms steps still work.
     let mut discarded = false;
     for tolerance in [None, Some(1e-18)] {
-        let plain = Slave3::<M>::co_simulation();
+        let plain = Hosted3::<M>::co_simulation();
         init3(&plain, f, tolerance, None);
-        let retried = Slave3::<M>::co_simulation();
+        let retried = Hosted3::<M>::co_simulation();
         init3(&retried, f, tolerance, None);
         let (mut t, mut reached) = (0.0f64, 0.0f64);
         for k in 0..30 {
@@ -341,7 +341,7 @@ pub fn check_retry_after_discard3<M: Model>(f: &Fixture) {
     assert!(discarded, "no tolerance made a step of 1e9 s discard");
     // The issue's reproducer: tolerance 1e-300 discards a step; the next fmi3DoStep is a
     // call of Step Mode (it may discard again, it is not refused).
-    let tight = Slave3::<M>::co_simulation();
+    let tight = Hosted3::<M>::co_simulation();
     init3(&tight, f, Some(1e-300), None);
     let (first, _) = tight.step(0.0, 1e-4);
     let (second, _) = tight.step(0.0, 0.01);
@@ -359,7 +359,7 @@ pub fn check_retry_after_discard3<M: Model>(f: &Fixture) {
 
     // FMI 2.0 keeps its rule: after fmi2Discard only the status queries, the getters,
     // fmi2Terminate, fmi2Reset and the FMU-state functions (FMI 2.0.4 section 4.2.4).
-    let two = Slave::<M>::co_simulation();
+    let two = Hosted::<M>::co_simulation();
     // SAFETY: live instance.
     let st =
         unsafe { fmi_export::exports::fmi2SetupExperiment::<M>(two.c, 1, 1e-300, 0.0, 0, 0.0) };
@@ -386,9 +386,9 @@ pub fn check_retry_after_discard3<M: Model>(f: &Fixture) {
 /// stopTime within the rounding of the host's summed time (as the Reference FMUs allow, with
 /// their tolerance; OMSimulator sums 1 ms steps).
 pub fn check_stop_time3<M: Model>(f: &Fixture) {
-    let init_stop = |s: &Slave3<M>, stop: f64| init3(s, f, None, Some(stop));
+    let init_stop = |s: &Hosted3<M>, stop: f64| init3(s, f, None, Some(stop));
     // The issue's reproducer: stopTime 0.904204, a step to 1.77772.
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     init_stop(&s, 0.904204);
     assert_eq!(s.step(0.0, 1.77772).0, Fmi3Status::Error);
     let m = s.last_message();
@@ -404,7 +404,7 @@ pub fn check_stop_time3<M: Model>(f: &Fixture) {
     );
     // A host summing its steps: 0.1 + 0.1 + 0.1 = 0.30000000000000004 ends at stopTime 0.3;
     // the step after it is past.
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     init_stop(&s, 0.3);
     let mut t = 0.0;
     for _ in 0..3 {
@@ -414,7 +414,7 @@ pub fn check_stop_time3<M: Model>(f: &Fixture) {
     assert!(t > 0.3);
     assert_eq!(s.step(t, 0.1).0, Fmi3Status::Error);
     // 1 ms steps summed to stopTime 0.1 (OMSimulator's way); 1e-3 past it is refused.
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     init_stop(&s, 0.1);
     let mut t = 0.0;
     for k in 0..100 {
@@ -428,7 +428,7 @@ pub fn check_stop_time3<M: Model>(f: &Fixture) {
     }
     assert_eq!(s.step(t, 1e-3).0, Fmi3Status::Error);
     // Without a stop time, nothing is refused.
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     s.init(f.parameters);
     assert_eq!(s.step(0.0, 0.2).0, Fmi3Status::Ok, "{}", s.messages());
 }
@@ -438,7 +438,7 @@ pub fn check_stop_time3<M: Model>(f: &Fixture) {
 /// the environment tries to compute past stopTime the FMU has to return fmi2Status =
 /// fmi2Error." The issue's reproducer: stopTime 0.1, 200 steps of 1 ms.
 pub fn check_stop_time2<M: Model>(f: &Fixture) {
-    let s = Slave::<M>::co_simulation();
+    let s = Hosted::<M>::co_simulation();
     for (n, x) in f.parameters {
         assert_eq!(s.set_real(n, *x), Fmi2Status::Ok);
     }
@@ -475,7 +475,7 @@ pub fn check_stop_time2<M: Model>(f: &Fixture) {
 /// fmi3GetNumberOfEventIndicators: "This function can only be called in Model Exchange";
 /// the states whose sections list them are Instantiated (2.3.2) and Event Mode (2.3.5).
 pub fn check_get_number_of3<M: Model>(f: &Fixture) {
-    let n_of = |s: &Slave3<M>| {
+    let n_of = |s: &Hosted3<M>| {
         let (mut n, mut m) = (usize::MAX, usize::MAX);
         // SAFETY: live instance; the out-pointers are locals.
         unsafe {
@@ -488,7 +488,7 @@ pub fn check_get_number_of3<M: Model>(f: &Fixture) {
         }
     };
     let nx = M::States::LEN;
-    let me = Slave3::<M>::model_exchange();
+    let me = Hosted3::<M>::model_exchange();
     assert_eq!(
         n_of(&me),
         (Fmi3Status::Ok, nx, Fmi3Status::Ok, 0),
@@ -509,8 +509,8 @@ pub fn check_get_number_of3<M: Model>(f: &Fixture) {
         "{}",
         me.messages()
     );
-    for cs in [Slave3::<M>::co_simulation(), {
-        let s = Slave3::<M>::co_simulation();
+    for cs in [Hosted3::<M>::co_simulation(), {
+        let s = Hosted3::<M>::co_simulation();
         s.init(f.parameters);
         s
     }] {
@@ -533,7 +533,7 @@ pub fn check_get_number_of3<M: Model>(f: &Fixture) {
 /// time at the second last call to fmi3CompletedIntegratorStep, the time at the last call to
 /// fmi3EnterEventMode". A restored FMU state brings its own bounds.
 pub fn check_set_time3<M: Model>(f: &Fixture) {
-    let s = Slave3::<M>::model_exchange();
+    let s = Hosted3::<M>::model_exchange();
     s.init(f.parameters);
     let set_time = |t: f64| {
         // SAFETY: live instance.
@@ -680,7 +680,7 @@ pub fn check_configuration_gets3<M: Model>(_: &Fixture) {
         },
     ];
     for (i, get) in gets.iter().enumerate() {
-        let s = Slave3::<M>::co_simulation();
+        let s = Hosted3::<M>::co_simulation();
         // SAFETY: live instance.
         assert_eq!(
             unsafe { fmi3EnterConfigurationMode::<M>(s.c) },

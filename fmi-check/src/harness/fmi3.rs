@@ -3,9 +3,9 @@
 //! bit, model-exchange derivatives identical), the FMI 3.0 state machine (Configuration
 //! Mode, an error ending in Terminated), FMU states and the random call sequences.
 
-use super::slave::vr;
-use super::slave3::{Interface3, Slave3};
-use super::{workspace_file, Fixture, Slave};
+use super::hosted::vr;
+use super::hosted3::{Hosted3, Interface3};
+use super::{workspace_file, Fixture, Hosted};
 use fmi_export::instance::table;
 use fmi_export::model::{Model, States};
 use fmi_export::types::Fmi2Status;
@@ -174,7 +174,7 @@ pub fn check_model_description3<M: Model>(f: &Fixture) {
 /// NULL with a logged reason for a wrong token, a blank name, event mode asked for and
 /// scheduled execution; an instance without a logger works (and logs nothing).
 pub fn check_instantiate3<M: Model>(_: &Fixture) {
-    let bad = Slave3::<M>::instantiate(Interface3::CoSimulation, "{not-our-token}")
+    let bad = Hosted3::<M>::instantiate(Interface3::CoSimulation, "{not-our-token}")
         .err()
         .expect("a wrong token is refused");
     assert!(
@@ -235,7 +235,7 @@ pub fn check_instantiate3<M: Model>(_: &Fixture) {
         );
         fmi_export::exports3::fmi3FreeInstance::<M>(quiet);
     }
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     // SAFETY: a NULL logger is allowed; the call logs through `s`'s logger only if given.
     let se = unsafe {
         fmi_export::exports3::fmi3InstantiateScheduledExecution::<M>(
@@ -285,9 +285,9 @@ pub(super) fn real_outputs<M: Model>() -> Vec<&'static str> {
 /// and states.
 pub fn check_same_numbers<M: Model>(f: &Fixture) {
     let names = real_outputs::<M>();
-    let two = Slave::<M>::co_simulation();
+    let two = Hosted::<M>::co_simulation();
     two.init(f.parameters);
-    let three = Slave3::<M>::co_simulation();
+    let three = Hosted3::<M>::co_simulation();
     three.init(f.parameters);
     let h = 1e-3;
     for k in 0..300 {
@@ -309,9 +309,9 @@ pub fn check_same_numbers<M: Model>(f: &Fixture) {
         }
     }
 
-    let me2 = Slave::<M>::model_exchange();
+    let me2 = Hosted::<M>::model_exchange();
     me2.init(f.parameters);
-    let me3 = Slave3::<M>::model_exchange();
+    let me3 = Hosted3::<M>::model_exchange();
     me3.init(f.parameters);
     let nx = M::States::LEN;
     // SAFETY: live instances; arrays of nx elements.
@@ -373,7 +373,7 @@ pub fn check_same_numbers<M: Model>(f: &Fixture) {
 /// fmi3Reset remain; Configuration Mode refuses every non-structural variable; a wrong
 /// nValues is refused; a refused parameter gives the FMI 2.0 message.
 pub fn check_state_machine3<M: Model>(f: &Fixture) {
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     let (st, _) = s.step(0.0, 1e-3);
     assert_eq!(st, Fmi3Status::Error);
     let m = s.last_message();
@@ -486,7 +486,7 @@ pub fn check_state_machine3<M: Model>(f: &Fixture) {
     assert_eq!(s.get_vrs(&[vr::<M>(out)]).0, Fmi3Status::Error);
     assert_eq!(s.reset(), Fmi3Status::Ok);
     // A parameter refused at fmi3ExitInitializationMode: the message of FMI 2.0.
-    let two = Slave::<M>::co_simulation();
+    let two = Hosted::<M>::co_simulation();
     assert_eq!(two.setup(), Fmi2Status::Ok);
     assert_eq!(two.set_real(param.name, f64::NAN), Fmi2Status::Ok);
     assert_eq!(two.enter_initialization_mode(), Fmi2Status::Ok);
@@ -551,7 +551,7 @@ pub fn check_state_machine3<M: Model>(f: &Fixture) {
     }
 }
 
-/// The last message of an FMI 2.0 slave in FMI 3.0's words: the function, type and state
+/// The last message of an FMI 2.0 instance in FMI 3.0's words: the function, type and state
 /// names and the test instance's name.
 fn in_fmi3_words(m: &str) -> String {
     [
@@ -574,8 +574,8 @@ fn in_fmi3_words(m: &str) -> String {
 pub fn check_same_refusals<M: Model>(f: &Fixture) {
     use fmi_export::exports::*;
     use fmi_export::exports3::*;
-    type Two<M> = fn(&Slave<M>) -> Fmi2Status;
-    type Three<M> = fn(&Slave3<M>) -> Fmi3Status;
+    type Two<M> = fn(&Hosted<M>) -> Fmi2Status;
+    type Three<M> = fn(&Hosted3<M>) -> Fmi3Status;
     let cases: [(&str, Two<M>, Three<M>); 6] = [
         (
             "unknown value reference",
@@ -639,9 +639,9 @@ pub fn check_same_refusals<M: Model>(f: &Fixture) {
         ),
     ];
     for (what, two, three) in cases {
-        let s2 = Slave::<M>::co_simulation();
+        let s2 = Hosted::<M>::co_simulation();
         s2.init(f.parameters);
-        let s3 = Slave3::<M>::co_simulation();
+        let s3 = Hosted3::<M>::co_simulation();
         s3.init(f.parameters);
         assert_eq!(two(&s2), Fmi2Status::Error, "{what}: FMI 2.0");
         assert_eq!(three(&s3), Fmi3Status::Error, "{what}: FMI 3.0");
@@ -659,7 +659,7 @@ pub fn check_same_refusals<M: Model>(f: &Fixture) {
 /// refused by an FMI 3.0 instance and an FMI 3.0 blob by an FMI 2.0 instance.
 pub fn check_fmu_states3<M: Model>(f: &Fixture) {
     let names = real_outputs::<M>();
-    let s = Slave3::<M>::co_simulation();
+    let s = Hosted3::<M>::co_simulation();
     s.init(f.parameters);
     let h = 1e-3;
     for k in 0..20 {
@@ -668,7 +668,7 @@ pub fn check_fmu_states3<M: Model>(f: &Fixture) {
     }
     let saved = s.save();
     let blob = s.serialize(&saved);
-    let run = |s: &Slave3<M>| {
+    let run = |s: &Hosted3<M>| {
         let mut rows = Vec::new();
         for k in 20..60 {
             assert_eq!(s.set_inputs(&(f.inputs)(k as f64 * h)), Fmi3Status::Ok);
@@ -690,7 +690,7 @@ pub fn check_fmu_states3<M: Model>(f: &Fixture) {
     let first = run(&s);
     assert_eq!(s.restore(&saved), Fmi3Status::Ok);
     assert_eq!(run(&s), first, "restored");
-    let other = Slave3::<M>::co_simulation();
+    let other = Hosted3::<M>::co_simulation();
     let (st, p) = other.deserialize(&blob);
     assert_eq!(st, Fmi3Status::Ok, "{}", other.messages());
     let p = p.expect("a state");
@@ -700,7 +700,7 @@ pub fn check_fmu_states3<M: Model>(f: &Fixture) {
     s.free_state(saved);
 
     // Blobs of the other standard.
-    let two = Slave::<M>::co_simulation();
+    let two = Hosted::<M>::co_simulation();
     let two_blob = fmi_export::serialize::encode::<M>(&fmi_export::instance::Core::default());
     let (st, _) = other.deserialize(&two_blob);
     assert_eq!(st, Fmi3Status::Error);

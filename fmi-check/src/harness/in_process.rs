@@ -2,7 +2,7 @@
 //! long runs.
 
 use super::host::Captured;
-use super::slave::vr;
+use super::hosted::vr;
 use fmi_export::instance::Instance;
 use fmi_export::model::Model;
 

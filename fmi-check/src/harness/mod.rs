@@ -7,8 +7,9 @@
 //!
 //! - [`host`]: the host's callbacks with a capturing C logger, and a capturing [`Logger`] for
 //!   tests of the safe [`Instance`](fmi_export::instance::Instance).
-//! - [`slave`]: [`Slave`], one instance created by `fmi2Instantiate` and driven through the
-//!   exported functions.
+//! - [`hosted`]: [`Hosted`], one instance created by `fmi2Instantiate` and driven through the
+//!   exported functions; [`hosted3`]: [`Hosted3`](hosted3::Hosted3), the same for FMI 3.0.
+//! - [`fmi3`]: [`check_model3`], the FMI 3.0 checks.
 //! - [`table`]: the variable table and the modelDescription.xml checks.
 //! - [`c_api`]: the common C-API checks.
 //! - [`conformance`]: issue 25's reproducers, the FMI 3.0 state machine as the standard
@@ -25,17 +26,17 @@ pub mod c_api;
 pub mod conformance;
 pub mod fmi3;
 pub mod host;
+pub mod hosted;
+pub mod hosted3;
 pub mod import;
 pub mod in_process;
-pub mod slave;
-pub mod slave3;
 pub mod table;
 
 pub use fmi3::check_model3;
 pub use host::{Captured, Log};
+pub use hosted::{vr, Hosted, Saved};
 pub use import::{exported_symbols_are_the_fmi_functions, packaged_fmu3, with_packaged_fmu};
 pub use in_process::{get_reals, initializing};
-pub use slave::{vr, Saved, Slave};
 
 use fmi_export::model::Model;
 

@@ -1,4 +1,4 @@
-//! [`Slave3`]: one instance made by an FMI 3.0 instantiate function with a capturing
+//! [`Hosted3`]: one instance made by an FMI 3.0 instantiate function with a capturing
 //! `logMessage` callback, driven through the exported FMI 3.0 functions as a host drives it.
 
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -6,7 +6,7 @@ use std::marker::PhantomData;
 use std::ptr::null_mut;
 
 use super::host::Log;
-use super::slave::vr;
+use super::hosted::vr;
 use fmi_export::exports3::*;
 use fmi_export::instance::{table, Logger};
 use fmi_export::model::Model;
@@ -20,7 +20,7 @@ extern "C" fn log_message(
     category: *const c_char,
     message: *const c_char,
 ) {
-    // SAFETY: env is the boxed Log of the Slave3, alive while the instance is; the FMU passes
+    // SAFETY: env is the boxed Log of the Hosted3, alive while the instance is; the FMU passes
     // NUL-terminated strings (category may be NULL by the standard).
     let (category, message) = unsafe {
         (
@@ -53,14 +53,14 @@ pub enum Interface3 {
 }
 
 /// One live FMI 3.0 instance of `M` with its host (freed on drop).
-pub struct Slave3<M: Model> {
+pub struct Hosted3<M: Model> {
     /// The instance, for the calls the wrapper does not cover.
     pub c: Fmi3Instance,
     log: Box<Log>,
     _m: PhantomData<M>,
 }
 
-impl<M: Model> Slave3<M> {
+impl<M: Model> Hosted3<M> {
     /// Instantiates with `token`, logging on; a refusal returns what the logger received.
     pub fn instantiate(interface: Interface3, token: &str) -> Result<Self, Box<Log>> {
         let log = Box::new(Log::default());
@@ -294,11 +294,11 @@ impl<M: Model> Slave3<M> {
     }
 }
 
-/// A state saved by [`Slave3::save`] or [`Slave3::deserialize`], alive until
-/// [`Slave3::free_state`].
+/// A state saved by [`Hosted3::save`] or [`Hosted3::deserialize`], alive until
+/// [`Hosted3::free_state`].
 pub struct Saved3(Fmi3FmuState);
 
-impl<M: Model> Drop for Slave3<M> {
+impl<M: Model> Drop for Hosted3<M> {
     fn drop(&mut self) {
         // SAFETY: the instance is freed once, before its log.
         unsafe { fmi3FreeInstance::<M>(self.c) };

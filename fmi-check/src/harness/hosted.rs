@@ -1,4 +1,4 @@
-//! [`Slave`]: one instance made by `fmi2Instantiate` with the capturing host of [`host`]
+//! [`Hosted`]: one instance made by `fmi2Instantiate` with the capturing host of [`host`]
 //! and driven through the exported C functions, as a host drives it.
 //!
 //! [`host`]: super::host
@@ -14,7 +14,7 @@ use fmi_export::model::Model;
 use fmi_export::types::*;
 
 /// One live instance of `M` with its host (freed on drop).
-pub struct Slave<M: Model> {
+pub struct Hosted<M: Model> {
     /// The component, for the calls the wrapper does not cover.
     pub c: Fmi2Component,
     log: Box<Log>,
@@ -31,7 +31,7 @@ pub fn vr<M: Model>(name: &str) -> u32 {
         .vr
 }
 
-impl<M: Model> Slave<M> {
+impl<M: Model> Hosted<M> {
     /// fmi2Instantiate of `fmu_type` (0 model exchange, 1 co-simulation, anything else to
     /// see it refused) with `guid`; a refusal returns what the logger received.
     pub fn instantiate(fmu_type: c_int, guid: &str) -> Result<Self, Box<Log>> {
@@ -228,7 +228,7 @@ impl<M: Model> Slave<M> {
     }
 }
 
-/// A state saved by [`Slave::save`], alive until [`Slave::free_state`].
+/// A state saved by [`Hosted::save`], alive until [`Hosted::free_state`].
 pub struct Saved(Fmi2FmuState);
 
 impl Saved {
@@ -238,7 +238,7 @@ impl Saved {
     }
 }
 
-impl<M: Model> Drop for Slave<M> {
+impl<M: Model> Drop for Hosted<M> {
     fn drop(&mut self) {
         // SAFETY: the instance is freed once, before its callbacks and log.
         unsafe { fmi2FreeInstance::<M>(self.c) };
