@@ -7,7 +7,7 @@
 //!   cargo run --release -p flapping-wing-fmu --example envelope -- table
 //!   cargo run --release -p flapping-wing-fmu --example envelope -- run I N [TOL]
 //!   cargo run --release -p flapping-wing-fmu --example envelope -- values
-//!   cargo run --release -p flapping-wing-fmu --example envelope -- errors
+//!   cargo run --release -p flapping-wing-fmu --example envelope -- errors [TOL]
 //!
 //! `table`, per point, over doSteps 200 to 1200 of 1 ms from the default start (the located
 //! steps' counters, `stepping::COUNTS`): evaluations (all; in the integrator's stages and
@@ -17,8 +17,9 @@
 //! and so lift are exact: crankWork, from the revolution table, carries the error).
 //! `values` prints the three after 1 s to 17 digits at the default tolerance and at 1e-11,
 //! 1e-12 and 1e-13 (to compare two builds against the same tight runs); `errors` the largest
-//! and RMS errors of crankAngle and lift over the 1000 doSteps of the first second against
-//! the run at 1e-13 (one sample at 1 s is a noisy measure of a switching trajectory).
+//! and RMS errors of crankAngle and lift over the 1000 doSteps of the first second (at the
+//! default tolerance, or at TOL) against the run at 1e-13 (one sample at 1 s is a noisy
+//! measure of a switching trajectory).
 
 use flapping_wing_fmu::stepping::{Counts, COUNTS};
 use flapping_wing_fmu::VehicleFmu;
@@ -171,8 +172,9 @@ fn values() -> Result<(), String> {
 }
 
 /// Per point, the largest error of crankAngle [rad] and of lift [N] at the 1000 doSteps of
-/// the first second against the same run at tolerance 1e-13, and the RMS of each.
-fn errors() -> Result<(), String> {
+/// the first second at the host tolerance `tolerance` (None: the default) against the same
+/// run at tolerance 1e-13, and the RMS of each.
+fn errors(tolerance: Option<f64>) -> Result<(), String> {
     println!("| # | max crankAngle error [rad] | RMS crankAngle error [rad] | max lift error [N] | RMS lift error [N] |");
     println!("|---|---|---|---|---|");
     for (n, p) in GRID
@@ -180,7 +182,7 @@ fn errors() -> Result<(), String> {
         .enumerate()
         .filter(|(_, p)| p.prescribed.is_none())
     {
-        let (mut a, mut b) = (instance(p, None)?, instance(p, Some(1e-13))?);
+        let (mut a, mut b) = (instance(p, tolerance)?, instance(p, Some(1e-13))?);
         let (mut max, mut sum) = ([0.0f64; 2], [0.0f64; 2]);
         for k in 0..1000 {
             let mut v = [[0.0; 2]; 2];
@@ -209,7 +211,11 @@ fn main() -> std::process::ExitCode {
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
         ["table"] => table(),
         ["values"] => values(),
-        ["errors"] => errors(),
+        ["errors"] => errors(None),
+        ["errors", tol] => tol
+            .parse::<f64>()
+            .map_err(|_| "TOL: a tolerance".to_string())
+            .and_then(|t| errors(Some(t))),
         ["points"] => {
             println!("{}", GRID.len());
             Ok(())
@@ -228,7 +234,7 @@ fn main() -> std::process::ExitCode {
             let mut inst = instance(p, tolerance)?;
             steps(&mut inst, 0, n)
         })(),
-        _ => Err("usage: envelope table | values | errors | points | run I N [TOL]".into()),
+        _ => Err("usage: envelope table | values | errors [TOL] | points | run I N [TOL]".into()),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
