@@ -20,6 +20,7 @@ SPEC.toml (cosim/examples/campaign.toml is the documented example):
     scheme = "jacobi"        # or "gauss-seidel"
     window = 1.0             # [s] final window for the settled values (whole revolutions)
     cutoff_output = "motor.driveCutOff"   # optional: output that turns non-zero at the drive's cutoff
+    tolerance = 1e-6         # optional: the relative tolerance every FMU gets (default: their own)
 
     [parameters]             # "component.variable" (a Real parameter or input of the FMU)
     "motor.throttle" = { values = [0.75, 0.85, 0.95] }      # a list
@@ -104,6 +105,7 @@ class Spec:
     method: str | None
     samples: int
     seed: int | None
+    tolerance: float | None  # every FMU's relative tolerance; None: their own
 
     def design(self) -> list[dict[str, float]]:
         """The runs, in run_id order: the lists and grids' product times the samples."""
@@ -193,7 +195,7 @@ def parse_spec(text: str) -> Spec:
     if not path.exists():
         raise SpecError(f"[system] {kind} = {rel!r}: {path} does not exist (build it with `cargo run --release -p packaging`)")
     exp = d.get("experiment", {})
-    _check_keys(exp, {"stop_time", "step", "scheme", "window", "cutoff_output"}, "[experiment]")
+    _check_keys(exp, {"stop_time", "step", "scheme", "window", "cutoff_output", "tolerance"}, "[experiment]")
     try:
         system = system_of(kind, path, exp.get("stop_time"), exp.get("step"), component)
     except (OSError, ValueError, KeyError, AttributeError, zipfile.BadZipFile, ET.ParseError) as e:
@@ -217,6 +219,11 @@ def parse_spec(text: str) -> Spec:
     window = float(exp.get("window", min(common.WINDOW, stop - system.start_time)))
     if not 0 < window <= stop - system.start_time:
         raise SpecError(f"[experiment] window must be in (0, stop_time - start time], got {window}")
+    tolerance = exp.get("tolerance")
+    if tolerance is not None:
+        if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float)) or not 0 < tolerance < 1:
+            raise SpecError(f"[experiment] tolerance must be a relative tolerance in (0, 1), got {tolerance!r}")
+        tolerance = float(tolerance)
 
     params_t = d.get("parameters", {})
     if not params_t:
@@ -286,7 +293,8 @@ def parse_spec(text: str) -> Spec:
     elif samp is not None:
         raise SpecError("[sampling] is given but no parameter is uniform")
     cutoff = exp.get("cutoff_output", "motor.driveCutOff" if "motor" in system.components else None)
-    return Spec(text, kind, path, component, stop, step, scheme, window, cutoff, params, method, samples, seed)
+    return Spec(text, kind, path, component, stop, step, scheme, window, cutoff, params, method, samples, seed,
+                tolerance)
 
 
 # ---------------------------------------------------------------------------------------
@@ -313,9 +321,11 @@ def _system(kind: str, blob: bytes, name: str, component: str, stop: float, step
 
 
 def run_one(run_id: int, params: dict[str, float], kind: str, blob: bytes, name: str, component: str,
-            stop: float, step: float, scheme: str, window: float, cutoff: str | None) -> dict:
+            stop: float, step: float, scheme: str, window: float, cutoff: str | None,
+            tolerance: float | None = None) -> dict:
     """One co-simulation reduced to its metrics: a row (run_id, parameters, status, error,
-    metrics) and its wall time. Never raises for a failing simulation: the row says why.
+    metrics) and its wall time (`tolerance`: every FMU's relative tolerance, None: their own).
+    Never raises for a failing simulation: the row says why.
     status: "ok"; "unsettled" (fewer than two whole revolutions in the final window: the
     cycle metrics are null); "failed" (the simulation raised: `error` says why)."""
     from . import fmpy_master
@@ -335,7 +345,7 @@ def run_one(run_id: int, params: dict[str, float], kind: str, blob: bytes, name:
                     record_bool[comp] = [var]
                 elif v is not None and v.type in REALS and var not in record[comp]:
                     record[comp].append(var)
-        table, _ = fmpy_master.run(system, scheme, stop, step, params, record, record_bool)
+        table, _ = fmpy_master.run(system, scheme, stop, step, params, record, record_bool, tolerance=tolerance)
         row.update(metrics(table, window, cutoff))
         if row["frequency_Hz"] is None:
             row["status"] = "unsettled"
@@ -354,20 +364,20 @@ _jobs: dict[str, dict] = {}
 
 
 def native_job(kind: str, blob: bytes, name: str, component: str, stop: float, step: float, scheme: str,
-               window: float, cutoff: str | None) -> tuple[ssp.System, dict]:
+               window: float, cutoff: str | None, tolerance: float | None = None) -> tuple[ssp.System, dict]:
     """The system and the compiled master's job line (cached per process)."""
     from . import native
 
     system = _system(kind, blob, name, component, stop, step)
-    key = f"{hashlib.sha256(blob).hexdigest()}:{kind}:{component}:{stop}:{step}:{scheme}:{window}:{cutoff}"
+    key = f"{hashlib.sha256(blob).hexdigest()}:{kind}:{component}:{stop}:{step}:{scheme}:{window}:{cutoff}:{tolerance}"
     if key not in _jobs:
-        _jobs[key] = native.job(system, stop, step, scheme, window, cutoff)
+        _jobs[key] = native.job(system, stop, step, scheme, window, cutoff, tolerance)
     return system, _jobs[key]
 
 
 def run_chunk(chunk: list[tuple[int, dict[str, float]]], kind: str, blob: bytes, name: str, component: str,
               stop: float, step: float, scheme: str, window: float, cutoff: str | None,
-              on_result=None) -> list[dict]:
+              tolerance: float | None = None, on_result=None) -> list[dict]:
     """A chunk of runs through the compiled master (cosim/native.py), one process for the
     chunk: the same rows as run_one's, in the chunk's order (an error from the master is
     prefixed "cosim-master: "). `on_result` sees each record as it arrives."""
@@ -376,7 +386,7 @@ def run_chunk(chunk: list[tuple[int, dict[str, float]]], kind: str, blob: bytes,
     params = dict(chunk)
     out: dict[int, dict] = {}
     try:
-        system, job = native_job(kind, blob, name, component, stop, step, scheme, window, cutoff)
+        system, job = native_job(kind, blob, name, component, stop, step, scheme, window, cutoff, tolerance)
     except native.MasterMissing:
         raise
     except Exception as e:  # noqa: BLE001 - every run of the chunk fails for this reason
@@ -433,8 +443,11 @@ def versions() -> dict[str, str]:
 def design_hash(spec: Spec, blob: bytes, design: list[dict]) -> str:
     h = hashlib.sha256()
     h.update(hashlib.sha256(blob).digest())
-    h.update(json.dumps({"kind": spec.system_kind, "stop": spec.stop_time, "step": spec.step, "scheme": spec.scheme,
-                         "window": spec.window, "cutoff": spec.cutoff_output, "design": design}, sort_keys=True).encode())
+    experiment = {"kind": spec.system_kind, "stop": spec.stop_time, "step": spec.step, "scheme": spec.scheme,
+                  "window": spec.window, "cutoff": spec.cutoff_output, "design": design}
+    if spec.tolerance is not None:  # absent: the hash of a campaign before the key existed
+        experiment["tolerance"] = spec.tolerance
+    h.update(json.dumps(experiment, sort_keys=True).encode())
     return h.hexdigest()
 
 
@@ -484,7 +497,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
         native.binary()  # a clear error before anything runs
         try:  # a package the compiled master cannot run is refused before any run
             native_job(spec.system_kind, blob, spec.system_path.name, spec.component, spec.stop_time, spec.step,
-                       spec.scheme, spec.window, spec.cutoff_output)
+                       spec.scheme, spec.window, spec.cutoff_output, spec.tolerance)
         except KeyError as e:
             raise SpecError(f"[system] {spec.system_path}: the package names {e.args[0]}, which its FMU does not have") from e
     if spec.system_kind == "ssp":  # every connector against its FMU's description, before any run
@@ -512,7 +525,7 @@ def run_campaign(spec_path: Path | str, out: Path | str, workers: int = 2, sched
     if limit is not None:
         todo = todo[:limit]
     args = (spec.system_kind, blob, spec.system_path.name, spec.component, spec.stop_time, spec.step, spec.scheme,
-            spec.window, spec.cutoff_output)
+            spec.window, spec.cutoff_output, spec.tolerance)
     bar = None
     if progress:
         from tqdm import tqdm

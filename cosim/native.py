@@ -72,9 +72,10 @@ def bits(x: float) -> int:
 
 
 def job(system: ssp.System, stop: float, step: float, scheme: str, window: float,
-        cutoff: str | None) -> dict:
+        cutoff: str | None, tolerance: float | None = None) -> dict:
     """The master's job line for `system` (see campaign.run_one for the reads: the metrics'
-    probes, the cutoff output, and the fmpy master's default record as the trace)."""
+    probes, the cutoff output, and the fmpy master's default record as the trace);
+    `tolerance`: the relative tolerance every FMU gets (None: none defined, their own)."""
     from fmpy import platform, platform_tuple, sharedLibraryExtension
 
     from .fmpy_master import default_record
@@ -132,6 +133,7 @@ def job(system: ssp.System, stop: float, step: float, scheme: str, window: float
         "scheme": scheme, "window": bits(window), "probes": probes,
         "trace": [var(c, n) for c, ns in record.items() for n in ns],
         "trace_names": [f"{c}.{n}" for c, ns in record.items() for n in ns],
+        "tolerance": None if tolerance is None else bits(tolerance),
     }
 
 

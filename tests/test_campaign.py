@@ -156,6 +156,9 @@ def test_an_interrupted_campaign_resumes_without_recomputing(serial, spec_file, 
      "only Real variables can be varied, batteryCells is Integer"),
     (('scheme = "jacobi"', 'scheme = "newton"'), "scheme must be one of"),
     (('window = 0.7', 'window = 2.0'), "window must be in"),
+    (('window = 0.7', 'window = 0.7\ntolerance = 0.0'), "tolerance must be a relative tolerance in (0, 1), got 0.0"),
+    (('window = 0.7', 'window = 0.7\ntolerance = "1e-6"'), "tolerance must be a relative tolerance in (0, 1), got '1e-6'"),
+    (('window = 0.7', 'window = 0.7\ntolerance = true'), "tolerance must be a relative tolerance"),
 ])
 def test_spec_errors_name_what_is_wrong(change, message):
     text = SPEC.replace(*change)

@@ -13,6 +13,8 @@ reference, the fmpy master (cosim/fmpy_master.py), on the SSP package:
   rows bit for bit.
 """
 
+import hashlib
+import json
 import os
 import socket
 import subprocess
@@ -126,6 +128,40 @@ def test_the_vehicle_fmu_alone_equals_the_fmpy_master(tmp_path):
         assert got.keys() == ref.keys()
         for k in ref:
             assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (k, got[k], ref[k])
+
+
+def test_a_campaign_tolerance_reaches_every_fmu_through_both_masters(tmp_path):
+    """`tolerance` in [experiment] is every FMU's relative tolerance: both masters give the
+    same rows bit for bit, and they differ from the rows at the FMUs' own tolerance (so it
+    reached the FMU); the design hash changes with it and not without it."""
+    base = ('[system]\nfmu = "target/fmu/FlappingWing.fmu"\n[experiment]\nstop_time = 0.7\nwindow = 0.6\n{}'
+            '[parameters]\n"vehicle.crankTorque" = {{ values = [0.06, 0.07] }}\n')
+    rows, hashes = {}, {}
+    for tol in (None, 1e-4):
+        spec = tmp_path / f"tol-{tol}.toml"
+        spec.write_text(base.format("" if tol is None else f"tolerance = {tol}\n"))
+        parsed = campaign.parse_spec(spec.read_text())
+        assert parsed.tolerance == tol
+        hashes[tol] = campaign.design_hash(parsed, parsed.system_path.read_bytes(), parsed.design())
+        for master in campaign.MASTERS:
+            campaign.run_campaign(spec, tmp_path / f"{master}-{tol}", serial=True, progress=False, master=master)
+            rows[master, tol] = rows_of(tmp_path / f"{master}-{tol}" / "results.parquet")
+    assert hashes[None] != hashes[1e-4]
+    # Without the key, the hash of a campaign written before it existed (its DIR resumes).
+    p = campaign.parse_spec((tmp_path / "tol-None.toml").read_text())
+    old = hashlib.sha256(hashlib.sha256(p.system_path.read_bytes()).digest())
+    old.update(json.dumps({"kind": p.system_kind, "stop": p.stop_time, "step": p.step, "scheme": p.scheme,
+                           "window": p.window, "cutoff": p.cutoff_output, "design": p.design()},
+                          sort_keys=True).encode())
+    assert hashes[None] == old.hexdigest()
+    for tol in (None, 1e-4):
+        assert [r["status"] for r in rows["native", tol]] == ["ok", "ok"]
+        for got, ref in zip(rows["native", tol], rows["fmpy", tol]):
+            for k in ref:
+                assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (tol, k)
+    moved = [k for k in ("mean_lift_N", "frequency_Hz", "mean_thrust_N")
+             if not same_bits(rows["native", 1e-4][0][k], rows["native", None][0][k])]
+    assert moved, "the tolerance did not reach the FMU"
 
 
 def test_scheduler_started_apart_gives_the_serial_rows(serial_native, spec_file, tmp_path):

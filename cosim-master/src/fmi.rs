@@ -399,14 +399,22 @@ impl<'a> Instance<'a> {
         }
     }
 
-    /// Into initialisation with a start and a stop time and no tolerance (fmpy's
-    /// setupExperiment): fmi2SetupExperiment then fmi2EnterInitializationMode, or
+    /// Into initialisation with a start and a stop time and, if given, a relative tolerance
+    /// (fmpy's setupExperiment): fmi2SetupExperiment then fmi2EnterInitializationMode, or
     /// fmi3EnterInitializationMode.
-    pub fn enter_initialization_mode(&mut self, start: f64, stop: f64) -> Result<(), String> {
+    pub fn enter_initialization_mode(
+        &mut self,
+        start: f64,
+        stop: f64,
+        tolerance: Option<f64>,
+    ) -> Result<(), String> {
+        let (defined, tol) = (tolerance.is_some(), tolerance.unwrap_or(0.0));
         match &self.lib.api {
             Api::Fmi2(api) => {
                 // SAFETY: a live instance of this library.
-                let s = unsafe { (api.setup_experiment)(self.c, 0, 0.0, start, 1, stop) };
+                let s = unsafe {
+                    (api.setup_experiment)(self.c, c_int::from(defined), tol, start, 1, stop)
+                };
                 check("fmi2SetupExperiment", s)?;
                 // SAFETY: a live instance of this library.
                 let s = unsafe { (api.enter_initialization_mode)(self.c) };
@@ -415,7 +423,7 @@ impl<'a> Instance<'a> {
             Api::Fmi3(api) => {
                 // SAFETY: a live instance of this library.
                 let s = unsafe {
-                    (api.enter_initialization_mode)(self.c, false, 0.0, start, true, stop)
+                    (api.enter_initialization_mode)(self.c, defined, tol, start, true, stop)
                 };
                 check("fmi3EnterInitializationMode", s)
             }

@@ -19,6 +19,11 @@ fn bits<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     u64::deserialize(d).map(f64::from_bits)
 }
 
+/// An optional double given as its bit pattern (absent or null: none).
+fn opt_bits<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+    Option::<u64>::deserialize(d).map(|b| b.map(f64::from_bits))
+}
+
 /// One FMU of the system.
 #[derive(Debug, Clone, Deserialize)]
 pub struct ComponentSpec {
@@ -117,6 +122,10 @@ pub struct Job {
     /// [s] the communication step.
     #[serde(deserialize_with = "bits")]
     pub step: f64,
+    /// The relative tolerance passed to every FMU (fmi2SetupExperiment,
+    /// fmi3EnterInitializationMode); absent: none defined, the FMUs use their own.
+    #[serde(default, deserialize_with = "opt_bits")]
+    pub tolerance: Option<f64>,
     pub scheme: Scheme,
     /// [s] the final window for the settled values.
     #[serde(deserialize_with = "bits")]

@@ -125,6 +125,11 @@ fn serve() -> Result<(), String> {
             job.step, job.stop_time, job.start_time
         ));
     }
+    if let Some(tol) = job.tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+        return Err(format!(
+            "the job line: tolerance {tol} (a finite positive relative tolerance, or none)"
+        ));
+    }
     // Opened once for the chunk; a library that cannot be opened fails every run with why.
     let libs: Result<Vec<Library>, String> = job
         .components

@@ -122,7 +122,7 @@ fn stepped(
     let (t0, h) = (job.start_time, job.step);
     let starts = start_values(job, run);
     for (c, i) in inst.iter_mut().enumerate() {
-        i.enter_initialization_mode(t0, job.stop_time)?;
+        i.enter_initialization_mode(t0, job.stop_time, job.tolerance)?;
         let mine: Vec<&StartValue> = starts.iter().filter(|s| s.component == c).collect();
         if !mine.is_empty() {
             let vr: Vec<u32> = mine.iter().map(|s| s.vr).collect();
@@ -212,6 +212,11 @@ mod tests {
 
     /// A job of two components with two start values, doubles as bit patterns.
     fn job(start: f64, stop: f64, step: f64) -> Job {
+        serde_json::from_value(job_text(start, stop, step)).expect("a valid job")
+    }
+
+    /// [`job`]'s JSON line.
+    fn job_text(start: f64, stop: f64, step: f64) -> serde_json::Value {
         let v = |c: usize, vr: u32| serde_json::json!({"component": c, "vr": vr});
         let comp =
             |n: &str| serde_json::json!({"name": n, "library": "", "guid": "", "resources": ""});
@@ -228,7 +233,7 @@ mod tests {
                        "kinetic_energy": v(0, 4), "potential_energy": v(0, 5), "aero_work": v(0, 6),
                        "crank_work": v(0, 7), "motor": null, "cutoff": null},
         });
-        serde_json::from_value(text).expect("a valid job")
+        text
     }
 
     #[test]
@@ -278,6 +283,25 @@ mod tests {
                 ("throttle", 0.9),
                 ("twist", 2.0)
             ]
+        );
+    }
+
+    #[test]
+    fn the_tolerance_is_optional_and_crosses_as_a_bit_pattern() {
+        assert_eq!(job(0.0, 0.7, 1e-3).tolerance, None);
+        let with = |tolerance: serde_json::Value| {
+            let mut text = job_text(0.0, 0.7, 1e-3);
+            text["tolerance"] = tolerance;
+            serde_json::from_value::<Job>(text).map(|j| j.tolerance.map(f64::to_bits))
+        };
+        assert_eq!(
+            with(serde_json::json!(1e-4f64.to_bits())).unwrap(),
+            Some(1e-4f64.to_bits())
+        );
+        assert_eq!(with(serde_json::Value::Null).unwrap(), None);
+        assert!(
+            with(serde_json::json!(1e-4)).is_err(),
+            "a decimal is not a bit pattern"
         );
     }
 
