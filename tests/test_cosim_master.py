@@ -5,6 +5,8 @@ reference, the fmpy master (cosim/fmpy_master.py), on the SSP package:
   equal bit for bit, Jacobi and Gauss-Seidel, and every campaign metric equal bit for bit to
   campaign.metrics of the fmpy master's table (the requirement is 1e-12 relative);
 - a campaign's rows equal those of the fmpy master (`--master fmpy`), failures included;
+- a campaign's `tolerance` reaches every FMU through both masters, bit for bit alike; the
+  master refuses a job line whose tolerance is not finite and positive;
 - a refused parameter, a discarded step and a missing FMU binary are failed runs with the
   FMU's own message; a wrong package is refused before any run; a missing master is a clear error;
 - an FMU that crashes (a deliberately broken C FMU, built here with gcc) costs only the run it
@@ -250,6 +252,13 @@ def test_a_wrong_package_is_refused_before_any_run(tmp_path, case, message):
     with pytest.raises(campaign.SpecError, match=message):
         campaign.run_campaign(spec, tmp_path / "out", serial=True, progress=False)
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("tolerance", [float("nan"), -1e-6, 0.0, float("inf")])
+def test_the_master_refuses_a_job_with_a_bad_tolerance(system, tolerance):
+    job = native.job(system, 1.0, 0.25, "jacobi", 0.5, None, tolerance)
+    with pytest.raises(RuntimeError, match="cosim-master refused its input: cosim-master: the job line: tolerance .* finite positive"):
+        native.run_chunk(job, native.runs(system, job, [(0, {})]))
 
 
 def test_a_missing_master_is_a_clear_error(spec_file, tmp_path, monkeypatch):
