@@ -73,6 +73,9 @@ pub struct VehicleFmu {
     table: std::cell::RefCell<Option<Box<stepping::RevolutionTable>>>,
     /// The spanwise distribution of the arrays last read, with its time, state and input.
     spanwise: arrays::SpanwiseCache,
+    /// [`stepping::LOCATED`] and [`stepping::TABULATED`] when the instance was built (read
+    /// once there, not in every doStep: a thread-local costs a call in a shared library).
+    integration: (stepping::Located, bool),
 }
 
 impl VehicleFmu {
@@ -186,6 +189,7 @@ impl Model for VehicleFmu {
             angle_origin: settings.crank_angle_start,
             table: std::cell::RefCell::new(None),
             spanwise: arrays::SpanwiseCache::default(),
+            integration: (stepping::LOCATED.get(), stepping::TABULATED.get()),
         })
     }
 
@@ -242,7 +246,7 @@ impl Model for VehicleFmu {
         budget: u64,
     ) -> Option<Result<fmi_export::StepResult<VehicleStates>, fmi_export::ode_solver::SolverError>>
     {
-        let (prescribed, torque_driven) = stepping::LOCATED.get();
+        let ((prescribed, torque_driven), tabulated) = self.integration;
         if !(if self.prescribed_speed.is_some() {
             prescribed
         } else {
@@ -250,7 +254,7 @@ impl Model for VehicleFmu {
         }) {
             return None;
         }
-        if let Some(w) = self.prescribed_speed.filter(|_| stepping::TABULATED.get()) {
+        if let Some(w) = self.prescribed_speed.filter(|_| tabulated) {
             return Some(stepping::step_prescribed(
                 self, w, t, x, t_end, h_start, opts, budget,
             ));

@@ -21,12 +21,13 @@ use crate::{VehicleFmu, VehicleStates};
 pub type Located = (bool, bool);
 
 thread_local! {
-    /// Which drives of this thread's instances take the located integration, for the
-    /// comparison of both integrations (tests/accuracy.rs); the others take the FMI layer's.
-    /// Default: both.
+    /// Which drives of the instances this thread builds take the located integration, for
+    /// the comparison of both integrations (tests/accuracy.rs); the others take the FMI
+    /// layer's. Read when an instance is built (fmi2ExitInitializationMode). Default: both.
     pub static LOCATED: Cell<Located> = const { Cell::new((true, true)) };
-    /// Whether this thread's instances at prescribed speed take the revolution table
-    /// ([`step_prescribed`]) rather than the located integration. Default: the table.
+    /// Whether the instances this thread builds take, at prescribed speed, the revolution
+    /// table ([`step_prescribed`]) rather than the located integration. Read when an
+    /// instance is built. Default: the table.
     pub static TABULATED: Cell<bool> = const { Cell::new(true) };
     /// What this thread's located steps did since it was last reset (for the analyses of
     /// tests/accuracy.rs).
