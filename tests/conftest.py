@@ -31,6 +31,20 @@ def same_bits(a, b) -> bool:
     return np.asarray(a, dtype=np.float64).tobytes() == np.asarray(b, dtype=np.float64).tobytes()
 
 
+def same_rows(a, b):
+    """Asserts two campaigns' rows are the same: as many, the same keys, every float the
+    same double bit for bit and every other value equal."""
+    assert len(a) == len(b)
+    for ra, rb in zip(a, b):
+        assert ra.keys() == rb.keys()
+        for k in ra:
+            x, y = ra[k], rb[k]
+            if isinstance(x, float) and isinstance(y, float):
+                assert same_bits(x, y), (ra["run_id"], k, x, y)
+            else:
+                assert x == y, (ra["run_id"], k, x, y)
+
+
 def rows_of(path):
     """The rows of a campaign's Parquet table, as dicts."""
     import pyarrow.parquet as pq

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import rows_of
+from conftest import rows_of, same_rows
 from cosim import campaign, ssp
 
 pytestmark = pytest.mark.usefixtures("ssp_package")
@@ -36,18 +36,6 @@ window = 0.7
 "motor.throttle" = { values = [0.8, 0.9] }
 "vehicle.crankLength" = { values = [0.006, 0.05] }
 """
-
-
-def same_rows(a, b):
-    assert len(a) == len(b)
-    for ra, rb in zip(a, b):
-        assert ra.keys() == rb.keys()
-        for k in ra:
-            x, y = ra[k], rb[k]
-            if isinstance(x, float) and isinstance(y, float):
-                assert np.float64(x).tobytes() == np.float64(y).tobytes(), (ra["run_id"], k, x, y)
-            else:
-                assert x == y, (ra["run_id"], k, x, y)
 
 
 @pytest.fixture(scope="module")

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import rows_of, same_bits
+from conftest import rows_of, same_bits, same_rows
 from cosim import campaign, fmpy_master, native, ssp
 
 pytestmark = pytest.mark.usefixtures("ssp_package")
@@ -117,25 +117,11 @@ def test_campaign_rows_equal_the_fmpy_masters(serial_native, spec_file, tmp_path
             assert "invalid linkage" in got["error"]
 
 
-def test_the_vehicle_fmu_alone_equals_the_fmpy_master(tmp_path):
-    spec = tmp_path / "alone.toml"
-    spec.write_text('[system]\nfmu = "target/fmu/FlappingWing.fmu"\n[experiment]\nstop_time = 0.7\nwindow = 0.6\n'
-                    '[parameters]\n"vehicle.crankTorque" = { values = [0.06, 0.07] }\n')
-    rows = {}
-    for master in campaign.MASTERS:
-        campaign.run_campaign(spec, tmp_path / master, serial=True, progress=False, master=master)
-        rows[master] = rows_of(tmp_path / master / "results.parquet")
-    assert [r["status"] for r in rows["native"]] == ["ok", "ok"]
-    for got, ref in zip(rows["native"], rows["fmpy"]):
-        assert got.keys() == ref.keys()
-        for k in ref:
-            assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (k, got[k], ref[k])
-
-
-def test_a_campaign_tolerance_reaches_every_fmu_through_both_masters(tmp_path):
-    """`tolerance` in [experiment] is every FMU's relative tolerance: both masters give the
-    same rows bit for bit, and they differ from the rows at the FMUs' own tolerance (so it
-    reached the FMU); the design hash changes with it and not without it."""
+def test_the_vehicle_fmu_alone_equals_the_fmpy_master_with_and_without_a_tolerance(tmp_path):
+    """The vehicle FMU alone: both masters give the same rows bit for bit, at the FMUs' own
+    tolerance and with `tolerance` in [experiment] (every FMU's relative tolerance), and
+    the rows of the two differ (so it reached the FMU); the design hash changes with it and
+    not without it."""
     base = ('[system]\nfmu = "target/fmu/FlappingWing.fmu"\n[experiment]\nstop_time = 0.7\nwindow = 0.6\n{}'
             '[parameters]\n"vehicle.crankTorque" = {{ values = [0.06, 0.07] }}\n')
     rows, hashes = {}, {}
@@ -158,9 +144,7 @@ def test_a_campaign_tolerance_reaches_every_fmu_through_both_masters(tmp_path):
     assert hashes[None] == old.hexdigest()
     for tol in (None, 1e-4):
         assert [r["status"] for r in rows["native", tol]] == ["ok", "ok"]
-        for got, ref in zip(rows["native", tol], rows["fmpy", tol]):
-            for k in ref:
-                assert same_bits(got[k], ref[k]) if isinstance(ref[k], float) else got[k] == ref[k], (tol, k)
+        same_rows(rows["native", tol], rows["fmpy", tol])
     moved = [k for k in ("mean_lift_N", "frequency_Hz", "mean_thrust_N")
              if not same_bits(rows["native", 1e-4][0][k], rows["native", None][0][k])]
     assert moved, "the tolerance did not reach the FMU"

@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import rows_of, same_bits
+from conftest import rows_of, same_bits, same_rows
 from cosim import byo, campaign, fmpy_master, native, ssp
 from cosim.slave import Slave
 
@@ -199,12 +199,6 @@ window = 0.5
 """
 
 
-def same_rows(a, b) -> bool:
-    return len(a) == len(b) and all(
-        ra.keys() == rb.keys() and all(same_bits(ra[k], rb[k]) if isinstance(ra[k], float) else ra[k] == rb[k] for k in ra)
-        for ra, rb in zip(a, b))
-
-
 @pytest.fixture(scope="module")
 def campaign_rows(package, tmp_path_factory):
     """The campaign of SPEC over the new package: --serial with each master."""
@@ -258,7 +252,7 @@ def test_a_campaign_refuses_a_package_whose_connector_does_not_match_its_fmu(pac
 def test_a_local_dask_cluster_gives_the_serial_rows(campaign_rows, tmp_path):
     s = campaign.run_campaign(campaign_rows["spec"], tmp_path / "dask", workers=2, progress=False, chunk=1)
     assert s["computed"] == 4 and s["engine"].startswith("dask")
-    assert same_rows(rows_of(tmp_path / "dask" / "results.parquet"), campaign_rows["native"])
+    same_rows(rows_of(tmp_path / "dask" / "results.parquet"), campaign_rows["native"])
 
 
 def test_the_package_validates_against_the_ssp_1_0_schemas(package):
