@@ -253,10 +253,7 @@ impl<M: Model> Session<M> {
     /// accepts it.
     fn call(&mut self, op: Op) -> Result<Fmi2Status, String> {
         let fmi3 = self.standard == Standard::Fmi3;
-        let ok_now = match self.standard {
-            Standard::Fmi2 => allowed(self.kind, self.known.state, op),
-            Standard::Fmi3 => allowed3(self.kind, self.known.state, op),
-        };
+        let ok_now = self.table_allows(op);
         let c = self.c;
         let nx = M::States::LEN;
         let t = table::<M>();
@@ -865,19 +862,29 @@ impl<M: Model> Session<M> {
         (ops, Ok(report))
     }
 
+    /// `op` of an FMI 2.0 sequence in this session's standard ([`Op::in_fmi3`]).
+    fn in_standard(&self, op: Op) -> Op {
+        match self.standard {
+            Standard::Fmi2 => op,
+            Standard::Fmi3 => op.in_fmi3(),
+        }
+    }
+
+    /// Whether this standard's table ([`allowed`], [`allowed3`]) allows `op` in the
+    /// oracle's state.
+    fn table_allows(&self, op: Op) -> bool {
+        match self.standard {
+            Standard::Fmi2 => allowed(self.kind, self.known.state, op),
+            Standard::Fmi3 => allowed3(self.kind, self.known.state, op),
+        }
+    }
+
     /// Whether the table allows `op` (of an FMI 2.0 sequence) in the oracle's state, and
     /// unless `any_arguments`, with its arguments and leaving a later
     /// fmiExitInitializationMode possible.
     fn allows(&self, op: Op, any_arguments: bool) -> bool {
-        let op = match self.standard {
-            Standard::Fmi2 => op,
-            Standard::Fmi3 => op.in_fmi3(),
-        };
-        let table = match self.standard {
-            Standard::Fmi2 => allowed(self.kind, self.known.state, op),
-            Standard::Fmi3 => allowed3(self.kind, self.known.state, op),
-        };
-        table
+        let op = self.in_standard(op);
+        self.table_allows(op)
             && (any_arguments
                 || !self.refused_by_value(op)
                     && !matches!(op, Op::BadParameter | Op::SetStructural(0)))
@@ -886,10 +893,7 @@ impl<M: Model> Session<M> {
     /// Makes the call of `op` (an op of an FMI 2.0 sequence, in the standard's terms) and
     /// checks it, with the retry after a discarded FMI 3.0 step.
     fn make(&mut self, index: usize, op: Op, report: &mut Report) -> Result<(), Violation> {
-        let mut op = match self.standard {
-            Standard::Fmi2 => op,
-            Standard::Fmi3 => op.in_fmi3(),
-        };
+        let mut op = self.in_standard(op);
         loop {
             let t0 = Instant::now();
             let r = self.call(op);
